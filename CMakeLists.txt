@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.20)
+project(build-a-dude VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Action selection networks for computational autonomous agents")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(ASN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ASN_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(ASN_BUILD_TESTS "Build the test suite and the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Werror)
+if(ASN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(AsnDependencies)
+
+# Every binary lands in one folder, so tests and scripts find them beside each other.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(ASN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(ASN_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared)
+
+add_subdirectory(src)
+if(ASN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,3 @@
+# The registry: the skill network (pure mathematics) and its log writers.
+add_subdirectory(network)
+add_subdirectory(logs)

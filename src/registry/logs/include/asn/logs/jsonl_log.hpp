@@ -1,0 +1,64 @@
+// The machine-readable trace: one JSON object per line (docs/logs.md).
+//   {"type":"step","step":N,"before":{...},"after":{...}|null,
+//    "selected":"skill"|null,"threshold":x,"flows":[...]}
+// plus event records, each with "step" = the last completed step.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+#include "asn/logs/sink.hpp"
+#include "asn/network/observer.hpp"
+
+namespace asn::logs {
+
+struct JsonlOptions {
+  // Each step record carries "flows":[{"from","to","kind","amount","via"}...]
+  bool flows = true;
+};
+
+class JsonlLog : public asn::net::Observer {
+ public:
+  explicit JsonlLog(std::FILE* file, JsonlOptions opt = {}) : sink_(file), opt_(opt) {}
+  explicit JsonlLog(std::ostream& out, JsonlOptions opt = {}) : sink_(out), opt_(opt) {}
+
+  // {"type":"command","step":N,"command":text} for the dispatcher.
+  void command(const asn::net::Network& net, std::string_view text);
+
+  void on_step_begin(const asn::net::Network& net, std::uint64_t step) override;
+  void on_flow(const asn::net::Network& net, const asn::net::Flow& flow) override;
+  void on_step_end(const asn::net::Network& net, const asn::net::StepReport& report) override;
+
+  void on_register_sensor(const asn::net::Network& net, std::string_view proposition,
+                          std::string_view value) override;
+  void on_sensor(const asn::net::Network& net, std::string_view proposition,
+                 std::string_view value) override;
+  void on_amputate_sensor(const asn::net::Network& net, std::string_view proposition) override;
+  void on_register_goal(const asn::net::Network& net, std::string_view proposition,
+                        std::string_view value) override;
+  void on_remove_goal(const asn::net::Network& net, std::string_view proposition,
+                      std::string_view value) override;
+  void on_register_skill(const asn::net::Network& net, std::string_view name) override;
+  void on_completed(const asn::net::Network& net, std::string_view name, double before,
+                    double reset, int cur, int max, int true_count, int made) override;
+  void on_disabled(const asn::net::Network& net, std::string_view name) override;
+  void on_enabled(const asn::net::Network& net, std::string_view name) override;
+  void on_amputated(const asn::net::Network& net, std::string_view name) override;
+  void on_param(const asn::net::Network& net, std::string_view name,
+                std::string_view value) override;
+  void on_follower(const asn::net::Network& net, std::string_view from, std::string_view to,
+                   double weight) override;
+  void on_weight(const asn::net::Network& net, std::string_view kind, std::string_view name,
+                 double weight) override;
+
+ private:
+  Sink sink_;
+  JsonlOptions opt_;
+  std::string flows_;  // the current step's flow array, built as flows arrive
+  std::string line_;   // reused buffer
+};
+
+}  // namespace asn::logs

@@ -1,0 +1,6 @@
+# asn_network: the skill network. Pure mathematics: no I/O, no Tcl, no
+# sockets, nothing else of the project.
+add_library(asn_network STATIC
+  params.cpp
+)
+target_include_directories(asn_network PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,63 @@
+// Parameter names, their checks, and the number text both ways.
+#include "asn/network/params.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+namespace asn::net {
+
+std::string_view to_string(Semantics s) {
+  return s == Semantics::thesis ? "thesis" : "effects";
+}
+
+Result<Semantics> parse_semantics(std::string_view text) {
+  if (text == "thesis") return Result<Semantics>::success(Semantics::thesis);
+  if (text == "effects") return Result<Semantics>::success(Semantics::effects);
+  return Result<Semantics>::fail("semantics must be thesis or effects, not \"" +
+                                 std::string(text) + "\"");
+}
+
+const char* const* param_names() {
+  static const char* const names[] = {"gamma", "phi",       "delta",           "pi", "theta",
+                                      "theta-decay", "semantics", "max-invocations", nullptr};
+  return names;
+}
+
+Status check_param(std::string_view name, double v) {
+  std::string n(name);
+  if (!std::isfinite(v)) return Status::fail(n + " must be a finite number");
+  if (name == "gamma" || name == "pi" || name == "theta") {
+    if (!(v > 0)) return Status::fail(n + " must be > 0, not " + format_number(v));
+  } else if (name == "phi" || name == "delta") {
+    if (!(v >= 0)) return Status::fail(n + " must be >= 0, not " + format_number(v));
+  } else if (name == "theta-decay") {
+    if (!(v > 0 && v <= 1))
+      return Status::fail("theta-decay must be in (0, 1], not " + format_number(v));
+  } else if (name == "max-invocations") {
+    if (!(v >= 1) || v != std::floor(v) || v > 1e9)
+      return Status::fail("max-invocations must be an integer >= 1, not " + format_number(v));
+  } else {
+    return Status::fail("unknown parameter \"" + n + "\"");
+  }
+  return Status::success();
+}
+
+std::string format_number(double v) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+Result<double> parse_number(std::string_view text) {
+  double v = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  if (b != e && *b == '+') ++b;  // from_chars refuses a leading '+'
+  auto r = std::from_chars(b, e, v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(v))
+    return Result<double>::fail("\"" + std::string(text) + "\" is not a finite number");
+  return Result<double>::success(v);
+}
+
+}  // namespace asn::net

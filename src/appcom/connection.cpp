@@ -56,6 +56,13 @@ std::error_code Connection::fail(std::error_code ec, std::string detail) {
 std::string Connection::describe(std::error_code ec) const { return describe_error(ec, peer_, detail_); }
 
 std::error_code Connection::send(const Frame& f) {
+  bool was_idle = queued() == 0;
+  if (auto ec = queue(f)) return ec;
+  // With output already queued the socket is full; the loop will call on_writable().
+  return was_idle ? on_writable() : std::error_code{};
+}
+
+std::error_code Connection::queue(const Frame& f) {
   if (closed()) {
     detail_.clear();
     return errc::connection_closed;
@@ -69,10 +76,8 @@ std::error_code Connection::send(const Frame& f) {
   if (queued() + size > output_limit_)
     return fail(errc::output_buffer_full, std::to_string(queued()) + " bytes queued, limit " +
                                               std::to_string(output_limit_));
-  bool was_idle = queued() == 0;
   encode(f, out_);
-  // With output already queued the socket is full; the loop will call on_writable().
-  return was_idle ? on_writable() : std::error_code{};
+  return {};
 }
 
 std::error_code Connection::on_writable() {

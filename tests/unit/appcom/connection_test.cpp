@@ -48,6 +48,21 @@ TEST_CASE("connection: frames and tags cross a real socket intact") {
   }
 }
 
+TEST_CASE("connection: queue() holds frames until the output is flushed") {
+  auto lb = make_loopback();
+  for (int i = 0; i < 3; ++i) REQUIRE(!lb.client->queue(text("burst " + std::to_string(i))));
+  REQUIRE(lb.client->wants_write());
+  REQUIRE(lb.client->queued() == 3 * (kHeaderSize + 7));
+  Frame f;
+  REQUIRE(lb.server->receive(f, 50ms) == errc::receive_timeout);
+  REQUIRE(!lb.client->flush(5s));
+  REQUIRE(!lb.client->wants_write());
+  for (int i = 0; i < 3; ++i) {
+    REQUIRE(!lb.server->receive(f, 5s));
+    REQUIRE(f.payload == "burst " + std::to_string(i));
+  }
+}
+
 TEST_CASE("connection: sequence numbers skip zero") {
   auto lb = make_loopback();
   REQUIRE(lb.client->next_seq() == 1);

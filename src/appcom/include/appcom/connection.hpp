@@ -56,6 +56,9 @@ class Connection {
   // the output limit, and write_failed if the peer is gone: both close the
   // connection, since a stream with a hole in it is no use to anyone.
   std::error_code send(const Frame& f);
+  // Like send() but only queues: for bursts, so many frames leave in one
+  // write when the loop next calls on_writable() (or flush()). Same errors.
+  std::error_code queue(const Frame& f);
 
   bool wants_write() const { return fd_ >= 0 && queued() > 0; }
   // Writes queued output until the socket would block.

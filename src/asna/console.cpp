@@ -1,0 +1,150 @@
+// Readline calls on_line with each finished line; lines collect until they make a complete
+// Tcl command, which is evaluated with the stdin handler removed, so nested event loops
+// (vwait, update, waits for agents) never re-enter readline.
+#include "console.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include <readline/history.h>
+#include <readline/readline.h>
+
+#include "asna/completion.hpp"
+#include "asna/interrupt.hpp"
+#include "evaluate.hpp"
+#include "history.hpp"
+
+namespace asna {
+namespace {
+
+constexpr const char* kPrompt = "asna> ";
+constexpr const char* kContinuation = "...> ";
+
+struct State {
+    Tcl_Interp* interp = nullptr;
+    History* history = nullptr;
+    std::string pending;        // lines of an unfinished command
+    bool installed = false;     // readline owns the terminal
+    bool done = false;
+    std::vector<std::string> matches;
+    std::size_t next_match = 0;
+};
+State g;
+
+void on_stdin(ClientData, int) { rl_callback_read_char(); }
+void on_line(char* line);
+
+void flush_stdout() {
+    if (Tcl_Channel out = Tcl_GetStdChannel(TCL_STDOUT)) Tcl_Flush(out);
+}
+
+void show_prompt() {
+    flush_stdout();
+    rl_callback_handler_install(g.pending.empty() ? kPrompt : kContinuation, on_line);
+    g.installed = true;
+}
+
+void release_terminal() {
+    if (!g.installed) return;
+    rl_callback_handler_remove();
+    g.installed = false;
+}
+
+void listen_to_stdin(bool on) {
+    if (on) {
+        Tcl_CreateFileHandler(STDIN_FILENO, TCL_READABLE, on_stdin, nullptr);
+    } else {
+        Tcl_DeleteFileHandler(STDIN_FILENO);
+    }
+}
+
+bool blank(const std::string& text) { return text.find_first_not_of(" \t\n\r") == std::string::npos; }
+
+void on_line(char* line) {
+    release_terminal();
+    if (line == nullptr) {  // Ctrl-D on an empty line
+        std::fputs("\n", stdout);
+        std::fflush(stdout);
+        g.done = true;
+        return;
+    }
+    if (!g.pending.empty()) g.pending += '\n';
+    g.pending += line;
+    std::free(line);
+    if (!Tcl_CommandComplete(g.pending.c_str())) {
+        show_prompt();
+        return;
+    }
+    const std::string command = std::move(g.pending);
+    g.pending.clear();
+    if (!blank(command)) {
+        g.history->add(command);
+        listen_to_stdin(false);
+        evaluate(g.interp, command, true);
+        listen_to_stdin(true);
+    }
+    show_prompt();
+}
+
+// Ctrl-C at the prompt: drop the line (and any unfinished command) and start afresh.
+void discard_line() {
+    if (!g.installed) return;
+    rl_free_line_state();
+    rl_callback_sigcleanup();
+    rl_replace_line("", 0);
+    rl_point = rl_end = rl_mark = 0;
+    release_terminal();
+    std::fputs("^C\n", stdout);
+    std::fflush(stdout);
+    g.pending.clear();
+    using_history();
+    show_prompt();
+}
+
+char* next_match(const char*, int state) {
+    if (state == 0) g.next_match = 0;
+    if (g.next_match >= g.matches.size()) return nullptr;
+    const std::string& word = g.matches[g.next_match++];
+    char* copy = static_cast<char*>(std::malloc(word.size() + 1));  // readline frees it
+    word.copy(copy, word.size());
+    copy[word.size()] = '\0';
+    return copy;
+}
+
+char** attempt_completion(const char* text, int start, int) {
+    const Candidates found = complete_word(g.interp, std::string_view(rl_line_buffer, start), text);
+    if (found.files) return nullptr;  // readline's own file-name completion
+    rl_attempted_completion_over = 1;
+    if (found.words.empty()) return nullptr;
+    g.matches = found.words;
+    return rl_completion_matches(text, next_match);
+}
+
+// `exit` may run while readline holds the terminal (from a timer, say): give it back.
+void on_exit(ClientData) { release_terminal(); }
+
+}  // namespace
+
+int run_console(Tcl_Interp* interp, History& history) {
+    g.interp = interp;
+    g.history = &history;
+    rl_readline_name = "asna";
+    rl_catch_signals = 0;  // Ctrl-C is asna's: see interrupt.hpp
+    rl_attempted_completion_function = attempt_completion;
+    rl_completer_word_break_characters = " \t\n\"[]{};$";
+    history.load();
+    set_idle_interrupt_action(discard_line);
+    Tcl_CreateExitHandler(on_exit, nullptr);
+
+    listen_to_stdin(true);
+    show_prompt();
+    while (!g.done) Tcl_DoOneEvent(TCL_ALL_EVENTS);
+    listen_to_stdin(false);
+    set_idle_interrupt_action(nullptr);
+    return 0;
+}
+
+}  // namespace asna

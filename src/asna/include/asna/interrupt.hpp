@@ -1,0 +1,34 @@
+#pragma once
+// Ctrl-C in asna. SIGINT is turned into a Tcl asynchronous event; when it is served, a running
+// command (see RunningCommand) is cancelled with TCL_CANCEL_UNWIND, so even `while 1 {}` or a
+// `catch` around it stops; with no command running, the idle action runs instead (the console
+// discards the line being typed). Without install_interrupt_handler SIGINT keeps its default
+// action, which is what scripts run by `asna FILE` want.
+#include <functional>
+
+#include <tcl.h>
+
+namespace asna {
+
+// Installs the SIGINT handler for interp. Call once, from the interpreter's thread.
+void install_interrupt_handler(Tcl_Interp* interp);
+
+// What Ctrl-C does when no command is running.
+void set_idle_interrupt_action(std::function<void()> action);
+
+// Ctrl-Cs served so far (each one counts once).
+unsigned long interrupt_count();
+
+// True when a Ctrl-C arrived since the outermost running command began.
+bool interrupt_requested();
+
+// Marks a command as running for as long as the object lives (scopes nest).
+class RunningCommand {
+public:
+    RunningCommand();
+    ~RunningCommand();
+    RunningCommand(const RunningCommand&) = delete;
+    RunningCommand& operator=(const RunningCommand&) = delete;
+};
+
+}  // namespace asna

@@ -1,0 +1,95 @@
+// SIGINT -> self-pipe -> watcher thread -> Tcl_AsyncMark -> on_async on the main thread.
+// Tcl_AsyncMark takes mutexes, so it is not called from the signal handler itself: the
+// handler only writes one byte, which is async-signal-safe.
+#include "asna/interrupt.hpp"
+
+#include <cerrno>
+#include <csignal>
+#include <fcntl.h>
+#include <thread>
+#include <unistd.h>
+
+namespace asna {
+namespace {
+
+int g_pipe[2] = {-1, -1};
+Tcl_AsyncHandler g_async = nullptr;
+Tcl_Interp* g_interp = nullptr;
+int g_running = 0;
+unsigned long g_count = 0;
+unsigned long g_count_at_start = 0;
+
+std::function<void()>& idle_action() {
+    static std::function<void()> action;
+    return action;
+}
+
+void on_sigint(int) {
+    const int saved = errno;
+    const char byte = 1;
+    // A full pipe means a Ctrl-C is already pending: dropping this one is fine.
+    [[maybe_unused]] ssize_t n = write(g_pipe[1], &byte, 1);
+    errno = saved;
+}
+
+void watch(int fd) {
+    char byte;
+    for (;;) {
+        const ssize_t n = read(fd, &byte, 1);
+        if (n == 1) {
+            Tcl_AsyncMark(g_async);
+        } else if (n < 0 && errno == EINTR) {
+            continue;
+        } else {
+            return;
+        }
+    }
+}
+
+int on_async(ClientData, Tcl_Interp*, int code) {
+    ++g_count;
+    if (g_running > 0) {
+        Tcl_Obj* message = Tcl_NewStringObj("interrupted", -1);
+        Tcl_IncrRefCount(message);
+        Tcl_CancelEval(g_interp, message, nullptr, TCL_CANCEL_UNWIND);  // releases message
+    } else if (idle_action()) {
+        idle_action()();
+    }
+    return code;
+}
+
+}  // namespace
+
+void install_interrupt_handler(Tcl_Interp* interp) {
+    if (g_async != nullptr) return;
+    if (pipe2(g_pipe, O_CLOEXEC) != 0) return;  // no pipe: Ctrl-C keeps its default action
+    fcntl(g_pipe[1], F_SETFL, O_NONBLOCK);
+    g_interp = interp;
+    g_async = Tcl_AsyncCreate(on_async, nullptr);
+    std::thread([fd = g_pipe[0]] {
+        sigset_t all;
+        sigfillset(&all);
+        pthread_sigmask(SIG_BLOCK, &all, nullptr);  // signals belong to the main thread
+        watch(fd);
+    }).detach();
+
+    struct sigaction action = {};
+    action.sa_handler = on_sigint;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &action, nullptr);
+}
+
+void set_idle_interrupt_action(std::function<void()> action) { idle_action() = std::move(action); }
+
+unsigned long interrupt_count() { return g_count; }
+
+bool interrupt_requested() { return g_running > 0 && g_count != g_count_at_start; }
+
+RunningCommand::RunningCommand() {
+    if (g_running++ == 0) g_count_at_start = g_count;
+}
+
+RunningCommand::~RunningCommand() { --g_running; }
+
+}  // namespace asna

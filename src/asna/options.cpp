@@ -1,0 +1,70 @@
+// Options come before FILE; everything after FILE belongs to the script's argv.
+#include "options.hpp"
+
+namespace asna {
+
+Options parse_options(int argc, char** argv) {
+    Options o;
+    int i = 1;
+    for (; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--help" || a == "-h") {
+            o.action = Options::Action::help;
+            return o;
+        }
+        if (a == "--version") {
+            o.action = Options::Action::version;
+            return o;
+        }
+        if (a == "-i") {
+            o.interactive = true;
+            if (i + 1 >= argc) {
+                o.action = Options::Action::bad;
+                o.error = "option -i needs a FILE";
+                return o;
+            }
+            continue;
+        }
+        if (a == "--") {
+            ++i;
+            break;
+        }
+        if (a.size() > 1 && a[0] == '-') {
+            o.action = Options::Action::bad;
+            o.error = "unknown option '" + a + "'";
+            return o;
+        }
+        break;
+    }
+    if (i < argc) {
+        o.file = argv[i];
+        o.args.assign(argv + i + 1, argv + argc);
+    } else if (o.interactive) {
+        o.action = Options::Action::bad;
+        o.error = "option -i needs a FILE";
+    }
+    return o;
+}
+
+const char* usage() {
+    return "Usage: asna [-i] [FILE [ARG ...]]\n"
+           "       asna --help | --version\n"
+           "\n"
+           "The Build-a-Dude agent manager: a Tcl 8.6 shell for sensor, goal and skill agents.\n"
+           "\n"
+           "  (no FILE)    a console when stdin is a terminal; otherwise read commands from\n"
+           "               stdin, evaluating each as soon as it is complete\n"
+           "  FILE ARG...  source FILE with argv0, argv and argc set, then exit: status 0,\n"
+           "               1 if the script failed, N if it called exit N\n"
+           "  -i FILE ...  source FILE, then stay in the console\n"
+           "  --help       show this text\n"
+           "  --version    show the version\n"
+           "\n"
+           "A script that must keep serving its agents after its last line ends with\n"
+           "'vwait forever'. In the console Ctrl-C stops the running command, Ctrl-D exits.\n"
+           "\n"
+           "Environment:\n"
+           "  ASNA_HISTORY  the console's history file (default ~/.asna_history; empty: none)\n";
+}
+
+}  // namespace asna

@@ -1,0 +1,266 @@
+// The console in a real pseudo-terminal: keys in, screen text out.
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "pty_session.hpp"
+#include "temp_dir.hpp"
+
+namespace {
+
+constexpr const char* kPrompt = "asna> ";
+constexpr const char* kMore = "...> ";
+constexpr const char* kUp = "\x1b[A";
+constexpr const char* kCtrlC = "\x03";
+constexpr const char* kCtrlD = "\x04";
+
+// A home of its own for each test: history file, and an inputrc without bracketed paste so
+// the screen holds only what asna and readline print for the keys.
+struct Home {
+    TempDir dir;
+    Home() { dir.write("inputrc", "set enable-bracketed-paste off\n"); }
+    std::string history() const { return dir.path + "/history"; }
+    std::map<std::string, std::string> env() const {
+        return {{"ASNA_HISTORY", history()}, {"TERM", "xterm"}, {"INPUTRC", dir.path + "/inputrc"},
+                {"HOME", dir.path}};
+    }
+    std::vector<std::string> history_lines() const {
+        std::ifstream in(history());
+        std::vector<std::string> lines;
+        for (std::string line; std::getline(in, line);) lines.push_back(line);
+        return lines;
+    }
+};
+
+void quit(PtySession& asna) {
+    asna.expect(kPrompt);
+    asna.send(kCtrlD);
+    CHECK(asna.wait_exit() == 0);
+}
+
+}  // namespace
+
+TEST_CASE("the console evaluates a command and prints its result") {
+    Home home;
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("expr {6*7}\r");
+    asna.expect("\r\n42\r\n");
+    quit(asna);
+}
+
+TEST_CASE("Ctrl-D on an empty line exits 0; exit N exits N") {
+    Home home;
+    {
+        PtySession asna({}, home.env());
+        asna.expect(kPrompt);
+        asna.send(kCtrlD);
+        CHECK(asna.wait_exit() == 0);
+    }
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("exit 3\r");
+    CHECK(asna.wait_exit() == 3);
+}
+
+TEST_CASE("errors are printed as error: MESSAGE and asna::errorinfo shows the trace") {
+    Home home;
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("proc f {} {error boom}; f\r");
+    asna.expect("error: boom\r\n");
+    asna.expect(kPrompt);
+    asna.send("asna::errorinfo\r");
+    asna.expect("boom\r\n    while executing\r\n\"error boom\"");
+    quit(asna);
+}
+
+TEST_CASE("history is recalled with the up arrow after a restart") {
+    Home home;
+    {
+        PtySession asna({}, home.env());
+        asna.expect(kPrompt);
+        asna.send("expr {1234+1}\r");
+        asna.expect("1235\r\n");
+        quit(asna);
+    }
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send(kUp);
+    asna.expect("expr {1234+1}");
+    asna.send("\r");
+    asna.expect("1235\r\n");
+    quit(asna);
+}
+
+TEST_CASE("a repeated command is stored in the history once") {
+    Home home;
+    PtySession asna({}, home.env());
+    for (const char* line : {"expr 1\r", "expr 1\r", "expr 2\r"}) {
+        asna.expect(kPrompt);
+        asna.send(line);
+    }
+    quit(asna);
+    CHECK(home.history_lines() == std::vector<std::string>{"expr 1", "expr 2"});
+}
+
+TEST_CASE("an unfinished command continues on the next line and is one history entry") {
+    Home home;
+    {
+        PtySession asna({}, home.env());
+        asna.expect(kPrompt);
+        asna.send("proc twice {x} {\r");
+        asna.expect(kMore);
+        asna.send("expr {$x*2}\r");
+        asna.expect(kMore);
+        asna.send("}\r");
+        asna.expect(kPrompt);
+        asna.send("twice 21\r");
+        asna.expect("42\r\n");
+        quit(asna);
+    }
+    CHECK(home.history_lines() ==
+          std::vector<std::string>{"proc twice {x} {\\nexpr {$x*2}\\n}", "twice 21"});
+    // After a restart the whole proc comes back as one entry and defines it again.
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send(kUp);
+    asna.expect("twice 21");
+    asna.send(kUp);
+    asna.expect("}");
+    asna.send("\r");
+    asna.expect(kPrompt);
+    asna.send("twice 5\r");
+    asna.expect("10\r\n");
+    quit(asna);
+}
+
+TEST_CASE("Tab completes a unique command prefix") {
+    Home home;
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("proc zebra-frobnicate {} {return striped}\r");
+    asna.expect(kPrompt);
+    asna.send("zebra-fr\t");
+    asna.expect("obnicate");
+    asna.send("\r");
+    asna.expect("striped\r\n");
+    quit(asna);
+}
+
+TEST_CASE("Tab completes a word added to ::asna::completions from Tcl") {
+    Home home;
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("lappend ::asna::completions quokka-banana-42\r");
+    asna.expect(kPrompt);
+    asna.send("string toupper quokka-ba\t");
+    asna.expect("nana-42");
+    asna.send("\r");
+    asna.expect("QUOKKA-BANANA-42\r\n");
+    quit(asna);
+}
+
+TEST_CASE("Ctrl-C stops a busy loop and asna stays alive") {
+    Home home;
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("puts started; while 1 {}\r");
+    asna.expect("started\r\n");
+    asna.send(kCtrlC);
+    asna.expect("error: interrupted\r\n");
+    asna.expect(kPrompt);
+    asna.send("expr 1+1\r");
+    asna.expect("\r\n2\r\n");
+    quit(asna);
+}
+
+TEST_CASE("Ctrl-C stops a command waiting in vwait") {
+    Home home;
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("puts started; vwait ::never\r");
+    asna.expect("started\r\n");
+    asna.send(kCtrlC);
+    asna.expect("error: interrupted\r\n");
+    asna.expect(kPrompt);
+    asna.send("expr 1+1\r");
+    asna.expect("\r\n2\r\n");
+    quit(asna);
+}
+
+TEST_CASE("Ctrl-C stops a loop that serves events with update") {
+    Home home;
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("puts started; while 1 {update}\r");
+    asna.expect("started\r\n");
+    asna.send(kCtrlC);
+    asna.expect("error: interrupted\r\n");
+    asna.expect(kPrompt);
+    asna.send("expr 1+1\r");
+    asna.expect("\r\n2\r\n");
+    quit(asna);
+}
+
+TEST_CASE("Ctrl-C unwinds through catch") {
+    Home home;
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("catch {puts started; while 1 {}}; puts [string toupper after-catch]\r");
+    asna.expect("started\r\n");
+    asna.send(kCtrlC);
+    asna.expect("error: interrupted\r\n");
+    asna.expect(kPrompt);
+    asna.send("expr 1+1\r");
+    asna.expect("\r\n2\r\n");
+    quit(asna);
+    CHECK(asna.transcript().find("AFTER-CATCH") == std::string::npos);
+}
+
+TEST_CASE("Ctrl-C at the prompt discards the line and any unfinished command") {
+    Home home;
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("expr 1+");
+    asna.expect("expr 1+");
+    asna.send(kCtrlC);
+    asna.expect(kPrompt);
+    asna.send("expr 2+3\r");
+    asna.expect("\r\n5\r\n");
+    asna.expect(kPrompt);
+    asna.send("proc p {} {\r");
+    asna.expect(kMore);
+    asna.send(kCtrlC);
+    asna.expect(kPrompt);
+    asna.send("expr 3*3\r");
+    asna.expect("\r\n9\r\n");
+    quit(asna);
+}
+
+TEST_CASE("Tcl events are served while the user types") {
+    Home home;
+    PtySession asna({}, home.env());
+    asna.expect(kPrompt);
+    asna.send("after 200 {puts TIMER-FIRED; set ::x fired}\r");
+    asna.expect("after#");
+    asna.expect(kPrompt);
+    asna.send("set ::");
+    asna.expect("TIMER-FIRED");  // while the line is only half typed
+    asna.send("x\r");
+    asna.expect("\r\nfired\r\n");
+    quit(asna);
+}
+
+TEST_CASE("-i FILE sources the file, then stays in the console") {
+    Home home;
+    const auto script = home.dir.write("lib.tcl", "proc hello {} {return hi-from-file}\n");
+    PtySession asna({"-i", script}, home.env());
+    asna.expect(kPrompt);
+    asna.send("hello\r");
+    asna.expect("hi-from-file\r\n");
+    quit(asna);
+}

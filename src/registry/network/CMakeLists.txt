@@ -1,6 +1,13 @@
 # asn_network: the skill network. Pure mathematics: no I/O, no Tcl, no
 # sockets, nothing else of the project.
 add_library(asn_network STATIC
+  describe.cpp
+  network.cpp
   params.cpp
+  queries.cpp
+  skills.cpp
+  spread_effects.cpp
+  spread_thesis.cpp
+  step.cpp
 )
 target_include_directories(asn_network PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

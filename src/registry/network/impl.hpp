@@ -1,0 +1,163 @@
+// The network's private layout, chosen for the step's inner loops:
+// interned proposition / value / pv ids, one array of (skill, entry)
+// references per proposition and list kind, and the hot per-skill numbers
+// in contiguous arrays indexed by a dense slot. Amputation swap-removes
+// (the last skill moves into the hole); the registration order survives
+// as each skill's `order` key, used for tie-breaks and for printing.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "asn/network/network.hpp"
+
+namespace asn::net {
+
+using Id = std::uint32_t;
+inline constexpr Id kNone = std::numeric_limits<Id>::max();
+
+// Heterogeneous lookup, so a string_view finds a std::string key unallocated.
+struct SvHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+struct SvEq {
+  using is_transparent = void;
+  bool operator()(std::string_view a, std::string_view b) const { return a == b; }
+};
+template <class V>
+using NameMap = std::unordered_map<std::string, V, SvHash, SvEq>;
+
+// One entry of a proposition's list: which skill, which of its entries, and
+// that entry's value (copied here so the inner loop needs no indirection).
+struct Ref {
+  Id slot;
+  Id entry;
+  Id value;
+};
+
+// One pv entry of a skill's condition / add / delete / effect list; `pos`
+// is where it sits in its proposition's list, for O(1) removal.
+struct Entry {
+  Id prop;
+  Id value;
+  Id pv;
+  Id pos;
+};
+
+enum ListKind { kCond = 0, kAdd = 1, kDel = 2, kEff = 3 };
+
+struct Prop {
+  std::string name;
+  bool has_sensor = false;
+  Id sensor_value = kNone;  // kNone when no sensor: never equal to an entry's value
+  Id sensor_pv = kNone;     // pv id of (this, sensor_value), kNone when unknown
+  double sensor_weight = 1.0;
+  std::vector<Ref> list[4];   // C(p), A(p), D(p), E(p) (effects: distinct per skill)
+  std::uint32_t effect_skills = 0;  // skills with at least one effect on p
+};
+
+// Counts by exact pv, kept up to date by registration and amputation.
+struct PvCounts {
+  Id prop;
+  Id value;
+  std::uint32_t cond = 0;    // skills with this condition
+  std::uint32_t add = 0;     // skills with it on the add list
+  std::uint32_t del = 0;     // skills with it on the delete list
+  std::uint32_t effect = 0;  // skills with it as an effect
+  std::uint32_t single = 0;  // skills whose only effect on prop is this one
+};
+
+struct Goal {
+  Id prop;
+  Id value;
+  Id pv;
+  double weight = 1.0;
+};
+
+// The cold part of a skill; the hot numbers live in Impl's arrays.
+struct Skill {
+  std::string name;
+  std::uint64_t id = 0;  // stable, increasing: the registration order
+  std::vector<Entry> list[4];
+  int max_invocations = 3;
+  int cur = 0;                // fixed when selected (completion formula)
+  std::vector<std::pair<std::uint64_t, double>> followers;  // to (id), weight
+  std::vector<std::uint64_t> leaders;                       // ids with a link to this one
+};
+
+struct Network::Impl {
+  Params params;
+  double threshold = 45.0;
+  std::uint64_t step_no = 0;
+  std::uint64_t next_id = 1;
+  std::uint64_t last_visits = 0;
+  std::uint64_t total_visits = 0;
+  // The registry's sequence of selections, as needed for `cur`.
+  std::uint64_t last_selected = 0;
+  int run_length = 0;
+
+  std::vector<Observer*> observers;
+
+  // Interning.
+  NameMap<Id> prop_ids;
+  NameMap<Id> value_ids;
+  std::vector<Prop> props;
+  std::vector<std::string> values;
+  std::unordered_map<std::uint64_t, Id> pv_ids;
+  std::vector<PvCounts> pvs;
+
+  std::vector<Id> sensors;  // props with a sensor, registration order
+  std::vector<Goal> goals;  // registration order
+
+  // Skills by slot.
+  NameMap<std::uint64_t> skill_ids;
+  std::unordered_map<std::uint64_t, Id> slot_of;
+  std::vector<Skill> skills;
+  std::vector<double> act;       // a(t)
+  std::vector<double> inc;       // this step's sum of flows
+  std::vector<double> weight;
+  std::vector<double> n_list[4]; // #c_x, #a_x, #d_x, #e_x as doubles
+  std::vector<std::uint8_t> executable, executing, disabled;
+
+  // Scratch for the conflicter pass (per slot).
+  std::vector<double> owed;
+  std::vector<std::uint32_t> stamp, stamp2;
+  std::vector<Id> via;
+  std::vector<Id> touched;
+  std::vector<std::uint32_t> prop_stamp;
+  std::uint32_t stamp_no = 0;
+
+  // Slots in registration order, rebuilt lazily after an amputation.
+  mutable std::vector<Id> order;
+  mutable bool order_dirty = false;
+
+  // --- helpers (network.cpp) ---
+  Id intern_prop(std::string_view name);
+  Id intern_value(std::string_view v);
+  Id intern_pv(Id prop, Id value);
+  Id find_prop(std::string_view name) const;
+  Id find_value(std::string_view v) const;
+  Id find_pv(Id prop, Id value) const;
+  Id find_slot(std::string_view name) const;
+  bool is_true(const Entry& e) const { return props[e.prop].sensor_value == e.value; }
+  const std::vector<Id>& slots_in_order() const;
+  std::uint32_t next_stamp();
+  void reset_stamps_if_needed();
+
+  // --- the step (step.cpp, spread_thesis.cpp, spread_effects.cpp) ---
+  void mark_executable();
+  void spread_thesis(bool report);
+  void spread_effects(bool report);
+  void emit(FlowKind kind, std::string_view from, Id to_slot, double amount,
+            std::string_view via_name, std::string_view value) const;
+
+  // Back-reference from a Network to hand observers.
+  const Network* self = nullptr;
+};
+
+}  // namespace asn::net

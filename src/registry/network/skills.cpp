@@ -1,0 +1,260 @@
+// Registration and amputation of skills, in time proportional to the
+// entries touched; disable / enable; completion; followers and weights.
+#include <algorithm>
+#include <cmath>
+
+#include "impl.hpp"
+
+namespace asn::net {
+
+namespace {
+
+std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+
+// The pv counter a list kind feeds.
+std::uint32_t& counter(PvCounts& c, int kind) {
+  switch (kind) {
+    case kCond: return c.cond;
+    case kAdd: return c.add;
+    case kDel: return c.del;
+    default: return c.effect;
+  }
+}
+
+}  // namespace
+
+Status Network::register_skill(const SkillSpec& spec) {
+  Impl& m = *impl_;
+  if (spec.name.empty()) return Status::fail("a skill needs a name");
+  if (m.skill_ids.count(spec.name)) return Status::fail("skill " + quoted(spec.name) + " is already registered");
+  const char* list_names[3] = {"condition", "add", "delete"};
+  const PvList* lists[3] = {&spec.condition, &spec.add, &spec.del};
+  for (int k = 0; k < 3; ++k)
+    for (const PvPair& e : *lists[k]) {
+      if (e.proposition.empty())
+        return Status::fail("skill " + quoted(spec.name) + ": an entry of its " + list_names[k] +
+                            " list has an empty proposition");
+      if (e.value.empty())
+        return Status::fail("skill " + quoted(spec.name) + ": " + quoted(e.proposition) +
+                            " on its " + list_names[k] + " list has an empty value");
+    }
+  int max_inv = spec.max_invocations.value_or(m.params.max_invocations);
+  if (max_inv < 1)
+    return Status::fail("skill " + quoted(spec.name) + ": max-invocations must be >= 1, not " +
+                        std::to_string(max_inv));
+
+  Id slot = static_cast<Id>(m.skills.size());
+  Skill sk;
+  sk.name = spec.name;
+  sk.id = m.next_id++;
+  sk.max_invocations = max_inv;
+  // The three lists, a repeated pv dropped (first kept).
+  for (int k = 0; k < 3; ++k)
+    for (const PvPair& e : *lists[k]) {
+      Id p = m.intern_prop(e.proposition), v = m.intern_value(e.value);
+      auto& l = sk.list[k];
+      if (std::any_of(l.begin(), l.end(), [&](const Entry& x) { return x.prop == p && x.value == v; }))
+        continue;
+      l.push_back(Entry{p, v, m.intern_pv(p, v), 0});
+    }
+  // Effects: add and delete entries together, distinct.
+  for (int k = kAdd; k <= kDel; ++k)
+    for (const Entry& e : sk.list[k]) {
+      auto& l = sk.list[kEff];
+      if (std::none_of(l.begin(), l.end(), [&](const Entry& x) { return x.pv == e.pv; }))
+        l.push_back(Entry{e.prop, e.value, e.pv, 0});
+    }
+  // Hook every entry onto its proposition's list and count it.
+  for (int k = 0; k < 4; ++k)
+    for (Id i = 0; i < sk.list[k].size(); ++i) {
+      Entry& e = sk.list[k][i];
+      auto& pl = m.props[e.prop].list[k];
+      e.pos = static_cast<Id>(pl.size());
+      pl.push_back(Ref{slot, i, e.value});
+      ++counter(m.pvs[e.pv], k);
+    }
+  // Per proposition: does this skill have effects on it, and only one?
+  const auto& eff = sk.list[kEff];
+  for (Id i = 0; i < eff.size(); ++i) {
+    bool first = std::none_of(eff.begin(), eff.begin() + i,
+                              [&](const Entry& x) { return x.prop == eff[i].prop; });
+    if (!first) continue;
+    ++m.props[eff[i].prop].effect_skills;
+    auto same = std::count_if(eff.begin(), eff.end(),
+                              [&](const Entry& x) { return x.prop == eff[i].prop; });
+    if (same == 1) ++m.pvs[eff[i].pv].single;
+  }
+
+  for (int k = 0; k < 4; ++k) m.n_list[k].push_back(static_cast<double>(sk.list[k].size()));
+  m.skill_ids.emplace(sk.name, sk.id);
+  m.slot_of.emplace(sk.id, slot);
+  m.skills.push_back(std::move(sk));
+  m.act.push_back(0.0);
+  m.inc.push_back(0.0);
+  m.weight.push_back(1.0);
+  m.executable.push_back(0);
+  m.executing.push_back(0);
+  m.disabled.push_back(0);
+  m.owed.push_back(0.0);
+  m.stamp.push_back(0);
+  m.stamp2.push_back(0);
+  m.via.push_back(kNone);
+  if (!m.order_dirty) m.order.push_back(slot);
+  for (Observer* o : m.observers) o->on_register_skill(*this, spec.name);
+  return Status::success();
+}
+
+Status Network::amputate(std::string_view name) {
+  Impl& m = *impl_;
+  Id slot = m.find_slot(name);
+  if (slot == kNone) return Status::fail("no skill " + quoted(name));
+  Skill& sk = m.skills[slot];
+  std::string gone = sk.name;
+
+  // Uncount and unhook its entries (swap-remove inside each prop list).
+  const auto& eff = sk.list[kEff];
+  for (Id i = 0; i < eff.size(); ++i) {
+    bool first = std::none_of(eff.begin(), eff.begin() + i,
+                              [&](const Entry& x) { return x.prop == eff[i].prop; });
+    if (!first) continue;
+    --m.props[eff[i].prop].effect_skills;
+    auto same = std::count_if(eff.begin(), eff.end(),
+                              [&](const Entry& x) { return x.prop == eff[i].prop; });
+    if (same == 1) --m.pvs[eff[i].pv].single;
+  }
+  for (int k = 0; k < 4; ++k)
+    for (const Entry& e : sk.list[k]) {
+      --counter(m.pvs[e.pv], k);
+      auto& pl = m.props[e.prop].list[k];
+      Ref last = pl.back();
+      pl[e.pos] = last;
+      m.skills[last.slot].list[k][last.entry].pos = e.pos;
+      pl.pop_back();
+    }
+  // Follower links at either end.
+  for (auto& [to, w] : sk.followers) {
+    (void)w;
+    auto& l = m.skills[m.slot_of.at(to)].leaders;
+    l.erase(std::find(l.begin(), l.end(), sk.id));
+  }
+  for (std::uint64_t from : sk.leaders) {
+    auto& f = m.skills[m.slot_of.at(from)].followers;
+    f.erase(std::find_if(f.begin(), f.end(), [&](const auto& x) { return x.first == sk.id; }));
+  }
+  if (m.last_selected == sk.id) {
+    m.last_selected = 0;
+    m.run_length = 0;
+  }
+  m.skill_ids.erase(m.skill_ids.find(gone));
+  m.slot_of.erase(sk.id);
+
+  // Move the last skill into the hole and repoint its references.
+  Id last = static_cast<Id>(m.skills.size() - 1);
+  if (slot != last) {
+    m.skills[slot] = std::move(m.skills[last]);
+    Skill& moved = m.skills[slot];
+    for (int k = 0; k < 4; ++k)
+      for (const Entry& e : moved.list[k]) m.props[e.prop].list[k][e.pos].slot = slot;
+    m.slot_of[moved.id] = slot;
+    auto move_one = [&](auto& v) { v[slot] = v[last]; };
+    move_one(m.act);
+    move_one(m.weight);
+    move_one(m.executable);
+    move_one(m.executing);
+    move_one(m.disabled);
+    for (int k = 0; k < 4; ++k) move_one(m.n_list[k]);
+  }
+  auto pop = [](auto& v) { v.pop_back(); };
+  m.skills.pop_back();
+  pop(m.act);
+  pop(m.inc);
+  pop(m.weight);
+  pop(m.executable);
+  pop(m.executing);
+  pop(m.disabled);
+  pop(m.owed);
+  pop(m.stamp);
+  pop(m.stamp2);
+  pop(m.via);
+  for (int k = 0; k < 4; ++k) pop(m.n_list[k]);
+  m.order_dirty = true;
+  for (Observer* o : m.observers) o->on_amputated(*this, gone);
+  return Status::success();
+}
+
+Status Network::disable(std::string_view name) {
+  Id slot = impl_->find_slot(name);
+  if (slot == kNone) return Status::fail("no skill " + quoted(name));
+  impl_->disabled[slot] = 1;
+  for (Observer* o : impl_->observers) o->on_disabled(*this, name);
+  return Status::success();
+}
+
+Status Network::enable(std::string_view name) {
+  Id slot = impl_->find_slot(name);
+  if (slot == kNone) return Status::fail("no skill " + quoted(name));
+  impl_->disabled[slot] = 0;
+  for (Observer* o : impl_->observers) o->on_enabled(*this, name);
+  return Status::success();
+}
+
+Result<double> Network::complete(std::string_view name) {
+  Impl& m = *impl_;
+  Id slot = m.find_slot(name);
+  if (slot == kNone) return Result<double>::fail("no skill " + quoted(name));
+  if (!m.executing[slot])
+    return Result<double>::fail("skill " + quoted(name) + " is not executing");
+  const Skill& sk = m.skills[slot];
+  int made = static_cast<int>(sk.list[kAdd].size() + sk.list[kDel].size());
+  int truth = 0;
+  for (int k = kAdd; k <= kDel; ++k)
+    for (const Entry& e : sk.list[k]) truth += m.is_true(e) ? 1 : 0;
+  double before = m.act[slot];
+  double a = 0.0;
+  // Appendix A: the more of its predictions came true, the less activation
+  // the skill keeps; repeated invocations keep less still.
+  if (made > 0 && sk.cur < sk.max_invocations) {
+    double mx = sk.max_invocations, cur = sk.cur;
+    double f = 1.0 - (mx / (mx - cur)) * (static_cast<double>(truth) / made);
+    a = before * std::clamp(f, 0.0, 1.0);
+  }
+  m.act[slot] = a;
+  m.executing[slot] = 0;
+  for (Observer* o : m.observers)
+    o->on_completed(*this, name, before, a, sk.cur, sk.max_invocations, truth, made);
+  return Result<double>::success(a);
+}
+
+Status Network::add_follower(std::string_view from, std::string_view to, double weight) {
+  Impl& m = *impl_;
+  Id fs = m.find_slot(from), ts = m.find_slot(to);
+  if (fs == kNone) return Status::fail("no skill " + quoted(from));
+  if (ts == kNone) return Status::fail("no skill " + quoted(to));
+  if (!std::isfinite(weight) || weight < 0)
+    return Status::fail("a follower weight must be a finite number >= 0, not " +
+                        format_number(weight));
+  Skill& x = m.skills[fs];
+  std::uint64_t to_id = m.skills[ts].id;
+  auto it = std::find_if(x.followers.begin(), x.followers.end(),
+                         [&](const auto& f) { return f.first == to_id; });
+  if (it != x.followers.end()) {
+    it->second = weight;
+  } else {
+    x.followers.emplace_back(to_id, weight);
+    m.skills[ts].leaders.push_back(x.id);
+  }
+  for (Observer* o : m.observers) o->on_follower(*this, from, to, weight);
+  return Status::success();
+}
+
+Status Network::set_skill_weight(std::string_view name, double w) {
+  Id slot = impl_->find_slot(name);
+  if (slot == kNone) return Status::fail("no skill " + quoted(name));
+  if (!std::isfinite(w) || w < 0)
+    return Status::fail("a weight must be a finite number >= 0, not " + format_number(w));
+  impl_->weight[slot] = w;
+  for (Observer* o : impl_->observers) o->on_weight(*this, "skill", name, w);
+  return Status::success();
+}
+
+}  // namespace asn::net

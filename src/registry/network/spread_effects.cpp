@@ -1,0 +1,164 @@
+// The flows of one step with add and delete entries read as effects
+// "p := v" (algorithm.md C). Links match exact pvs; a skill never sends to
+// itself; disabled skills neither send nor receive.
+#include <algorithm>
+
+#include "impl.hpp"
+
+namespace asn::net {
+
+void Network::Impl::spread_effects(bool report) {
+  const Params& P = params;
+  const double* a = act.data();
+  double* in = inc.data();
+  const double* nc = n_list[kCond].data();
+  const double* ne = n_list[kEff].data();
+  const std::uint8_t* off = disabled.data();
+  const Id n = static_cast<Id>(skills.size());
+  // Skills with an effect that undoes (p, v): any other value of p.
+  auto undoers = [&](Id prop, Id pv) {
+    return props[prop].effect_skills - (pv == kNone ? 0u : pvs[pv].single);
+  };
+
+  // State: phi / M(j) / #c_x per true condition j.
+  for (Id p : sensors) {
+    const Prop& pr = props[p];
+    if (pr.sensor_pv == kNone || pvs[pr.sensor_pv].cond == 0) continue;
+    const double base = pr.sensor_weight * P.phi / pvs[pr.sensor_pv].cond;
+    for (const Ref& r : pr.list[kCond]) {
+      if (r.value != pr.sensor_value || off[r.slot]) continue;
+      const double amt = base / nc[r.slot];
+      in[r.slot] += amt;
+      if (report) emit(FlowKind::state, pr.name, r.slot, amt, pr.name, values[r.value]);
+    }
+    last_visits += pr.list[kCond].size();
+  }
+
+  // Goals not yet achieved feed their achievers; achieved ones take from
+  // every skill with an effect that would undo them (once per skill).
+  for (const Goal& g : goals) {
+    const Prop& pr = props[g.prop];
+    const auto& E = pr.list[kEff];
+    if (pr.sensor_value != g.value) {
+      if (pvs[g.pv].effect == 0) continue;
+      const double base = g.weight * P.gamma / pvs[g.pv].effect;
+      for (const Ref& r : E) {
+        if (r.value != g.value || off[r.slot]) continue;
+        const double amt = base / ne[r.slot];
+        in[r.slot] += amt;
+        if (report) emit(FlowKind::goal, pr.name, r.slot, amt, pr.name, values[g.value]);
+      }
+    } else {
+      const std::uint32_t u = undoers(g.prop, g.pv);
+      if (u == 0) continue;
+      const double base = g.weight * P.delta / u;
+      const std::uint32_t st = next_stamp();
+      for (const Ref& r : E) {
+        if (r.value == g.value || off[r.slot] || stamp[r.slot] == st) continue;
+        stamp[r.slot] = st;
+        const double amt = base / ne[r.slot];
+        in[r.slot] -= amt;
+        if (report) emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
+      }
+    }
+    last_visits += E.size();
+  }
+
+  const double fwd = P.phi / P.gamma;
+  const double con = P.delta / P.gamma;
+  for (Id x = 0; x < n; ++x) {
+    if (off[x]) continue;
+    const Skill& sx = skills[x];
+    const double ax = a[x] * weight[x];
+    if (ax > 0.0) {
+      if (!executable[x]) {
+        // Backward: to every other skill with the false condition as an effect.
+        for (const Entry& e : sx.list[kCond]) {
+          if (is_true(e) || pvs[e.pv].effect == 0) continue;
+          const auto& E = props[e.prop].list[kEff];
+          const double base = ax / pvs[e.pv].effect;
+          for (const Ref& r : E) {
+            if (r.value != e.value || r.slot == x || off[r.slot]) continue;
+            const double amt = base / ne[r.slot];
+            in[r.slot] += amt;
+            if (report)
+              emit(FlowKind::backward, sx.name, r.slot, amt, props[e.prop].name, values[e.value]);
+          }
+          last_visits += E.size();
+        }
+      } else {
+        // Forward: to every other skill with the not-yet-true effect as a condition.
+        for (const Entry& e : sx.list[kEff]) {
+          if (is_true(e) || pvs[e.pv].cond == 0) continue;
+          const auto& C = props[e.prop].list[kCond];
+          const double base = ax * fwd / pvs[e.pv].cond;
+          for (const Ref& r : C) {
+            if (r.value != e.value || r.slot == x || off[r.slot]) continue;
+            const double amt = base / nc[r.slot];
+            in[r.slot] += amt;
+            if (report)
+              emit(FlowKind::forward, sx.name, r.slot, amt, props[e.prop].name, values[e.value]);
+          }
+          last_visits += C.size();
+        }
+      }
+      if (executing[x] && !sx.followers.empty()) {
+        const double base = ax * fwd / static_cast<double>(sx.followers.size());
+        for (const auto& [to, w] : sx.followers) {
+          const Id y = slot_of.at(to);
+          if (off[y]) continue;
+          const double amt = base * w;
+          in[y] += amt;
+          if (report) emit(FlowKind::follower, sx.name, y, amt, {}, {});
+        }
+        last_visits += sx.followers.size();
+      }
+    }
+    if (!(ax > 0.0)) continue;  // owes nothing
+
+    // Conflicters: each true condition j of x is owed by every other skill
+    // with an effect undoing j (once per j and skill); clamped per pair.
+    const std::uint32_t st = next_stamp();
+    touched.clear();
+    for (const Entry& e : sx.list[kCond]) {
+      if (!is_true(e)) continue;
+      const std::uint32_t u = undoers(e.prop, e.pv);
+      if (u == 0) continue;
+      const auto& E = props[e.prop].list[kEff];
+      const double base = ax * con / u;
+      const std::uint32_t st2 = next_stamp();
+      for (const Ref& r : E) {
+        const Id y = r.slot;
+        if (r.value == e.value || y == x || off[y] || stamp2[y] == st2) continue;
+        stamp2[y] = st2;
+        if (stamp[y] != st) {
+          stamp[y] = st;
+          owed[y] = 0.0;
+          via[y] = e.prop;
+          touched.push_back(y);
+        }
+        owed[y] += base / ne[y];
+      }
+      last_visits += E.size();
+    }
+    for (Id y : touched) {
+      // Maes' exception: a weaker x does not take from a y with a true
+      // condition that one of x's effects would undo.
+      if (a[x] < a[y]) {
+        const auto& cy = skills[y].list[kCond];
+        const auto& ex = sx.list[kEff];
+        bool guarded = std::any_of(cy.begin(), cy.end(), [&](const Entry& c) {
+          return is_true(c) && std::any_of(ex.begin(), ex.end(), [&](const Entry& f) {
+                   return f.prop == c.prop && f.value != c.value;
+                 });
+        });
+        if (guarded) continue;
+      }
+      const double amt = std::min(owed[y], a[y]);
+      in[y] -= amt;
+      if (report) emit(FlowKind::conflicter, sx.name, y, amt, props[via[y]].name, {});
+    }
+  }
+}
+
+}  // namespace asn::net

@@ -1,0 +1,109 @@
+// One time step (algorithm.md A): flows, clamp, decay, selection,
+// threshold. The flows themselves are in spread_thesis.cpp and
+// spread_effects.cpp.
+#include <algorithm>
+
+#include "impl.hpp"
+
+namespace asn::net {
+
+void Network::Impl::emit(FlowKind kind, std::string_view from, Id to_slot, double amount,
+                         std::string_view via_name, std::string_view value) const {
+  Flow f{kind, from, skills[to_slot].name, amount, via_name, value};
+  for (Observer* o : observers) o->on_flow(*self, f);
+}
+
+void Network::Impl::mark_executable() {
+  bool effects = params.semantics == Semantics::effects;
+  for (Id x = 0; x < skills.size(); ++x) {
+    bool ok = true;
+    for (const Entry& e : skills[x].list[kCond])
+      if (!is_true(e)) {
+        ok = false;
+        break;
+      }
+    if (ok && effects) {
+      // A skill that can change nothing is not executable.
+      const auto& eff = skills[x].list[kEff];
+      ok = std::any_of(eff.begin(), eff.end(), [&](const Entry& e) { return !is_true(e); });
+    }
+    executable[x] = ok;
+  }
+}
+
+StepResult Network::step() {
+  Impl& m = *impl_;
+  const bool report = !m.observers.empty();
+  const std::uint64_t number = m.step_no + 1;
+  for (Observer* o : m.observers) o->on_step_begin(*this, number);
+
+  const std::size_t n = m.skills.size();
+  std::fill(m.inc.begin(), m.inc.end(), 0.0);
+  m.last_visits = 0;
+  m.reset_stamps_if_needed();
+  m.mark_executable();
+  if (m.params.semantics == Semantics::thesis) m.spread_thesis(report);
+  else m.spread_effects(report);
+  m.total_visits += m.last_visits;
+
+  // a(t) = max(0, a(t-1) + flows): the "before decay" values.
+  double sum = 0.0;
+  for (std::size_t x = 0; x < n; ++x) {
+    double a = m.act[x] + m.inc[x];
+    a = a > 0.0 ? a : 0.0;
+    m.act[x] = a;
+    sum += a;
+  }
+  std::vector<SkillLevel> before;
+  if (report) {
+    before.reserve(n);
+    for (Id x : m.slots_in_order()) before.push_back({m.skills[x].name, m.act[x]});
+  }
+
+  // Decay keeps the total at n * pi once it exceeds it.
+  const double target = static_cast<double>(n) * m.params.pi;
+  const bool decayed = sum > target;
+  if (decayed) {
+    const double f = target / sum;
+    for (std::size_t x = 0; x < n; ++x) m.act[x] *= f;
+  }
+
+  // Selection: the most active eligible skill at or above the threshold;
+  // ties go to the earliest registered.
+  Id best = kNone;
+  for (Id x = 0; x < n; ++x) {
+    if (!m.executable[x] || m.executing[x] || m.disabled[x] || m.act[x] < m.threshold) continue;
+    if (best == kNone || m.act[x] > m.act[best] ||
+        (m.act[x] == m.act[best] && m.skills[x].id < m.skills[best].id))
+      best = x;
+  }
+  StepResult r;
+  r.step = number;
+  r.decayed = decayed;
+  if (best != kNone) {
+    Skill& s = m.skills[best];
+    s.cur = (m.last_selected == s.id) ? m.run_length : 0;
+    m.run_length = (m.last_selected == s.id) ? m.run_length + 1 : 1;
+    m.last_selected = s.id;
+    m.executing[best] = 1;
+    m.threshold = m.params.theta;
+    r.selected = s.name;
+  } else {
+    m.threshold *= m.params.theta_decay;
+  }
+  r.threshold = m.threshold;
+  m.step_no = number;
+
+  if (report) {
+    std::vector<SkillLevel> after;
+    if (decayed) {
+      after.reserve(n);
+      for (Id x : m.slots_in_order()) after.push_back({m.skills[x].name, m.act[x]});
+    }
+    StepReport rep{number, before, after, decayed, r.selected, m.threshold, best != kNone};
+    for (Observer* o : m.observers) o->on_step_end(*this, rep);
+  }
+  return r;
+}
+
+}  // namespace asn::net

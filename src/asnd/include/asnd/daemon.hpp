@@ -1,0 +1,112 @@
+// The daemon proper: a table of registries by name, the connections of
+// everyone talking to asnd, and the locate-or-spawn logic of the thesis'
+// registration process (Ch. 4), all driven by one appcom::EventLoop.
+#pragma once
+
+#include <signal.h>
+#include <sys/types.h>
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "appcom/connection.hpp"
+#include "appcom/event_loop.hpp"
+#include "appcom/listener.hpp"
+#include "appcom/log.hpp"
+#include "asnd/config.hpp"
+
+namespace asnd {
+
+inline constexpr std::size_t kMaxRequest = 64 * 1024;  // asnd's messages are one line
+
+struct Settings {
+  std::string asnr;            // the registry executable for local spawns
+  Config config;
+  std::string daemon_address;  // "HOST:PORT" local registries call back
+  std::string advertise_host;  // the host remote registries call back
+  std::string log_dir;         // for {log-dir}
+  std::chrono::milliseconds spawn_timeout{10000};
+  std::chrono::milliseconds info_timeout{5000};
+  sigset_t child_mask{};       // the signal mask spawned registries start with
+};
+
+class Daemon {
+ public:
+  Daemon(appcom::EventLoop& loop, appcom::Listener& listener, appcom::Log& log, Settings settings);
+  ~Daemon();
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+
+  // A child of asnd ended (the caller reaps it with waitpid).
+  void child_exited(pid_t pid, int status);
+
+ private:
+  using ConnId = std::uint64_t;
+  struct Client {
+    std::unique_ptr<appcom::Connection> conn;
+    int fd = -1;           // kept: the connection forgets it when it closes
+    std::string registry;  // set when this connection is a registry's channel
+  };
+  // A request that waits for a registry's address.
+  struct Waiter {
+    ConnId client;
+    appcom::Frame request;
+  };
+  struct Query {  // an ASNR-info in flight on a registry channel
+    Waiter waiter;
+    appcom::EventLoop::TimerId timer;
+  };
+  struct Registry {
+    bool live = false;
+    // live
+    std::string host;
+    std::uint16_t port = 0;
+    long pid = 0;       // as the registry reported it
+    ConnId channel = 0;
+    std::map<std::uint32_t, Query> queries;
+    // spawning
+    std::vector<std::string> command;
+    std::vector<Waiter> waiters;
+    appcom::EventLoop::TimerId timer = 0;
+    pid_t child = 0;    // the process asnd started for it, if any
+    bool templated = false;  // started through a spawn template (child may not be the registry)
+  };
+
+  void on_accept();
+  void on_io(ConnId id, int mask);
+  void on_frame(ConnId id, appcom::Frame f);
+  void on_reply(ConnId id, const appcom::Frame& f);
+  void drop(ConnId id, const std::string& why, bool problem);
+  void send(ConnId id, const appcom::Frame& f);
+  void answer(ConnId id, const appcom::Frame& request, const std::string& text, bool error = false);
+  void answer(const Waiter& w, const std::string& text, bool error = false);
+
+  void registry_info(ConnId id, const appcom::Frame& req, const std::string& name);
+  void register_registry(ConnId id, const appcom::Frame& req, const std::vector<std::string>& words);
+  void list(ConnId id, const appcom::Frame& req);
+
+  // Relays registry `name` to w: asks it if live, joins or starts its spawn if not.
+  void locate(const std::string& name, Waiter w);
+  void ask_info(const std::string& name, Waiter w);
+  void info_timed_out(const std::string& name, std::uint32_t seq);
+  void registry_died(const std::string& name, const std::string& why);
+  // Starts registry `name` for the given waiters; on failure answers them.
+  void spawn(const std::string& name, std::vector<Waiter> waiters);
+  void spawn_failed(const std::string& name, const std::string& how);
+  std::string relay_host(const std::string& host, ConnId channel) const;
+
+  appcom::EventLoop& loop_;
+  appcom::Listener& listener_;
+  appcom::Log& log_;
+  Settings settings_;
+  std::map<ConnId, Client> clients_;
+  std::map<std::string, Registry> registries_;
+  std::map<pid_t, std::string> children_;  // pid -> the registry it was started for
+  ConnId next_id_ = 1;
+};
+
+}  // namespace asnd

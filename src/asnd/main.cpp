@@ -1,0 +1,186 @@
+// asnd: parse the command line, listen, become a daemon, then serve until
+// SIGTERM or SIGINT. Signals arrive through a signalfd, so the reaping of
+// children happens in the event loop like everything else.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/signalfd.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <asn/version.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "appcom/endpoint.hpp"
+#include "appcom/event_loop.hpp"
+#include "appcom/listener.hpp"
+#include "appcom/log.hpp"
+#include "asnd/config.hpp"
+#include "asnd/daemon.hpp"
+#include "asnd/detach.hpp"
+#include "asnd/options.hpp"
+#include "asnd/pidfile.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int fail(int status, const std::string& message) {
+  std::fprintf(stderr, "asnd: %s\n", message.c_str());
+  return status;
+}
+
+std::string absolute(const std::string& path) {
+  std::error_code ec;
+  fs::path p = fs::absolute(path, ec);
+  return ec ? path : p.lexically_normal().string();
+}
+
+// The registry executable beside this one: the two are built and installed together.
+std::string default_asnr() {
+  std::error_code ec;
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "asnr";
+  return (self.parent_path() / "asnr").string();
+}
+
+bool wildcard(const std::string& host) { return host.empty() || host == "*" || host == "0.0.0.0" || host == "::"; }
+
+// "appcom: cannot bind 127.0.0.1:9500: Address already in use" -> "address already in use"
+std::string reason_of(const std::string& why) {
+  auto colon = why.rfind(": ");
+  std::string r = colon == std::string::npos ? why : why.substr(colon + 2);
+  if (!r.empty() && r[0] >= 'A' && r[0] <= 'Z' && (r.size() < 2 || r[1] < 'A' || r[1] > 'Z'))
+    r[0] = static_cast<char>(r[0] - 'A' + 'a');
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  asnd::Options opt = asnd::parse_options(argc, argv);
+  switch (opt.action) {
+    case asnd::Options::Action::help:
+      std::fputs(asnd::usage(), stdout);
+      return 0;
+    case asnd::Options::Action::version:
+      std::printf("asnd %s\n", asn::kVersion);
+      return 0;
+    case asnd::Options::Action::bad:
+      std::fprintf(stderr, "asnd: %s\nTry 'asnd --help'.\n", opt.error.c_str());
+      return 2;
+    case asnd::Options::Action::run:
+      break;
+  }
+
+  appcom::Log log("asnd");
+  appcom::Log::Level level;
+  if (!appcom::Log::parse_level(opt.log_level, level))
+    return fail(2, "bad log level '" + opt.log_level + "': expected debug, info, warn or error");
+  log.set_level(level);
+
+  appcom::Endpoint at;
+  std::string err;
+  if (!appcom::parse_endpoint(opt.listen, at, err)) return fail(2, "bad --listen address: " + err);
+
+  asnd::Settings settings;
+  if (!opt.config.empty() && !asnd::load_config(opt.config, settings.config, err)) return fail(2, err);
+  settings.asnr = opt.asnr.empty() ? default_asnr() : absolute(opt.asnr);
+  settings.spawn_timeout = std::chrono::milliseconds{static_cast<long>(opt.spawn_timeout * 1000)};
+  settings.info_timeout = std::chrono::milliseconds{static_cast<long>(opt.info_timeout * 1000)};
+
+  if (!opt.log_dir.empty()) {
+    std::string dir = absolute(opt.log_dir);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return fail(1, "cannot create log directory " + dir + ": " + ec.message());
+    setenv("ASN_LOG_DIR", dir.c_str(), 1);
+  }
+  const char* log_dir = std::getenv("ASN_LOG_DIR");
+  settings.log_dir = log_dir && *log_dir ? log_dir : "asn-logs";
+
+  int log_fd = -1;
+  if (!opt.log_file.empty()) {
+    std::string path = absolute(opt.log_file);
+    log_fd = open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (log_fd < 0) return fail(1, "cannot open log file " + path + ": " + std::strerror(errno));
+  }
+  const std::string pidfile = opt.pidfile.empty() ? std::string() : absolute(opt.pidfile);
+
+  std::error_code ec;
+  auto listener = appcom::Listener::listen(at.host, at.port, ec, &err);
+  if (!listener)
+    return fail(1, "cannot listen on " + appcom::format_endpoint(at.host, at.port) + ": " + reason_of(err));
+  const std::string address = listener->address();
+
+  appcom::Endpoint bound;
+  appcom::parse_endpoint(address, bound, err);
+  std::string local_host = bound.host;
+  if (wildcard(at.host)) local_host = at.host == "::" ? "::1" : "127.0.0.1";
+  settings.daemon_address = appcom::format_endpoint(local_host, bound.port);
+  settings.advertise_host = settings.config.advertise;
+  if (settings.advertise_host.empty()) {
+    char name[256] = {0};
+    settings.advertise_host = wildcard(at.host) && gethostname(name, sizeof name - 1) == 0 ? name : local_host;
+  }
+
+  if (!opt.foreground) asnd::detach(log_fd);
+  else if (log_fd >= 0) dup2(log_fd, 2);
+  if (log_fd > 2) close(log_fd);
+
+  // Signals: read from a signalfd in the loop; children start with the old mask.
+  sigset_t handled, old;
+  sigemptyset(&handled);
+  for (int s : {SIGCHLD, SIGTERM, SIGINT, SIGHUP}) sigaddset(&handled, s);
+  sigprocmask(SIG_BLOCK, &handled, &old);
+  signal(SIGPIPE, SIG_IGN);
+  settings.child_mask = old;
+  int sfd = signalfd(-1, &handled, SFD_NONBLOCK | SFD_CLOEXEC);
+  if (sfd < 0) {
+    std::string msg = std::string("asnd: cannot create a signalfd: ") + std::strerror(errno);
+    asnd::detach_failed(msg);
+    return fail(1, msg.substr(6));
+  }
+  if (!pidfile.empty() && !asnd::write_pidfile(pidfile, err)) {
+    asnd::detach_failed("asnd: " + err);
+    return fail(1, err);
+  }
+
+  appcom::EventLoop loop;
+  int status = 0;
+  {
+    asnd::Daemon daemon(loop, *listener, log, settings);
+    loop.watch(sfd, appcom::EventLoop::kReadable, [&](int, int) {
+      signalfd_siginfo si;
+      while (read(sfd, &si, sizeof si) == static_cast<ssize_t>(sizeof si)) {
+        if (si.ssi_signo == SIGCHLD) {
+          int st;
+          pid_t pid;
+          while ((pid = waitpid(-1, &st, WNOHANG)) > 0) daemon.child_exited(pid, st);
+        } else if (si.ssi_signo == SIGHUP) {
+          log.info("SIGHUP ignored: restart asnd to read a changed configuration");
+        } else {
+          log.info(std::string("stopping on ") + strsignal(static_cast<int>(si.ssi_signo)));
+          loop.stop();
+        }
+      }
+    });
+    log.info(std::string("asnd ") + asn::kVersion + " listening on " + address + ", registries call back at " +
+             settings.daemon_address + ", registry executable " + settings.asnr);
+    if (opt.foreground) {
+      std::printf("%s\n", address.c_str());
+      std::fflush(stdout);
+    } else {
+      asnd::detach_ready(address);
+    }
+    loop.run();
+    loop.unwatch(sfd);
+  }
+  close(sfd);
+  asnd::remove_pidfile(pidfile);
+  log.info("stopped");
+  return status;
+}

@@ -1,0 +1,33 @@
+// Written to a temporary name and renamed, so a reader never sees half a pid.
+#include "asnd/pidfile.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+namespace asnd {
+
+bool write_pidfile(const std::string& path, std::string& err) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (f == nullptr) {
+    err = "cannot write pid file " + path + ": " + std::strerror(errno);
+    return false;
+  }
+  std::fprintf(f, "%d\n", static_cast<int>(getpid()));
+  bool ok = std::fclose(f) == 0;
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    err = "cannot write pid file " + path + ": " + std::strerror(errno);
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+
+void remove_pidfile(const std::string& path) {
+  if (!path.empty()) std::remove(path.c_str());
+}
+
+}  // namespace asnd

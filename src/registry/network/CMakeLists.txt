@@ -3,6 +3,7 @@
 add_library(asn_network STATIC
   describe.cpp
   network.cpp
+  observer.cpp
   params.cpp
   queries.cpp
   skills.cpp

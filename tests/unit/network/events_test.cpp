@@ -1,0 +1,232 @@
+// Parameters, refused events, followers, weights and the completion
+// formula, each on a small hand-computed case.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "asn/network/network.hpp"
+
+using asn::net::Network;
+
+namespace {
+
+struct Last : asn::net::Observer {
+  std::vector<std::pair<std::string, double>> before;
+  std::vector<int> curs;
+  void on_step_end(const Network&, const asn::net::StepReport& r) override {
+    before.clear();
+    for (auto& l : r.before) before.emplace_back(std::string(l.name), l.activation);
+  }
+  void on_completed(const Network&, std::string_view, double, double, int cur, int, int, int) override {
+    curs.push_back(cur);
+  }
+  double of(const std::string& n) const {
+    for (auto& [k, v] : before)
+      if (k == n) return v;
+    FAIL("no skill " << n);
+    return 0;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("parameters: set and get by name, with validation") {
+  Network net;
+  CHECK(net.get("gamma").value == "70");
+  CHECK(net.get("theta-decay").value == "0.9");
+  CHECK(net.get("semantics").value == "thesis");
+  CHECK(net.set("gamma", "65.5").ok());
+  CHECK(net.get("gamma").value == "65.5");
+  CHECK(net.params().gamma == 65.5);
+  for (const char* bad : {"0", "-1", "nan", "inf", "-inf", "abc", "", "70x", "1e999"})
+    CHECK_FALSE(net.set("gamma", bad).ok());
+  CHECK(net.params().gamma == 65.5);
+  CHECK(net.set("phi", "0").ok());
+  CHECK_FALSE(net.set("phi", "-0.5").ok());
+  CHECK(net.set("delta", "0").ok());
+  CHECK_FALSE(net.set("pi", "0").ok());
+  CHECK(net.set("theta-decay", "1").ok());
+  CHECK_FALSE(net.set("theta-decay", "0").ok());
+  CHECK_FALSE(net.set("theta-decay", "1.01").ok());
+  CHECK(net.set("theta", "30").ok());
+  CHECK(net.threshold() == 30);  // the current threshold too
+  CHECK(net.get("threshold").value == "30");
+  CHECK_FALSE(net.set("threshold", "10").ok());
+  CHECK(net.set("semantics", "effects").ok());
+  CHECK(net.params().semantics == asn::net::Semantics::effects);
+  auto bad = net.set("semantics", "maes");
+  CHECK(bad.error.find("maes") != std::string::npos);
+  auto unknown = net.set("gama", "1");
+  CHECK(unknown.error.find("gama") != std::string::npos);
+  CHECK_FALSE(net.get("gama").ok());
+  CHECK(net.set("max-invocations", "2").ok());
+  CHECK_FALSE(net.set("max-invocations", "2.5").ok());
+  CHECK_FALSE(net.set("max-invocations", "0").ok());
+  REQUIRE(net.register_skill({"a", {}, {{"q", "T"}}, {}, {}}).ok());
+  CHECK(net.skill("a")->max_invocations == 2);
+  asn::net::Params p;
+  p.theta_decay = 2;
+  CHECK_FALSE(net.set_params(p).ok());
+}
+
+TEST_CASE("refused events change nothing and say why") {
+  Network net;
+  REQUIRE(net.register_sensor("p", "T").ok());
+  REQUIRE(net.register_skill({"a", {{"p", "T"}}, {{"q", "T"}}, {}, {}}).ok());
+  auto s = net.update_sensor("nobody", "T");
+  CHECK(s.error.find("nobody") != std::string::npos);
+  CHECK(net.complete("ghost").error.find("ghost") != std::string::npos);
+  CHECK(net.complete("a").error.find("not executing") != std::string::npos);
+  CHECK(net.register_skill({"a", {}, {}, {}, {}}).error.find("already") != std::string::npos);
+  CHECK_FALSE(net.register_skill({"", {}, {}, {}, {}}).ok());
+  CHECK_FALSE(net.register_skill({"b", {{"", "T"}}, {}, {}, {}}).ok());
+  CHECK_FALSE(net.register_skill({"b", {{"p", ""}}, {}, {}, {}}).ok());
+  CHECK_FALSE(net.register_skill({"b", {}, {}, {}, 0}).ok());
+  CHECK_FALSE(net.amputate("ghost").ok());
+  CHECK_FALSE(net.disable("ghost").ok());
+  CHECK_FALSE(net.add_follower("a", "ghost").ok());
+  CHECK_FALSE(net.add_follower("a", "a", -1).ok());
+  CHECK_FALSE(net.set_skill_weight("a", std::nan("")).ok());
+  CHECK_FALSE(net.set_sensor_weight("nobody", 1).ok());
+  CHECK_FALSE(net.set_goal_weight("p", "T", 1).ok());
+  CHECK_FALSE(net.register_sensor("", "T").ok());
+  CHECK_FALSE(net.amputate_sensor("nobody").ok());
+  CHECK_FALSE(net.remove_goal("p", "T").ok());
+  CHECK(net.skill_count() == 1);
+  CHECK(net.sensor_value("p") == std::string("T"));
+  // An executing skill amputated at once; its completion is then refused.
+  REQUIRE(net.set("theta", "1").ok());
+  REQUIRE(net.step().selected == "a");
+  REQUIRE(net.skill("a")->executing);
+  REQUIRE(net.amputate("a").ok());
+  CHECK(net.skill_count() == 0);
+  CHECK_FALSE(net.complete("a").ok());
+  // A repeated entry in one list counts once; a second goal pv is one goal.
+  REQUIRE(net.register_skill({"c", {{"p", "T"}, {"p", "T"}}, {}, {}, {}}).ok());
+  CHECK(net.skill("c")->condition.size() == 1);
+  REQUIRE(net.register_goal("q", "T").ok());
+  REQUIRE(net.register_goal("q", "T").ok());
+  CHECK(net.goals().size() == 1);
+  REQUIRE(net.register_sensor("p", "F").ok());  // registered again: new value
+  CHECK(net.sensors().size() == 1);
+  CHECK(net.sensor_value("p") == std::string("F"));
+}
+
+TEST_CASE("followers: a_x * w * phi/gamma / F_x while x executes") {
+  Network net;
+  Last last;
+  net.add_observer(&last);
+  REQUIRE(net.set("theta", "10").ok());
+  REQUIRE(net.register_sensor("p", "T").ok());
+  REQUIRE(net.register_skill({"a", {{"p", "T"}}, {{"q", "T"}}, {}, {}}).ok());
+  REQUIRE(net.register_skill({"b", {{"z", "T"}}, {{"w", "T"}}, {}, {}}).ok());
+  REQUIRE(net.register_skill({"c", {{"y", "T"}}, {{"v", "T"}}, {}, {}}).ok());
+  REQUIRE(net.add_follower("a", "b", 0.25).ok());
+  REQUIRE(net.add_follower("a", "b", 0.5).ok());  // again: sets the weight
+  REQUIRE(net.add_follower("a", "c").ok());
+  // Step 1: a gets phi = 20 and is selected; not yet executing, no follower flow.
+  auto r1 = net.step();
+  REQUIRE(r1.selected == "a");
+  CHECK(last.of("b") == 0.0);
+  // Step 2: a executing with a(t-1) = 20, two followers.
+  net.step();
+  CHECK(last.of("a") == Approx(40.0));
+  CHECK(last.of("b") == Approx(20.0 * 0.5 * 20.0 / 70.0 / 2.0));
+  CHECK(last.of("c") == Approx(20.0 * 1.0 * 20.0 / 70.0 / 2.0));
+  CHECK(net.skill("a")->followers.size() == 2);
+  REQUIRE(net.amputate("b").ok());
+  CHECK(net.skill("a")->followers.size() == 1);
+}
+
+TEST_CASE("weights multiply what an agent sends, inside the clamps") {
+  Network net;
+  Last last;
+  net.add_observer(&last);
+  REQUIRE(net.register_sensor("p", "T").ok());
+  REQUIRE(net.register_sensor("g", "F").ok());
+  REQUIRE(net.register_goal("g", "T").ok());
+  REQUIRE(net.register_skill({"a", {{"p", "T"}}, {{"g", "T"}}, {}, {}}).ok());
+  REQUIRE(net.set_sensor_weight("p", 2).ok());
+  REQUIRE(net.set_goal_weight("g", "T", 0.5).ok());
+  net.step();
+  // state 2 * 20/1/1 + goal 0.5 * 70/1/1
+  CHECK(last.of("a") == Approx(40.0 + 35.0));
+  // A conflicter with weight 3: b (true condition p) owes a skill deleting p.
+  Network n2;
+  n2.add_observer(&last);
+  REQUIRE(n2.set("pi", "1000").ok());  // no decay in this case
+  REQUIRE(n2.register_sensor("p", "T").ok());
+  REQUIRE(n2.register_skill({"b", {{"p", "T"}}, {{"q", "T"}}, {}, {}}).ok());
+  REQUIRE(n2.register_skill({"d", {{"p", "T"}}, {{"r", "T"}}, {{"p", "F"}}, {}}).ok());
+  REQUIRE(n2.set_skill_weight("b", 3).ok());
+  n2.step();  // b = 10, d = 10 (phi / #C(p)=2 / 1); nothing owed yet (a(t-1) = 0)
+  CHECK(last.of("b") == Approx(10));
+  CHECK(last.of("d") == Approx(10));
+  n2.step();
+  // Forward flows: b and d are executable with q, r false; C(q), C(r) empty.
+  // b takes min(3 * 10 * 50/70 / #D(p)=1 / #d=1, 10) = 10 from d (the clamp).
+  CHECK(last.of("b") == Approx(20));
+  CHECK(last.of("d") == Approx(10 + 10 - 10));
+}
+
+TEST_CASE("completion: the Appendix A reset and cur for A A B A") {
+  Network net;
+  Last last;
+  net.add_observer(&last);
+  REQUIRE(net.set("theta", "1").ok());
+  REQUIRE(net.set("pi", "1000").ok());
+  REQUIRE(net.register_sensor("p", "T").ok());
+  REQUIRE(net.register_sensor("q", "F").ok());
+  REQUIRE(net.register_sensor("r", "F").ok());
+  REQUIRE(net.register_skill({"A", {{"p", "T"}}, {{"q", "T"}, {"r", "T"}}, {}, 4}).ok());
+  REQUIRE(net.register_skill({"B", {{"p", "T"}}, {{"s", "T"}}, {}, 1}).ok());
+  auto select_only = [&](const char* who, const char* other) {
+    REQUIRE(net.disable(other).ok());
+    REQUIRE(net.enable(who).ok());
+    REQUIRE(net.step().selected == who);
+  };
+  select_only("A", "B");
+  double a = *net.activation("A");
+  // cur 0, max 4, made 2, true 0: keeps everything.
+  CHECK(*net.complete("A").value == a);
+  select_only("A", "B");
+  a = *net.activation("A");
+  REQUIRE(net.update_sensor("q", "T").ok());
+  // cur 1, max 4, made 2, true 1: 1 - 4/3 * 1/2 = 1/3.
+  CHECK(*net.complete("A").value == Approx(a / 3.0));
+  select_only("B", "A");
+  // B: cur 0, max 1, made 1, true 0: keeps.
+  double b = *net.activation("B");
+  CHECK(*net.complete("B").value == b);
+  select_only("A", "B");
+  REQUIRE(net.update_sensor("r", "T").ok());
+  // cur 0 again (B came between), made 2, true 2: 1 - 1 * 1 = 0.
+  CHECK(*net.complete("A").value == 0.0);
+  CHECK(last.curs == std::vector<int>{0, 1, 0, 0});
+  // cur >= max gives 0 whatever came true: B twice in a row with max 1.
+  select_only("B", "A");
+  REQUIRE(net.complete("B").ok());
+  select_only("B", "A");
+  CHECK(net.activation("B") > 0.0);
+  CHECK(*net.complete("B").value == 0.0);
+  CHECK(last.curs.back() == 1);
+}
+
+TEST_CASE("describe: the sensors' sk_c / sk_a / sk_d lists, skills, goals") {
+  Network net;
+  REQUIRE(net.register_sensor("door-is-open", "F").ok());
+  REQUIRE(net.register_goal("door-is-open", "T").ok());
+  REQUIRE(net.register_skill({"open-door", {{"door-is-open", "F"}}, {{"door-is-open", "T"}}, {}, {}}).ok());
+  REQUIRE(net.register_skill({"close-door", {{"door-is-open", "T"}}, {}, {{"door-is-open", "F"}}, {}}).ok());
+  auto d = net.describe();
+  CHECK(d.find("    pv pair: proposition = door-is-open value = F\n  sk_c list:\n"
+               "    sk_c member: skill name = open-door\n") != std::string::npos);
+  CHECK(d.find("    sk_d member: skill name = close-door\n      pv pair: proposition = door-is-open value = F\n") !=
+        std::string::npos);
+  CHECK(d.find("goal <door-is-open> = <T> not achieved") != std::string::npos);
+  CHECK(d.find("skill <close-door> activation = 0") != std::string::npos);
+  CHECK(net.describe_agent("open-door").value->find("add list: {door-is-open T}") != std::string::npos);
+  CHECK(net.describe_agent("door-is-open T").ok());
+  CHECK(net.describe_agent("door-is-open").ok());
+  CHECK_FALSE(net.describe_agent("window").ok());
+}

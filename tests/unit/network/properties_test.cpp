@@ -1,0 +1,148 @@
+// Invariants on seeded random networks, in both semantics.
+#include <cmath>
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "random_net.hpp"
+
+using asn::net::Network;
+using asn::net::Semantics;
+
+namespace {
+
+bool rel_close(double a, double b, double tol) {
+  return std::fabs(a - b) <= tol * std::max(1.0, std::max(std::fabs(a), std::fabs(b)));
+}
+
+// The same event script for every network of a comparison: sensor flips
+// and completions chosen by a seeded generator, by name.
+struct Script {
+  std::mt19937 rng;
+  explicit Script(unsigned seed) : rng(seed) {}
+  void between_steps(Network& net, const RandomNet& r) {
+    if (!r.sensors.empty() && rng() % 2) {
+      const auto& s = r.sensors[rng() % r.sensors.size()];
+      net.update_sensor(s.first, rng() % 2 ? "T" : "F");
+    }
+    for (const auto& k : net.skills())
+      if (k.executing && rng() % 3 == 0) net.complete(k.name);
+  }
+};
+
+std::vector<double> levels(const Network& net) {
+  std::vector<double> v;
+  for (const auto& s : net.skills()) v.push_back(s.activation);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("random networks: decay keeps n*pi, nothing negative or NaN") {
+  for (Semantics sem : {Semantics::thesis, Semantics::effects}) {
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+      INFO("seed " << seed << " semantics " << asn::net::to_string(sem));
+      RandomNet r = random_net(seed, 30, 25);
+      Network net;
+      REQUIRE(net.set_semantics(sem).ok());
+      register_all(net, r);
+      Script script(seed * 31);
+      int decays = 0;
+      for (int t = 0; t < 150; ++t) {
+        script.between_steps(net, r);
+        auto res = net.step();
+        double sum = 0;
+        for (double a : levels(net)) {
+          REQUIRE(std::isfinite(a));
+          REQUIRE(a >= 0.0);
+          sum += a;
+        }
+        if (res.decayed) {
+          ++decays;
+          CHECK(rel_close(sum, static_cast<double>(net.skill_count()) * net.params().pi, 1e-9));
+        } else {
+          CHECK(sum <= static_cast<double>(net.skill_count()) * net.params().pi);
+        }
+      }
+      CHECK(decays > 0);  // the property was exercised
+    }
+  }
+}
+
+TEST_CASE("random networks: the order sensors and goals registered in changes nothing") {
+  for (Semantics sem : {Semantics::thesis, Semantics::effects}) {
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      INFO("seed " << seed << " semantics " << asn::net::to_string(sem));
+      RandomNet r = random_net(seed, 25, 20);
+      RandomNet shuffled = r;
+      std::mt19937 rng(seed);
+      std::shuffle(shuffled.sensors.begin(), shuffled.sensors.end(), rng);
+      std::reverse(shuffled.goals.begin(), shuffled.goals.end());
+      REQUIRE(shuffled.sensors != r.sensors);
+      Network a, b;
+      REQUIRE(a.set_semantics(sem).ok());
+      REQUIRE(b.set_semantics(sem).ok());
+      register_all(a, r);
+      register_all(b, shuffled);
+      Script sa(seed), sb(seed);
+      for (int t = 0; t < 100; ++t) {
+        sa.between_steps(a, r);
+        sb.between_steps(b, r);
+        auto ra = a.step(), rb = b.step();
+        REQUIRE(ra.selected == rb.selected);
+        auto la = levels(a), lb = levels(b);
+        for (std::size_t i = 0; i < la.size(); ++i) REQUIRE(rel_close(la[i], lb[i], 1e-9));
+        REQUIRE(rel_close(ra.threshold, rb.threshold, 1e-9));
+      }
+    }
+  }
+}
+
+TEST_CASE("random networks: a skill registered and amputated leaves no trace") {
+  for (Semantics sem : {Semantics::thesis, Semantics::effects}) {
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      INFO("seed " << seed << " semantics " << asn::net::to_string(sem));
+      RandomNet r = random_net(seed, 25, 20);
+      RandomNet extra = random_net(seed + 1000, 3, 20);
+      Network a, b;
+      REQUIRE(a.set_semantics(sem).ok());
+      REQUIRE(b.set_semantics(sem).ok());
+      register_all(a, r);
+      // b: the same, with three strangers registered among the skills (one
+      // also a follower target) and amputated again before any step.
+      for (auto& [p, v] : r.sensors) b.register_sensor(p, v);
+      for (auto& [p, v] : r.goals) b.register_goal(p, v);
+      for (std::size_t i = 0; i < r.skills.size(); ++i) {
+        if (i % 10 == 3) {
+          auto s = extra.skills[i / 10];
+          s.name = "stranger-" + std::to_string(i);
+          REQUIRE(b.register_skill(s).ok());
+          REQUIRE(b.add_follower(r.skills[0].name, s.name).ok());
+        }
+        REQUIRE(b.register_skill(r.skills[i]).ok());
+      }
+      for (std::size_t i = 3; i < r.skills.size(); i += 10)
+        REQUIRE(b.amputate("stranger-" + std::to_string(i)).ok());
+      REQUIRE(a.skill_count() == b.skill_count());
+      REQUIRE(b.skill(r.skills[0].name)->followers.empty());
+      Script sa(seed), sb(seed);
+      for (int t = 0; t < 100; ++t) {
+        sa.between_steps(a, r);
+        sb.between_steps(b, r);
+        auto ra = a.step(), rb = b.step();
+        REQUIRE(ra.selected == rb.selected);
+        auto la = levels(a), lb = levels(b);
+        for (std::size_t i = 0; i < la.size(); ++i) REQUIRE(rel_close(la[i], lb[i], 1e-9));
+      }
+      // Amputating the same skill mid-run in both keeps them equal.
+      REQUIRE(a.amputate(r.skills[5].name).ok());
+      REQUIRE(b.amputate(r.skills[5].name).ok());
+      for (int t = 0; t < 30; ++t) {
+        a.step();
+        b.step();
+        auto la = levels(a), lb = levels(b);
+        for (std::size_t i = 0; i < la.size(); ++i) REQUIRE(rel_close(la[i], lb[i], 1e-9));
+      }
+    }
+  }
+}

@@ -1,0 +1,281 @@
+// Process control with fork/exec and poll; no shell anywhere.
+#include "harness.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "appcom/connection.hpp"
+#include "appcom/endpoint.hpp"
+#include "asnd/request.hpp"
+
+extern char** environ;
+
+namespace asnd_test {
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+TempDir::TempDir() {
+  std::string pattern = (fs::temp_directory_path() / "asnd-test-XXXXXX").string();
+  REQUIRE(mkdtemp(pattern.data()) != nullptr);
+  path = pattern;
+}
+
+TempDir::~TempDir() {
+  std::error_code ignored;
+  fs::remove_all(path, ignored);
+}
+
+std::string TempDir::write(const std::string& name, const std::string& text, bool executable) const {
+  const std::string file = path + "/" + name;
+  std::ofstream(file) << text;
+  if (executable) fs::permissions(file, fs::perms::owner_all, fs::perm_options::add);
+  return file;
+}
+
+std::string TempDir::read(const std::string& name) const {
+  std::ifstream in(path + "/" + name);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+namespace {
+
+std::vector<std::string> environment(const std::map<std::string, std::string>& extra) {
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) {
+    std::string kv = *e;
+    std::string key = kv.substr(0, kv.find('='));
+    if (key == "ASN_LOG_DIR" || extra.count(key)) continue;
+    env.push_back(kv);
+  }
+  for (auto& [k, v] : extra) env.push_back(k + "=" + v);
+  return env;
+}
+
+pid_t start(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env, int out_fd,
+            int err_fd) {
+  std::vector<std::string> envs = environment(env);
+  std::vector<char*> args, envp;
+  for (auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  for (auto& e : envs) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    int null = open("/dev/null", O_RDONLY);
+    dup2(null, 0);
+    if (out_fd >= 0) dup2(out_fd, 1);
+    if (err_fd >= 0) dup2(err_fd, 2);
+    execve(args[0], args.data(), envp.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int decode(int st) { return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st); }
+
+int wait_or_kill(pid_t pid) {
+  auto deadline = std::chrono::steady_clock::now() + 60s;
+  int st = 0;
+  for (;;) {
+    pid_t r = waitpid(pid, &st, WNOHANG);
+    if (r == pid) return decode(st);
+    if (r < 0) return -1;
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &st, 0);
+      FAIL("process " << pid << " still running after a minute");
+      return -1;
+    }
+    std::this_thread::sleep_for(10ms);
+  }
+}
+
+}  // namespace
+
+Process::Process(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env,
+                 const std::string& stderr_path) {
+  int p[2];
+  REQUIRE(pipe2(p, O_CLOEXEC) == 0);
+  int err = -1;
+  if (!stderr_path.empty()) err = open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  pid_ = start(argv, env, p[1], err);
+  close(p[1]);
+  if (err >= 0) close(err);
+  out_ = p[0];
+}
+
+Process::~Process() {
+  if (status_ < 0 && pid_ > 0) {
+    kill(pid_, SIGKILL);
+    int st;
+    waitpid(pid_, &st, 0);
+  }
+  if (out_ >= 0) close(out_);
+}
+
+bool Process::read_line(std::string& line) {
+  auto deadline = std::chrono::steady_clock::now() + 60s;
+  for (;;) {
+    auto nl = buffered_.find('\n');
+    if (nl != std::string::npos) {
+      line = buffered_.substr(0, nl);
+      buffered_.erase(0, nl + 1);
+      return true;
+    }
+    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    pollfd pfd{out_, POLLIN, 0};
+    if (poll(&pfd, 1, static_cast<int>(left.count())) <= 0) continue;
+    char buf[4096];
+    ssize_t n = ::read(out_, buf, sizeof buf);
+    if (n <= 0) return false;
+    buffered_.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+void Process::signal(int sig) {
+  if (status_ < 0) kill(pid_, sig);
+}
+
+int Process::wait() {
+  if (status_ < 0) status_ = wait_or_kill(pid_);
+  return status_;
+}
+
+Outcome run(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env) {
+  int o[2], e[2];
+  REQUIRE(pipe2(o, O_CLOEXEC) == 0);
+  REQUIRE(pipe2(e, O_CLOEXEC) == 0);
+  pid_t pid = start(argv, env, o[1], e[1]);
+  close(o[1]);
+  close(e[1]);
+  Outcome r;
+  pollfd fds[2] = {{o[0], POLLIN, 0}, {e[0], POLLIN, 0}};
+  int open_fds = 2;
+  auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (open_fds > 0 && std::chrono::steady_clock::now() < deadline) {
+    if (poll(fds, 2, 1000) <= 0) continue;
+    for (int i = 0; i < 2; ++i) {
+      if (fds[i].fd < 0 || fds[i].revents == 0) continue;
+      char buf[4096];
+      ssize_t n = ::read(fds[i].fd, buf, sizeof buf);
+      if (n <= 0) {
+        close(fds[i].fd);
+        fds[i].fd = -1;
+        --open_fds;
+      } else {
+        (i == 0 ? r.out : r.err).append(buf, static_cast<std::size_t>(n));
+      }
+    }
+  }
+  for (auto& f : fds)
+    if (f.fd >= 0) close(f.fd);
+  r.status = wait_or_kill(pid);
+  return r;
+}
+
+appcom::Frame ask(const std::string& address, const std::string& request) {
+  appcom::Endpoint ep;
+  std::string err;
+  REQUIRE(appcom::parse_endpoint(address, ep, err));
+  std::error_code ec;
+  auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec, &err);
+  INFO(err);
+  REQUIRE(c);
+  appcom::Frame req, reply;
+  req.flags = appcom::kString;
+  req.payload = request;
+  ec = c->request(req, reply, 60s);
+  INFO(request << ": " << c->describe(ec));
+  REQUIRE(!ec);
+  return reply;
+}
+
+std::vector<std::string> split(const std::string& tcl_list) {
+  std::vector<std::string> words;
+  std::string err;
+  if (!asnd::split_request(tcl_list, words, err)) words.clear();
+  return words;
+}
+
+std::vector<std::vector<std::string>> list_registries(const std::string& address) {
+  appcom::Frame reply = ask(address, "ASND-list");
+  REQUIRE_FALSE(reply.has(appcom::kError));
+  std::vector<std::vector<std::string>> rows;
+  for (const std::string& item : split(reply.payload)) rows.push_back(split(item));
+  return rows;
+}
+
+bool eventually(const std::function<bool()>& cond) {
+  auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (cond()) return true;
+    std::this_thread::sleep_for(50ms);
+  }
+  return cond();
+}
+
+bool process_exists(pid_t pid) { return kill(pid, 0) == 0 || errno != ESRCH; }
+
+std::string bin(const std::string& program) { return std::string(ASN_BIN_DIR) + "/" + program; }
+
+Asnd::Asnd(const std::vector<std::string>& extra_args, bool use_stand_in) : stand_in(use_stand_in), extra(extra_args) {
+  logs = dir.path + "/logs";
+  start(extra, "127.0.0.1:0");
+}
+
+void Asnd::start(const std::vector<std::string>& more, const std::string& listen) {
+  std::vector<std::string> argv = {bin("asnd"), "--foreground", "--listen", listen, "--log", dir.path + "/asnd.log",
+                                   "--log-dir", logs};
+  if (stand_in) {
+    argv.push_back("--asnr");
+    argv.push_back(bin("asnd-stand-in-registry"));
+  }
+  argv.insert(argv.end(), more.begin(), more.end());
+  proc = std::make_unique<Process>(argv, std::map<std::string, std::string>{}, dir.path + "/asnd.stderr");
+  REQUIRE(proc->read_line(address));
+  INFO(dir.read("asnd.stderr"));
+  REQUIRE(address.rfind("127.0.0.1:", 0) == 0);
+}
+
+Asnd::~Asnd() {
+  if (proc) {
+    proc->signal(SIGTERM);
+    proc->wait();
+  }
+  // Registries outlive asnd by design: stop the ones this test started.
+  std::error_code ec;
+  for (auto& entry : fs::directory_iterator(logs, ec)) {
+    if (entry.path().extension() != ".spawns") continue;
+    for (pid_t pid : spawned_pids(entry.path().stem().string())) kill(pid, SIGKILL);
+  }
+}
+
+std::vector<std::string> Asnd::spawns(const std::string& name) const {
+  std::ifstream in(logs + "/" + name + ".spawns");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<pid_t> Asnd::spawned_pids(const std::string& name) const {
+  std::vector<pid_t> pids;
+  for (const std::string& line : spawns(name)) pids.push_back(static_cast<pid_t>(std::stol(line)));
+  return pids;
+}
+
+}  // namespace asnd_test

@@ -1,0 +1,91 @@
+#pragma once
+// Real processes and real sockets for the asnd tests: start asnd (or any
+// program), read what it prints, ask it things over appcom.
+#include <sys/types.h>
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "appcom/frame.hpp"
+
+namespace asnd_test {
+
+// A fresh directory, removed with everything in it afterwards.
+struct TempDir {
+  std::string path;
+  TempDir();
+  ~TempDir();
+  std::string write(const std::string& name, const std::string& text, bool executable = false) const;
+  std::string read(const std::string& name) const;  // "" if missing
+};
+
+// A child process with its stdout on a pipe and its stderr in a file (or
+// inherited). Its environment is the test's, without ASN_LOG_DIR, plus env.
+class Process {
+ public:
+  Process(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env = {},
+          const std::string& stderr_path = {});
+  ~Process();  // SIGKILL and reap if still running
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  pid_t pid() const { return pid_; }
+  // The next line of stdout; false at EOF or after a minute without one.
+  bool read_line(std::string& line);
+  void signal(int sig);
+  // Exit status, or 128+N for signal N. Kills the process after a minute.
+  int wait();
+
+ private:
+  pid_t pid_ = -1;
+  int out_ = -1;
+  std::string buffered_;
+  int status_ = -1;
+};
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+// Runs a program to its end, collecting stdout and stderr.
+Outcome run(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env = {});
+
+// One request on a fresh connection; fails the test if no reply comes.
+appcom::Frame ask(const std::string& address, const std::string& request);
+// ASND-list as {name host port pid} rows.
+std::vector<std::vector<std::string>> list_registries(const std::string& address);
+std::vector<std::string> split(const std::string& tcl_list);
+
+// Polls cond every 50 ms for up to 30 s; returns its last value.
+bool eventually(const std::function<bool()>& cond);
+bool process_exists(pid_t pid);  // alive or a zombie
+
+std::string bin(const std::string& program);  // ASN_BIN_DIR/program
+
+// asnd in the foreground at 127.0.0.1:0, with the stand-in registry as its
+// asnr, its log and the registries' ASN_LOG_DIR in a temp dir. Kills every
+// registry it spawned when it goes.
+struct Asnd {
+  TempDir dir;
+  std::string logs;  // the registries' ASN_LOG_DIR
+  std::unique_ptr<Process> proc;
+  std::string address;
+
+  explicit Asnd(const std::vector<std::string>& extra = {}, bool stand_in = true);
+  ~Asnd();
+  // Starts (again) with the same directories; listen overrides --listen.
+  void start(const std::vector<std::string>& extra, const std::string& listen);
+  std::string log() const { return dir.read("asnd.log"); }
+  // The lines the stand-in registry named `name` wrote, one per start.
+  std::vector<std::string> spawns(const std::string& name) const;
+  std::vector<pid_t> spawned_pids(const std::string& name) const;
+
+  bool stand_in;
+  std::vector<std::string> extra;
+};
+
+}  // namespace asnd_test

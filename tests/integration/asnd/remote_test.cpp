@@ -1,0 +1,66 @@
+// Spawning through a configured template, with a stand-in for ssh: a script
+// that records the host it was asked to reach, then runs the rest of its
+// arguments on this machine, as ssh would run them on the other one.
+#include <catch2/catch.hpp>
+
+#include "harness.hpp"
+
+using namespace asnd_test;
+
+namespace {
+
+const char* kFakeSsh =
+    "#!/bin/sh\n"
+    "# fake-ssh HOST COMMAND ARG...: what ssh would do, here.\n"
+    "echo \"$1\" >> \"$ASN_LOG_DIR/hosts\"\n"
+    "shift\n"
+    "exec \"$@\"\n";
+
+}  // namespace
+
+TEST_CASE("registries the config file places on another host are spawned through its template") {
+  TempDir scratch;
+  std::string ssh = scratch.write("fake-ssh", kFakeSsh, true);
+  std::string conf = scratch.write("dudes.conf",
+                                   "registry far-* on render-3   # the dudes on the farm\n"
+                                   "registry other on render-9\n"
+                                   "spawn render-3 " + ssh + " {host} {asnr} --name {name} --daemon {daemon} --listen 127.0.0.1:0\n"
+                                   "spawn * " + ssh + " {host} {asnr} --name {name} --daemon {daemon-host}:{daemon-port} --listen 127.0.0.1:0\n"
+                                   "advertise 127.0.0.1\n");
+  Asnd d({"--config", conf});
+
+  appcom::Frame reply = ask(d.address, "ASND-registry-info far-1");
+  INFO(reply.payload << "\n" << d.log());
+  REQUIRE_FALSE(reply.has(appcom::kError));
+  auto at = split(reply.payload);
+  REQUIRE(at.size() == 2);
+  CHECK(ask(at[0] + ":" + at[1], "hello").payload == "stand-in far-1");
+  TempDir& logs_dir = d.dir;
+  CHECK(logs_dir.read("logs/hosts") == "render-3\n");
+  REQUIRE(d.spawns("far-1").size() == 1);
+  CHECK(d.spawns("far-1")[0].find("--name far-1 --daemon " + d.address + " --listen 127.0.0.1:0") != std::string::npos);
+  CHECK(d.log().find("spawning registry far-1 on render-3") != std::string::npos);
+  CHECK(d.log().find(ssh + " render-3 ") != std::string::npos);
+
+  // A host without a spawn line of its own takes "spawn *".
+  CHECK_FALSE(ask(d.address, "ASND-registry-info other").has(appcom::kError));
+  CHECK(logs_dir.read("logs/hosts") == "render-3\nrender-9\n");
+
+  // A name no line places is spawned locally, without the template.
+  CHECK_FALSE(ask(d.address, "ASND-registry-info near").has(appcom::kError));
+  CHECK(logs_dir.read("logs/hosts") == "render-3\nrender-9\n");
+  CHECK(list_registries(d.address).size() == 3);
+}
+
+TEST_CASE("a template whose command cannot be found is reported to the asker") {
+  TempDir scratch;
+  std::string conf = scratch.write("dudes.conf",
+                                   "registry * on nowhere\n"
+                                   "spawn nowhere no-such-ssh-command-here {host} asnr --name {name}\n");
+  Asnd d({"--config", conf});
+  appcom::Frame reply = ask(d.address, "ASND-registry-info far-1");
+  REQUIRE(reply.has(appcom::kError));
+  CHECK(reply.payload.find("asnd: cannot spawn registry far-1: cannot execute no-such-ssh-command-here: "
+                           "No such file or directory (command: no-such-ssh-command-here nowhere asnr --name far-1)") ==
+        0);
+}

@@ -1,0 +1,316 @@
+// asnd locating and spawning registries: real asnd, real stand-in registry
+// processes, real sockets.
+#include <signal.h>
+#include <sys/socket.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <set>
+#include <thread>
+
+#include "appcom/connection.hpp"
+#include "appcom/endpoint.hpp"
+#include "appcom/errors.hpp"
+#include "harness.hpp"
+
+using namespace asnd_test;
+using namespace std::chrono_literals;
+
+namespace {
+
+// registry-info that must succeed: {host, port}.
+std::vector<std::string> locate(const std::string& daemon, const std::string& name) {
+  appcom::Frame reply = ask(daemon, "ASND-registry-info " + name);
+  INFO(reply.payload);
+  REQUIRE_FALSE(reply.has(appcom::kError));
+  std::vector<std::string> hp = split(reply.payload);
+  REQUIRE(hp.size() == 2);
+  return hp;
+}
+
+std::string error_of(const std::string& daemon, const std::string& request) {
+  appcom::Frame reply = ask(daemon, request);
+  INFO(reply.payload);
+  REQUIRE(reply.has(appcom::kError));
+  return reply.payload;
+}
+
+bool listed(const std::string& daemon, const std::string& name) {
+  for (auto& row : list_registries(daemon))
+    if (!row.empty() && row[0] == name) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("the first request spawns the registry, the second reaches the same one") {
+  Asnd d;
+  auto first = locate(d.address, "dtrt");
+  CHECK(first[0] == "127.0.0.1");
+  auto second = locate(d.address, "dtrt");
+  CHECK(second == first);
+  REQUIRE(d.spawns("dtrt").size() == 1);
+
+  // The relayed address is the registry itself.
+  CHECK(ask(first[0] + ":" + first[1], "hello").payload == "stand-in dtrt");
+
+  auto rows = list_registries(d.address);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0] == std::vector<std::string>{"dtrt", "127.0.0.1", first[1], std::to_string(d.spawned_pids("dtrt")[0])});
+
+  // The fixed argument vector, with asnd's own address to call back.
+  CHECK(d.spawns("dtrt")[0].find(" --name dtrt --daemon " + d.address + " --listen 127.0.0.1:0") !=
+        std::string::npos);
+  std::string log = d.log();
+  CHECK(log.find("spawning registry dtrt") != std::string::npos);
+  CHECK(log.find("registry dtrt registered") != std::string::npos);
+  CHECK(log.find("request from 127.0.0.1:") != std::string::npos);
+}
+
+TEST_CASE("a registry killed with SIGKILL is noticed and respawned on the next request") {
+  Asnd d;
+  auto first = locate(d.address, "cat");
+  pid_t old = d.spawned_pids("cat").at(0);
+  kill(old, SIGKILL);
+  CHECK(eventually([&] { return !listed(d.address, "cat"); }));
+  CHECK(eventually([&] { return !process_exists(old); }));  // reaped by asnd: no zombie
+
+  auto again = locate(d.address, "cat");
+  auto pids = d.spawned_pids("cat");
+  REQUIRE(pids.size() == 2);
+  CHECK(pids[1] != old);
+  CHECK(again != first);
+  CHECK(ask(again[0] + ":" + again[1], "hello").payload == "stand-in cat");
+  auto rows = list_registries(d.address);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0][3] == std::to_string(pids[1]));
+  CHECK(d.log().find("registry cat (pid " + std::to_string(old)) != std::string::npos);
+}
+
+TEST_CASE("simultaneous first requests for a new registry spawn exactly one") {
+  Asnd d;
+  appcom::Endpoint ep;
+  std::string err;
+  REQUIRE(appcom::parse_endpoint(d.address, ep, err));
+  std::vector<std::unique_ptr<appcom::Connection>> conns;
+  std::vector<std::uint32_t> seqs;
+  // Every request is on the wire before any answer is read.
+  for (int i = 0; i < 8; ++i) {
+    std::error_code ec;
+    auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
+    REQUIRE(c);
+    appcom::Frame f;
+    f.flags = appcom::kString | appcom::kReplyExpected;
+    f.seq = c->next_seq();
+    f.payload = "ASND-registry-info crowd";
+    REQUIRE_FALSE(c->send(f));
+    REQUIRE_FALSE(c->flush(10s));
+    seqs.push_back(f.seq);
+    conns.push_back(std::move(c));
+  }
+  // And two more from other processes at the same moment.
+  Process a({bin("asnd-ask"), d.address, "ASND-registry-info crowd"});
+  Process b({bin("asnd-ask"), d.address, "ASND-registry-info crowd"});
+  std::set<std::string> answers;
+  for (std::size_t i = 0; i < conns.size(); ++i) {
+    appcom::Frame reply;
+    REQUIRE_FALSE(conns[i]->await_reply(seqs[i], reply, 60s));
+    CHECK_FALSE(reply.has(appcom::kError));
+    answers.insert(reply.payload);
+  }
+  for (Process* p : {&a, &b}) {
+    std::string line;
+    REQUIRE(p->read_line(line));
+    answers.insert(line);
+    CHECK(p->wait() == 0);
+  }
+  CHECK(answers.size() == 1);
+  CHECK(d.spawns("crowd").size() == 1);
+  auto rows = list_registries(d.address);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0][3] == std::to_string(d.spawned_pids("crowd").at(0)));
+}
+
+TEST_CASE("a registry that exits before calling back fails every waiting request with the reason") {
+  Asnd d;
+  Process a({bin("asnd-ask"), d.address, "ASND-registry-info fail-1"});
+  std::string msg = error_of(d.address, "ASND-registry-info fail-1");
+  CHECK(msg.find("asnd: registry fail-1 did not call back within 10 s (spawned: ") == 0);
+  CHECK(msg.find("--name fail-1") != std::string::npos);
+  CHECK(msg.find("; exit status 1)") != std::string::npos);
+  std::string line;
+  REQUIRE(a.read_line(line));
+  CHECK(line.find("error: asnd: registry fail-1 did not call back") == 0);
+  CHECK(a.wait() == 1);
+  for (pid_t pid : d.spawned_pids("fail-1")) CHECK(eventually([&] { return !process_exists(pid); }));
+  CHECK_FALSE(listed(d.address, "fail-1"));
+  CHECK(ask(d.address, "ASND-ping").payload == "pong");
+  // The next request tries again.
+  std::size_t before = d.spawns("fail-1").size();
+  error_of(d.address, "ASND-registry-info fail-1");
+  CHECK(d.spawns("fail-1").size() == before + 1);
+}
+
+TEST_CASE("a registry that never calls back is stopped at the spawn timeout") {
+  Asnd d({"--spawn-timeout", "0.5"});
+  std::string msg = error_of(d.address, "ASND-registry-info hang-1");
+  CHECK(msg.find("asnd: registry hang-1 did not call back within 0.5 s (spawned: ") == 0);
+  CHECK(msg.find("still running; asnd stopped it)") != std::string::npos);
+  pid_t pid = d.spawned_pids("hang-1").at(0);
+  CHECK(eventually([&] { return !process_exists(pid); }));
+  CHECK(d.log().find("started for registry hang-1) ended: killed by signal 15") != std::string::npos);
+}
+
+TEST_CASE("a registry executable that cannot be run is reported") {
+  TempDir elsewhere;
+  Asnd d({"--asnr", elsewhere.path + "/no-such-asnr"});
+  std::string msg = error_of(d.address, "ASND-registry-info dtrt");
+  CHECK(msg.find("asnd: cannot spawn registry dtrt: cannot execute " + elsewhere.path +
+                 "/no-such-asnr: No such file or directory") == 0);
+  CHECK(ask(d.address, "ASND-ping").payload == "pong");
+}
+
+TEST_CASE("a registry that stops answering ASNR-info is taken for dead and replaced") {
+  Asnd d({"--info-timeout", "0.5"});
+  auto first = locate(d.address, "mute-1");  // relayed from the call-back itself
+  pid_t old = d.spawned_pids("mute-1").at(0);
+  auto second = locate(d.address, "mute-1");  // ASNR-info unanswered: a new one
+  CHECK(second != first);
+  auto pids = d.spawned_pids("mute-1");
+  REQUIRE(pids.size() == 2);
+  CHECK(eventually([&] { return !process_exists(old); }));
+  CHECK(d.log().find("did not answer ASNR-info within 0.5 s") != std::string::npos);
+}
+
+TEST_CASE("a registry listening on every address is relayed at its channel's address") {
+  Asnd d;
+  auto first = locate(d.address, "wild-1");
+  CHECK(first[0] == "127.0.0.1");
+  auto second = locate(d.address, "wild-1");  // through ASNR-info this time
+  CHECK(second == first);
+  CHECK(d.spawns("wild-1").size() == 1);
+}
+
+TEST_CASE("registry names that are not plain identifiers are refused") {
+  Asnd d;
+  const std::string too_long(65, 'a');
+  for (const std::string& bad : {std::string("{}"), std::string("-rf"), std::string(".hidden"), std::string("{a b}"),
+                                 std::string("a/b"), std::string("../x"), std::string("\"x;y\""), too_long,
+                                 std::string("caf\xc3\xa9")}) {
+    std::string msg = error_of(d.address, "ASND-registry-info " + bad);
+    INFO(bad);
+    CHECK(msg.find("asnd: bad registry name") == 0);
+  }
+  // 64 characters is still a name.
+  locate(d.address, std::string(64, 'b'));
+  std::error_code ec;
+  CHECK_FALSE(std::filesystem::exists(d.logs + "/" + too_long + ".spawns", ec));
+}
+
+TEST_CASE("requests with wrong arguments, unknown requests and non-Tcl text get error replies") {
+  Asnd d;
+  CHECK(error_of(d.address, "ASND-registry-info") == "asnd: wrong # args: should be \"ASND-registry-info name\"");
+  CHECK(error_of(d.address, "ASND-registry-info a b") == "asnd: wrong # args: should be \"ASND-registry-info name\"");
+  CHECK(error_of(d.address, "ASND-list all") == "asnd: wrong # args: should be \"ASND-list\"");
+  CHECK(error_of(d.address, "ASND-register-registry x") ==
+        "asnd: wrong # args: should be \"ASND-register-registry name host port pid\"");
+  CHECK(error_of(d.address, "exec ls").find("asnd: unknown request \"exec\"") == 0);
+  CHECK(error_of(d.address, "ASND-registry-info {dtrt").find("a request must be a Tcl command") != std::string::npos);
+  CHECK(error_of(d.address, "").find("empty request") != std::string::npos);
+  CHECK(error_of(d.address, "ASND-register-registry x 127.0.0.1 0 12").find("asnd: bad port \"0\"") == 0);
+  CHECK(error_of(d.address, "ASND-register-registry x 127.0.0.1 80 -1").find("asnd: bad pid \"-1\"") == 0);
+  CHECK(error_of(d.address, "ASND-register-registry x {a b} 80 1").find("asnd: bad host") == 0);
+  CHECK(list_registries(d.address).empty());
+  CHECK(ask(d.address, "ASND-ping").payload == "pong");
+}
+
+TEST_CASE("random bytes, oversized frames and binary frames do not stop asnd serving others") {
+  Asnd d;
+  appcom::Endpoint ep;
+  std::string err;
+  REQUIRE(appcom::parse_endpoint(d.address, ep, err));
+  std::error_code ec;
+  auto bystander = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
+  REQUIRE(bystander);
+
+  {  // not appcom at all: the connection is closed
+    auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
+    REQUIRE(c);
+    std::string junk = "GET / HTTP/1.0\r\n\r\n\x01\xff\x00garbage";
+    REQUIRE(::send(c->fd(), junk.data(), junk.size(), 0) == static_cast<ssize_t>(junk.size()));
+    appcom::Frame f;
+    CHECK(c->receive(f, 30s) == appcom::errc::connection_closed);
+  }
+  {  // a frame over asnd's 64 KiB limit: closed
+    auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
+    REQUIRE(c);
+    appcom::Frame big, reply;
+    big.flags = appcom::kString;
+    big.payload = "ASND-ping " + std::string(100000, 'x');
+    CHECK(c->request(big, reply, 30s) != std::error_code{});
+  }
+  {  // a binary frame: an error reply, and the connection stays usable
+    auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
+    REQUIRE(c);
+    appcom::Frame bin, reply;
+    bin.payload = std::string("\x00\x01\x02", 3);
+    REQUIRE_FALSE(c->request(bin, reply, 30s));
+    CHECK(reply.has(appcom::kError));
+    CHECK(reply.payload.find("is not a string frame") != std::string::npos);
+    appcom::Frame nul;
+    nul.flags = appcom::kString;
+    nul.payload = std::string("ASND-ping\0x", 11);
+    REQUIRE_FALSE(c->request(nul, reply, 30s));
+    CHECK(reply.payload.find("NUL byte") != std::string::npos);
+    appcom::Frame ping;
+    ping.flags = appcom::kString;
+    ping.payload = "ASND-ping";
+    REQUIRE_FALSE(c->request(ping, reply, 30s));
+    CHECK(reply.payload == "pong");
+  }
+  appcom::Frame ping, reply;
+  ping.flags = appcom::kString;
+  ping.payload = "ASND-ping";
+  REQUIRE_FALSE(bystander->request(ping, reply, 30s));
+  CHECK(reply.payload == "pong");
+  std::string log = d.log();
+  CHECK(log.find("is not appcom (bad magic)") != std::string::npos);
+  CHECK(log.find("too large") != std::string::npos);
+}
+
+TEST_CASE("a second registry under a live name is refused") {
+  Asnd d;
+  auto at = locate(d.address, "dtrt");
+  std::string msg = error_of(d.address, "ASND-register-registry dtrt 127.0.0.1 4000 4242");
+  CHECK(msg.find("asnd: registry dtrt is already registered (pid " + std::to_string(d.spawned_pids("dtrt").at(0))) ==
+        0);
+  CHECK(locate(d.address, "dtrt") == at);
+}
+
+TEST_CASE("a registry asnd did not start is learnt when it registers") {
+  Asnd d;
+  Process reg({bin("asnd-stand-in-registry"), "--name", "byhand", "--daemon", d.address, "--listen", "127.0.0.1:0"},
+              {{"ASN_LOG_DIR", d.logs}});
+  CHECK(eventually([&] { return listed(d.address, "byhand"); }));
+  auto at = locate(d.address, "byhand");
+  CHECK(ask(at[0] + ":" + at[1], "hello").payload == "stand-in byhand");
+  CHECK(d.spawns("byhand").size() == 1);  // its own start, no spawn by asnd
+  CHECK(d.log().find("(not started by this asnd)") != std::string::npos);
+}
+
+TEST_CASE("a restarted asnd re-learns the registries that outlived it") {
+  Asnd d;
+  auto at = locate(d.address, "survivor");
+  pid_t pid = d.spawned_pids("survivor").at(0);
+  d.proc->signal(SIGKILL);
+  d.proc->wait();
+  CHECK(process_exists(pid));
+  d.start({}, d.address);  // the same port: the registries know no other
+  CHECK(eventually([&] { return listed(d.address, "survivor"); }));
+  auto rows = list_registries(d.address);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0][3] == std::to_string(pid));
+  CHECK(locate(d.address, "survivor") == at);
+  CHECK(d.spawns("survivor").size() == 1);
+}

@@ -107,6 +107,7 @@ struct Network::Impl {
   NameMap<Id> prop_ids;
   NameMap<Id> value_ids;
   std::vector<Prop> props;
+  std::vector<Id> sval;  // props[p].sensor_value, contiguous for the step's truth tests
   std::vector<std::string> values;
   std::unordered_map<std::uint64_t, Id> pv_ids;
   std::vector<PvCounts> pvs;
@@ -144,7 +145,7 @@ struct Network::Impl {
   Id find_value(std::string_view v) const;
   Id find_pv(Id prop, Id value) const;
   Id find_slot(std::string_view name) const;
-  bool is_true(const Entry& e) const { return props[e.prop].sensor_value == e.value; }
+  bool is_true(const Entry& e) const { return sval[e.prop] == e.value; }
   const std::vector<Id>& slots_in_order() const;
   std::uint32_t next_stamp();
   void reset_stamps_if_needed();

@@ -35,6 +35,7 @@ Id Network::Impl::intern_prop(std::string_view name) {
   props.back().name = std::string(name);
   prop_ids.emplace(std::string(name), id);
   prop_stamp.push_back(0);
+  sval.push_back(kNone);
   return id;
 }
 
@@ -138,6 +139,7 @@ Status Network::register_sensor(std::string_view proposition, std::string_view v
   }
   pr.sensor_value = m.intern_value(value);
   pr.sensor_pv = m.find_pv(p, pr.sensor_value);
+  m.sval[p] = pr.sensor_value;
   for (Observer* o : m.observers) o->on_register_sensor(*this, proposition, value);
   return Status::success();
 }
@@ -151,6 +153,7 @@ Status Network::update_sensor(std::string_view proposition, std::string_view val
   Prop& pr = m.props[p];
   pr.sensor_value = m.intern_value(value);
   pr.sensor_pv = m.find_pv(p, pr.sensor_value);
+  m.sval[p] = pr.sensor_value;
   for (Observer* o : m.observers) o->on_sensor(*this, proposition, value);
   return Status::success();
 }
@@ -164,6 +167,7 @@ Status Network::amputate_sensor(std::string_view proposition) {
   pr.has_sensor = false;
   pr.sensor_value = kNone;
   pr.sensor_pv = kNone;
+  m.sval[p] = kNone;
   pr.sensor_weight = 1.0;
   m.sensors.erase(std::find(m.sensors.begin(), m.sensors.end(), p));
   for (Observer* o : m.observers) o->on_amputate_sensor(*this, proposition);

@@ -1,0 +1,3 @@
+# bench-step: steps/s and ns per link-visit of the skill network (not a ctest test).
+add_executable(bench-step bench_step.cpp)
+target_link_libraries(bench-step PRIVATE asn_network asn_logs)

@@ -1,0 +1,66 @@
+#include "agent_interp.hpp"
+
+#include <string>
+
+namespace asna {
+namespace {
+
+// Every ASNA- command; an agent's scripts reach them under the same names.
+constexpr const char* kAliased[] = {
+    "ASNA-become-goal", "ASNA-become-sensor", "ASNA-become-skill",
+    "ASNA-become-unregistered-agent", "ASNA-send", "ASNA-set-sensor", "ASNA-skill-completed",
+    "ASNA-disable", "ASNA-enable", "ASNA-kill", "ASNA-agents", "ASNA-history",
+};
+
+int self_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+    if (objc != 1) {
+        Tcl_WrongNumArgs(interp, 1, objv, nullptr);
+        return TCL_ERROR;
+    }
+    Tcl_SetObjResult(interp, static_cast<Tcl_Obj*>(data));
+    return TCL_OK;
+}
+
+void drop_obj(ClientData data) { Tcl_DecrRefCount(static_cast<Tcl_Obj*>(data)); }
+
+}  // namespace
+
+int create_agent_interp(Tcl_Interp* main, Agent& a) {
+    Tcl_Interp* child = Tcl_CreateSlave(main, a.handle.c_str(), 0);
+    if (child == nullptr) return TCL_ERROR;
+    Tcl_Preserve(child);
+    a.interp = child;
+    for (const char* name : kAliased) {
+        if (Tcl_CreateAlias(child, name, main, name, 0, nullptr) != TCL_OK) return TCL_ERROR;
+    }
+    const char* level[] = {"#0"};
+    if (Tcl_CreateAlias(child, "main", main, "uplevel", 1, level) != TCL_OK) return TCL_ERROR;
+    Tcl_Obj* handle = Tcl_NewStringObj(a.handle.c_str(), -1);
+    Tcl_IncrRefCount(handle);
+    Tcl_CreateObjCommand(child, "self", self_cmd, handle, drop_obj);
+    return TCL_OK;
+}
+
+int run_agent_script(Agent& a, const std::string& script, long step, std::string& error) {
+    Tcl_Interp* interp = a.interp;
+    if (interp == nullptr) {
+        error = "the agent is gone";
+        return TCL_ERROR;
+    }
+    Tcl_Preserve(interp);
+    if (step >= 0) Tcl_SetVar2Ex(interp, "step", nullptr, Tcl_NewLongObj(step), TCL_GLOBAL_ONLY);
+    Tcl_Obj* code = Tcl_NewStringObj(script.c_str(), -1);
+    Tcl_IncrRefCount(code);
+    const int rc = Tcl_EvalObjEx(interp, code, TCL_EVAL_GLOBAL);
+    Tcl_DecrRefCount(code);
+    if (rc != TCL_OK && rc != TCL_RETURN) {
+        const char* info = Tcl_GetVar(interp, "errorInfo", TCL_GLOBAL_ONLY);
+        error = info != nullptr ? info : Tcl_GetStringResult(interp);
+        Tcl_Release(interp);
+        return TCL_ERROR;
+    }
+    Tcl_Release(interp);
+    return TCL_OK;
+}
+
+}  // namespace asna

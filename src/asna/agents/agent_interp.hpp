@@ -1,0 +1,18 @@
+#pragma once
+// The interpreter each agent runs its scripts in (a child of the main interpreter named after
+// the agent's handle): aliases for every ASNA- command, `self` (the agent's handle) and
+// `main script...` (evaluates in the main interpreter at global level, where the world lives).
+#include <tcl.h>
+
+#include "agent.hpp"
+
+namespace asna {
+
+// Creates a.interp. TCL_ERROR, with the reason in main's result, if Tcl refuses.
+int create_agent_interp(Tcl_Interp* main, Agent& a);
+
+// Evaluates script at the agent interpreter's global level with ::step set (when step >= 0).
+// TCL_OK, or TCL_ERROR with the message (and errorInfo's first lines) in error.
+int run_agent_script(Agent& a, const std::string& script, long step, std::string& error);
+
+}  // namespace asna

@@ -1,0 +1,91 @@
+// What a registry may tell an agent. The message is parsed as a list and dispatched on its
+// first word among the fixed set; nothing a registry sends is ever evaluated as Tcl, so a
+// hostile registry cannot make asna run code of its choosing.
+#include <cstdio>
+#include <string>
+
+#include "agent_interp.hpp"
+#include "appcom/frame.hpp"
+#include "manager.hpp"
+
+namespace asna {
+namespace {
+
+void answer(Link& link, const appcom::Frame& request, const std::string& text, bool error) {
+    if (!request.has(appcom::kReplyExpected)) return;
+    std::string why;
+    link.post(appcom::make_reply(request, text, error), why);  // a lost link reports itself
+}
+
+void refuse(Link& link, const appcom::Frame& f, const std::string& why) {
+    std::fprintf(stderr, "asna: refused a message from %s: %s\n", link.peer().c_str(), why.c_str());
+    answer(link, f, "asna: " + why, true);
+}
+
+bool parse_step(Tcl_Obj* word, long& step) {
+    return Tcl_GetLongFromObj(nullptr, word, &step) == TCL_OK && step >= 0;
+}
+
+void execute(Agent& a, Link& link, const appcom::Frame& f, long step) {
+    if (a.role != Role::skill) return refuse(link, f, a.handle + " is not a skill: ASNA-execute");
+    std::string error;
+    if (!a.body.empty() && run_agent_script(a, a.body, step, error) != TCL_OK) {
+        std::fprintf(stderr, "asna: %s: body failed at step %ld: %s\n", a.describe().c_str(), step,
+                     error.c_str());
+        return answer(link, f, "body of " + a.skill + " failed: " + error, true);
+    }
+    answer(link, f, "ok", false);
+}
+
+void tick(Agent& a, Link& link, const appcom::Frame& f, long step) {
+    std::string error;
+    if (!a.on_tick.empty() && run_agent_script(a, a.on_tick, step, error) != TCL_OK) {
+        std::fprintf(stderr, "asna: %s: tick script failed at step %ld: %s\n", a.describe().c_str(),
+                     step, error.c_str());
+        return answer(link, f, "tick script failed: " + error, true);
+    }
+    answer(link, f, "ok", false);
+}
+
+}  // namespace
+
+void handle_agent_message(Manager& m, Agent* a, Link& link, const appcom::Frame& f) {
+    if (a == nullptr) {
+        return refuse(link, f, "no agent with tag " + std::to_string(f.destination) + " for \"" +
+                                   f.payload.substr(0, 80) + "\"");
+    }
+    Tcl_Obj* msg = Tcl_NewStringObj(f.payload.c_str(), static_cast<int>(f.payload.size()));
+    Tcl_IncrRefCount(msg);
+    Tcl_Obj** w = nullptr;
+    int n = 0;
+    if (Tcl_ListObjGetElements(nullptr, msg, &n, &w) != TCL_OK || n == 0) {
+        Tcl_DecrRefCount(msg);
+        return refuse(link, f, "malformed message for " + a->handle + ": \"" + f.payload.substr(0, 80) + "\"");
+    }
+    const std::string what = Tcl_GetString(w[0]);
+    long step = 0;
+    std::string bad;
+    if (what == "ASNA-amputated") {
+        // Not answered: the registry forgets the tag.
+        const std::string reason = n > 1 ? Tcl_GetString(w[1]) : "no reason given";
+        std::fprintf(stderr, "asna: %s amputated: %s\n", a->describe().c_str(), reason.c_str());
+        m.retire(*a, "amputated by registry " + a->registry + ": " + reason);
+    } else if (a->disabled) {
+        // A disabled agent ignores the registry, as a broken one would.
+    } else if (what == "ASNA-ping") {
+        if (n != 1) bad = "ASNA-ping takes no arguments";
+        else answer(link, f, "pong", false);
+    } else if (what == "ASNA-execute") {
+        if (n != 2 || !parse_step(w[1], step)) bad = "should be \"ASNA-execute step\"";
+        else execute(*a, link, f, step);
+    } else if (what == "ASNA-tick") {
+        if (n != 2 || !parse_step(w[1], step)) bad = "should be \"ASNA-tick step\"";
+        else tick(*a, link, f, step);
+    } else {
+        bad = "unknown message \"" + what.substr(0, 60) + "\" for " + a->handle;
+    }
+    Tcl_DecrRefCount(msg);
+    if (!bad.empty()) refuse(link, f, bad);
+}
+
+}  // namespace asna

@@ -1,0 +1,196 @@
+// ASNA-become-*: find the registry through the daemon, register a new agent on the shared
+// connection under a fresh tag, give it its interpreter, and return its handle.
+#include <chrono>
+#include <string>
+
+#include "agent_interp.hpp"
+#include "command_support.hpp"
+#include "commands.hpp"
+#include "manager.hpp"
+#include "pv_lists.hpp"
+
+namespace asna {
+namespace {
+
+constexpr std::chrono::milliseconds kRegisterTimeout{15000};
+
+struct Options {
+    std::string init;
+    std::string body;
+    std::string on_tick;
+    int max_invocations = -1;  // the registry's default
+};
+
+// Options start at objv[first]; allowed lists what this command takes, e.g. "-init -body".
+int parse_options(Tcl_Interp* interp, int first, int objc, Tcl_Obj* const objv[],
+                  const std::string& allowed, Options& o) {
+    for (int i = first; i < objc; i += 2) {
+        const std::string opt = Tcl_GetString(objv[i]);
+        const bool known = opt.size() > 1 && opt[0] == '-' &&
+                           (" " + allowed + " ").find(" " + opt + " ") != std::string::npos;
+        if (!known) return fail(interp, "bad option \"" + opt + "\": must be one of " + allowed);
+        if (i + 1 >= objc) return fail(interp, "option \"" + opt + "\" needs a value");
+        Tcl_Obj* v = objv[i + 1];
+        if (opt == "-init") o.init = Tcl_GetString(v);
+        if (opt == "-body") o.body = Tcl_GetString(v);
+        if (opt == "-on-tick") o.on_tick = Tcl_GetString(v);
+        if (opt == "-max-invocations") {
+            if (Tcl_GetIntFromObj(nullptr, v, &o.max_invocations) != TCL_OK || o.max_invocations < 1) {
+                return fail(interp, std::string("bad -max-invocations \"") + Tcl_GetString(v) +
+                                        "\": expected a positive integer");
+            }
+        }
+    }
+    return TCL_OK;
+}
+
+Tcl_Obj* words(std::initializer_list<Tcl_Obj*> items) {
+    Tcl_Obj* l = Tcl_NewListObj(0, nullptr);
+    for (Tcl_Obj* o : items) Tcl_ListObjAppendElement(nullptr, l, o);
+    return l;
+}
+
+Tcl_Obj* str(const char* s) { return Tcl_NewStringObj(s, -1); }
+
+// The common part: connect, register with `registration`, set up the interpreter.
+int become(Manager& m, Tcl_Interp* interp, Tcl_Obj* const objv[], Role role,
+           Tcl_Obj* registration, const Options& o, Agent** out) {
+    Tcl_IncrRefCount(registration);
+    std::string host;
+    std::uint16_t port = 0;
+    const std::string registry = Tcl_GetString(objv[3]);
+    int code = parse_daemon_address(interp, objv[1], objv[2], host, port);
+    if (code == TCL_OK && registry.empty()) code = fail(interp, "empty registry name");
+    std::shared_ptr<Link> link;
+    if (code == TCL_OK) {
+        link = m.registry_link(host, port, registry);
+        if (!link) code = TCL_ERROR;
+    }
+    if (code != TCL_OK) {
+        Tcl_DecrRefCount(registration);
+        return code;
+    }
+    Agent& a = m.add(role, registry, link);
+    a.body = o.body;
+    a.on_tick = o.on_tick;
+    if (role == Role::sensor || role == Role::goal) {
+        a.proposition = Tcl_GetString(objv[4]);
+        a.value = Tcl_GetString(objv[5]);
+    }
+    if (role == Role::skill) a.skill = Tcl_GetString(objv[4]);
+    code = agent_request(interp, a, registration, kRegisterTimeout);
+    Tcl_DecrRefCount(registration);
+    if (code != TCL_OK) {
+        const std::string why = Tcl_GetStringResult(interp);
+        m.discard(a);
+        return fail(interp, "cannot register " + std::string(role_name(role)) + " agent: " + why,
+                    "REGISTRY");
+    }
+    if (create_agent_interp(interp, a) != TCL_OK) {
+        m.retire(a, "no interpreter");
+        return TCL_ERROR;
+    }
+    *out = &a;
+    return TCL_OK;
+}
+
+// After registration: tick subscription and the -init script.
+int finish(Tcl_Interp* interp, Agent& a, const Options& o) {
+    if (!a.on_tick.empty()) {
+        Tcl_Obj* sub = str("ASNR-subscribe-ticks");
+        Tcl_IncrRefCount(sub);
+        const int code = agent_request(interp, a, sub, kRegisterTimeout);
+        Tcl_DecrRefCount(sub);
+        if (code != TCL_OK) {
+            return fail(interp, a.handle + " registered, but subscribing to ticks failed: " +
+                                    Tcl_GetStringResult(interp), "REGISTRY");
+        }
+    }
+    std::string error;
+    if (!o.init.empty() && run_agent_script(a, o.init, -1, error) != TCL_OK) {
+        return fail(interp, a.handle + " registered, but its -init script failed: " + error, "INIT");
+    }
+    Tcl_SetObjResult(interp, Tcl_NewStringObj(a.handle.c_str(), -1));
+    return TCL_OK;
+}
+
+int become_pv(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[], Role role,
+              const char* command) {
+    if (objc < 6 || objc % 2 != 0) {
+        Tcl_WrongNumArgs(interp, 1, objv, "host port registry proposition value ?-init script?");
+        return TCL_ERROR;
+    }
+    Options o;
+    if (parse_options(interp, 6, objc, objv, "-init", o) != TCL_OK) return TCL_ERROR;
+    Agent* a = nullptr;
+    Tcl_Obj* reg = words({str(command), objv[4], objv[5]});
+    if (become(*static_cast<Manager*>(data), interp, objv, role, reg, o, &a) != TCL_OK) return TCL_ERROR;
+    return finish(interp, *a, o);
+}
+
+}  // namespace
+
+int become_sensor_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+    return become_pv(data, interp, objc, objv, Role::sensor, "ASNR-register-sensor");
+}
+
+int become_goal_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+    return become_pv(data, interp, objc, objv, Role::goal, "ASNR-register-goal");
+}
+
+int become_skill_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+    if (objc < 7) {
+        Tcl_WrongNumArgs(interp, 1, objv,
+                         "host port registry name condition-list add-list ?delete-list? "
+                         "?-body script? ?-max-invocations n? ?-init script?");
+        return TCL_ERROR;
+    }
+    // The delete list is optional; options come in pairs, so an odd count of words after the
+    // add list means the first of them is the delete list.
+    const int first_option = (objc - 7) % 2 == 1 ? 8 : 7;
+    Options o;
+    if (parse_options(interp, first_option, objc, objv, "-body -max-invocations -init", o) != TCL_OK) {
+        return TCL_ERROR;
+    }
+    Tcl_Obj* lists[3] = {nullptr, nullptr, nullptr};
+    const char* names[3] = {"condition list", "add list", "delete list"};
+    int code = TCL_OK;
+    for (int i = 0; i < 3 && code == TCL_OK; ++i) {
+        lists[i] = 5 + i < first_option ? normalize_pv_list(interp, objv[5 + i], names[i])
+                                        : Tcl_NewListObj(0, nullptr);
+        if (lists[i] == nullptr) code = TCL_ERROR;
+        else Tcl_IncrRefCount(lists[i]);
+    }
+    Tcl_Obj* reg = nullptr;
+    if (code == TCL_OK) reg = words({str("ASNR-register-skill"), objv[4], lists[0], lists[1], lists[2]});
+    for (Tcl_Obj* l : lists) {
+        if (l != nullptr) Tcl_DecrRefCount(l);
+    }
+    if (code != TCL_OK) return code;
+    if (o.max_invocations > 0) {
+        Tcl_ListObjAppendElement(nullptr, reg, str("-max-invocations"));
+        Tcl_ListObjAppendElement(nullptr, reg, Tcl_NewIntObj(o.max_invocations));
+    }
+    Agent* a = nullptr;
+    if (become(*static_cast<Manager*>(data), interp, objv, Role::skill, reg, o, &a) != TCL_OK) {
+        return TCL_ERROR;
+    }
+    return finish(interp, *a, o);
+}
+
+int become_unregistered_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+    if (objc < 4 || objc % 2 != 0) {
+        Tcl_WrongNumArgs(interp, 1, objv, "host port registry ?-on-tick script? ?-init script?");
+        return TCL_ERROR;
+    }
+    Options o;
+    if (parse_options(interp, 4, objc, objv, "-on-tick -init", o) != TCL_OK) return TCL_ERROR;
+    Agent* a = nullptr;
+    Tcl_Obj* reg = words({str("ASNR-register-unregistered-agent")});
+    if (become(*static_cast<Manager*>(data), interp, objv, Role::unregistered, reg, o, &a) != TCL_OK) {
+        return TCL_ERROR;
+    }
+    return finish(interp, *a, o);
+}
+
+}  // namespace asna

@@ -1,0 +1,79 @@
+// Starting asnd for a new user: no setup, no running daemon needed beforehand.
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include <netdb.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <tcl.h>
+
+#include "appcom/endpoint.hpp"
+#include "daemon_client.hpp"
+
+namespace asna {
+
+// An address is ours if it is loopback or a socket can be bound to it.
+bool is_local_address(const std::string& host) {
+    addrinfo hints{};
+    hints.ai_socktype = SOCK_STREAM;
+    addrinfo* res = nullptr;
+    if (getaddrinfo(host.c_str(), nullptr, &hints, &res) != 0) return false;
+    bool local = false;
+    for (addrinfo* ai = res; ai != nullptr && !local; ai = ai->ai_next) {
+        int fd = socket(ai->ai_family, SOCK_STREAM, 0);
+        if (fd < 0) continue;
+        if (ai->ai_family == AF_INET) reinterpret_cast<sockaddr_in*>(ai->ai_addr)->sin_port = 0;
+        if (ai->ai_family == AF_INET6) reinterpret_cast<sockaddr_in6*>(ai->ai_addr)->sin6_port = 0;
+        local = bind(fd, ai->ai_addr, ai->ai_addrlen) == 0;
+        ::close(fd);
+    }
+    freeaddrinfo(res);
+    return local;
+}
+
+namespace {
+
+std::string daemon_program() {
+    const char* self = Tcl_GetNameOfExecutable();
+    std::filesystem::path dir = self != nullptr && *self != 0
+                                    ? std::filesystem::path(self).parent_path()
+                                    : std::filesystem::current_path();
+    return (dir / "asnd").string();
+}
+
+}  // namespace
+
+bool start_daemon(const std::string& host, std::uint16_t port, std::string& why) {
+    const std::string program = daemon_program();
+    if (access(program.c_str(), X_OK) != 0) {
+        why = "cannot start the daemon: " + program + ": " + std::strerror(errno);
+        return false;
+    }
+    const std::string listen = appcom::format_endpoint(host, port);
+    const pid_t pid = fork();
+    if (pid < 0) {
+        why = std::string("cannot start the daemon: fork: ") + std::strerror(errno);
+        return false;
+    }
+    if (pid == 0) {
+        execl(program.c_str(), program.c_str(), "--listen", listen.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // asnd daemonizes: this process exits once the daemon listens.
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        why = "the daemon " + program + " --listen " + listen + " failed to start (exit status " +
+              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) + ")";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace asna

@@ -1,0 +1,14 @@
+#pragma once
+// The agent commands of asna: ASNA-become-sensor / -goal / -skill / -unregistered-agent,
+// ASNA-send, ASNA-set-sensor, ASNA-skill-completed, ASNA-disable, ASNA-enable, ASNA-kill,
+// ASNA-agents and ASNA-history. docs/asna.md, "Agent commands", describes each one.
+#include <tcl.h>
+
+namespace asna {
+
+// Installs the ASNA- commands in interp (an asna::CommandInstaller) and sets
+// ::asna::daemon_host / ::asna::daemon_port from ASN_DAEMON (default 127.0.0.1 9500).
+// Fails, with the reason in the result, when ASN_DAEMON does not parse.
+int register_agent_commands(Tcl_Interp* interp);
+
+}  // namespace asna

@@ -1,0 +1,27 @@
+// ASNA-kill handle: the agent is gone. Its registry connection closes when no other agent uses
+// it (the registry then amputates at once); otherwise the agent just falls silent, and the
+// registry amputates it when it stops answering pings.
+#include "command_support.hpp"
+#include "commands.hpp"
+#include "manager.hpp"
+
+namespace asna {
+
+int kill_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+    if (objc != 2) {
+        Tcl_WrongNumArgs(interp, 1, objv, "handle");
+        return TCL_ERROR;
+    }
+    Manager& m = *static_cast<Manager*>(data);
+    Agent* a = m.find(interp, objv[1]);
+    if (a == nullptr) return TCL_ERROR;
+    auto link = a->link;
+    m.retire(*a, "killed by ASNA-kill");
+    bool shared = false;
+    for (const Agent* other : m.live()) shared = shared || other->link == link;
+    if (!shared) link->close("its last agent was killed");
+    Tcl_ResetResult(interp);
+    return TCL_OK;
+}
+
+}  // namespace asna

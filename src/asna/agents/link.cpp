@@ -1,0 +1,137 @@
+// A Connection on Tcl's notifier, in the manner of Tcl's own socket channels.
+#include "link.hpp"
+
+#include <vector>
+
+#include "appcom/errors.hpp"
+#include "asna/wait.hpp"
+
+namespace asna {
+
+std::shared_ptr<Link> Link::open(const std::string& host, std::uint16_t port,
+                                 std::chrono::milliseconds timeout, std::string& why,
+                                 bool* refused) {
+    std::error_code ec;
+    auto c = appcom::Connection::connect(host, port, timeout, ec, &why);
+    if (refused != nullptr) *refused = (ec == appcom::errc::connect_failed);
+    if (!c) return nullptr;
+    std::shared_ptr<Link> link(new Link(std::move(c)));
+    link->watch();
+    return link;
+}
+
+Link::Link(std::unique_ptr<appcom::Connection> c) : conn_(std::move(c)), peer_(conn_->peer()) {}
+
+Link::~Link() {
+    if (!closed_) Tcl_DeleteFileHandler(conn_->fd());
+}
+
+// Writable only while output waits, or the notifier would spin.
+void Link::watch() {
+    if (closed_) return;
+    int mask = TCL_READABLE;
+    if (conn_->wants_write()) mask |= TCL_WRITABLE;
+    Tcl_CreateFileHandler(conn_->fd(), mask, on_event, this);
+}
+
+void Link::close(const std::string& why) {
+    if (closed_) return;
+    Tcl_DeleteFileHandler(conn_->fd());
+    conn_->close();
+    closed_ = true;
+    close_reason_ = why;
+    if (close_) close_(why);
+}
+
+bool Link::post(appcom::Frame f, std::string& why) {
+    if (closed_) {
+        why = "connection to " + peer_ + " is closed: " + close_reason_;
+        return false;
+    }
+    f.flags |= appcom::kString;
+    const std::error_code ec = conn_->send(f);
+    if (ec) {
+        why = conn_->describe(ec);
+        if (conn_->closed()) close(why);
+        return false;
+    }
+    if (observer_) observer_(f, true);
+    watch();
+    return true;
+}
+
+int Link::request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
+                  std::optional<std::chrono::milliseconds> timeout, const std::string& what) {
+    auto keep = shared_from_this();  // a handler may drop the last other reference meanwhile
+    if (!closed_) {
+        f.flags |= appcom::kReplyExpected;
+        f.seq = conn_->next_seq();
+    }
+    std::string why;
+    if (!post(f, why)) {
+        Tcl_SetObjResult(interp, Tcl_NewStringObj(why.c_str(), -1));
+        return TCL_ERROR;
+    }
+    const std::uint32_t seq = f.seq;
+    waiting_[seq];
+    auto done = [&] { return closed_ || waiting_[seq].has_value(); };
+    const int code = timeout ? wait_until(interp, done, *timeout, what) : wait_until(interp, done);
+    std::optional<appcom::Frame> got = std::move(waiting_[seq]);
+    waiting_.erase(seq);  // a late reply to an abandoned wait is dropped on arrival
+    if (code != TCL_OK) return code;
+    if (!got) {
+        const std::string m = "connection to " + peer_ + " lost while waiting for " + what +
+                              ": " + close_reason_;
+        Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
+        Tcl_SetErrorCode(interp, "ASNA", "CONNECTION", nullptr);
+        return TCL_ERROR;
+    }
+    reply = std::move(*got);
+    return TCL_OK;
+}
+
+void Link::on_event(ClientData data, int mask) {
+    auto self = static_cast<Link*>(data)->shared_from_this();
+    self->serve(mask);
+}
+
+void Link::serve(int mask) {
+    if (closed_) return;
+    if (mask & TCL_WRITABLE) {
+        const std::error_code ec = conn_->on_writable();
+        if (ec) return close(conn_->describe(ec));
+    }
+    if (mask & TCL_READABLE) {
+        std::vector<appcom::Frame> frames;
+        const std::error_code ec = conn_->on_readable(frames);
+        for (auto& f : frames) {
+            if (observer_) observer_(f, false);
+            if (f.has(appcom::kReply)) {
+                auto it = waiting_.find(f.seq);
+                if (it != waiting_.end()) it->second = std::move(f);
+            } else {
+                inbox_.push_back(std::move(f));
+            }
+        }
+        if (ec) {
+            close(ec == appcom::errc::connection_closed ? "closed by " + peer_ : conn_->describe(ec));
+        }
+    }
+    watch();
+    dispatch();
+}
+
+// One message at a time, in order: a handler that waits serves events, and the messages that
+// arrive meanwhile queue behind it instead of overtaking it.
+void Link::dispatch() {
+    if (dispatching_) return;
+    dispatching_ = true;
+    while (!inbox_.empty()) {
+        appcom::Frame f = std::move(inbox_.front());
+        inbox_.pop_front();
+        if (message_) message_(f);
+    }
+    dispatching_ = false;
+}
+
+}  // namespace asna

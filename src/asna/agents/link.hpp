@@ -1,0 +1,74 @@
+#pragma once
+// One appcom connection served by Tcl's event loop: its socket is a Tcl file handler, readable
+// always and writable only while output is queued, so agents keep being served while the user
+// types or a script vwaits. Replies are matched to waiting requests at once; every other frame
+// is handed to the message handler strictly in arrival order, one at a time, even when a
+// handler waits (and so serves events) before returning.
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <tcl.h>
+
+#include "appcom/connection.hpp"
+
+namespace asna {
+
+class Link : public std::enable_shared_from_this<Link> {
+public:
+    using MessageHandler = std::function<void(const appcom::Frame&)>;
+    using CloseHandler = std::function<void(const std::string& why)>;
+    using Observer = std::function<void(const appcom::Frame&, bool sent)>;
+
+    // Connects within timeout; nullptr and why on failure. refused tells a connection that
+    // nobody accepted (worth starting a daemon for) from other failures.
+    static std::shared_ptr<Link> open(const std::string& host, std::uint16_t port,
+                                      std::chrono::milliseconds timeout, std::string& why,
+                                      bool* refused = nullptr);
+    ~Link();
+    Link(const Link&) = delete;
+    Link& operator=(const Link&) = delete;
+
+    void on_message(MessageHandler h) { message_ = std::move(h); }
+    void on_close(CloseHandler h) { close_ = std::move(h); }
+    void observe(Observer o) { observer_ = std::move(o); }
+
+    // Sends a frame that wants no answer. False, with why, if the link is down.
+    bool post(appcom::Frame f, std::string& why);
+
+    // Sends f as a request and serves events until its reply arrives, the link goes down,
+    // Ctrl-C, or the timeout (none if empty). TCL_OK with the reply in reply (which may carry
+    // kError); TCL_ERROR with the reason in interp's result. what names the wait in messages.
+    int request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
+                std::optional<std::chrono::milliseconds> timeout, const std::string& what);
+
+    bool closed() const { return closed_; }
+    const std::string& close_reason() const { return close_reason_; }
+    const std::string& peer() const { return peer_; }
+    void close(const std::string& why);
+
+private:
+    Link(std::unique_ptr<appcom::Connection> c);
+    static void on_event(ClientData data, int mask);
+    void serve(int mask);
+    void watch();
+    void dispatch();
+
+    std::unique_ptr<appcom::Connection> conn_;
+    std::string peer_;
+    bool closed_ = false;
+    std::string close_reason_;
+    std::map<std::uint32_t, std::optional<appcom::Frame>> waiting_;
+    std::deque<appcom::Frame> inbox_;
+    bool dispatching_ = false;
+    MessageHandler message_;
+    CloseHandler close_;
+    Observer observer_;
+};
+
+}  // namespace asna

@@ -1,0 +1,190 @@
+#include "manager.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <set>
+
+#include "appcom/endpoint.hpp"
+#include "asna/completion.hpp"
+#include "daemon_client.hpp"
+
+namespace asna {
+namespace {
+
+constexpr const char* kAssocKey = "asna::agents";
+constexpr std::chrono::milliseconds kRegistryConnectTimeout{3000};
+
+// Live managers, for the completion source (which outlives any one interpreter).
+std::set<Manager*>& managers() {
+    static std::set<Manager*> all;
+    return all;
+}
+
+std::vector<std::string> completion_words() {
+    std::vector<std::string> words;
+    for (const Manager* m : managers()) {
+        for (const Agent* a : m->live()) {
+            words.push_back(a->handle);
+            if (!a->proposition.empty()) words.push_back(a->proposition);
+            if (!a->skill.empty()) words.push_back(a->skill);
+        }
+    }
+    return words;
+}
+
+void delete_manager(ClientData data, Tcl_Interp*) { delete static_cast<Manager*>(data); }
+
+// Agent interpreters are children of the main one and preserved, so whichever of the two is
+// deleted first, the other side never touches freed memory.
+void release_interp(Agent& a) {
+    if (a.interp == nullptr) return;
+    if (!Tcl_InterpDeleted(a.interp)) Tcl_DeleteInterp(a.interp);
+    Tcl_Release(a.interp);
+    a.interp = nullptr;
+}
+
+double now_seconds() {
+    using namespace std::chrono;
+    return duration<double>(system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+Manager::Manager(Tcl_Interp* interp) : interp_(interp) {
+    static const bool source_added = [] {
+        Completion::add_source(completion_words);
+        return true;
+    }();
+    (void)source_added;
+    managers().insert(this);
+    Tcl_SetAssocData(interp, kAssocKey, delete_manager, this);
+}
+
+Manager::~Manager() {
+    managers().erase(this);
+    for (auto& [n, a] : agents_) release_interp(*a);
+    for (auto& [key, link] : links_) {
+        link->on_message(nullptr);
+        link->on_close(nullptr);
+        link->observe(nullptr);
+        link->close("asna is exiting");
+    }
+}
+
+Manager* Manager::of(Tcl_Interp* interp) {
+    return static_cast<Manager*>(Tcl_GetAssocData(interp, kAssocKey, nullptr));
+}
+
+std::shared_ptr<Link> Manager::registry_link(const std::string& host, std::uint16_t port,
+                                             const std::string& name) {
+    const std::string key = appcom::format_endpoint(host, port) + "/" + name;
+    auto it = links_.find(key);
+    if (it != links_.end() && !it->second->closed()) return it->second;
+
+    std::string rhost;
+    std::uint16_t rport = 0;
+    if (locate_registry(interp_, host, port, name, rhost, rport) != TCL_OK) return nullptr;
+    std::string why;
+    auto link = Link::open(rhost, rport, kRegistryConnectTimeout, why);
+    if (!link) {
+        const std::string m = "cannot reach registry " + name + " at " +
+                              appcom::format_endpoint(rhost, rport) + ": " + why;
+        Tcl_SetObjResult(interp_, Tcl_NewStringObj(m.c_str(), -1));
+        Tcl_SetErrorCode(interp_, "ASNA", "REGISTRY", nullptr);
+        return nullptr;
+    }
+    attach(link, name);
+    links_[key] = link;
+    return link;
+}
+
+void Manager::attach(const std::shared_ptr<Link>& link, const std::string& registry) {
+    Link* raw = link.get();
+    link->on_message([this, raw](const appcom::Frame& f) { on_message(raw, f); });
+    link->on_close([this, raw, registry](const std::string& why) {
+        on_close(raw, "connection to registry " + registry + " lost: " + why);
+    });
+    link->observe([this, raw](const appcom::Frame& f, bool sent) { record(raw, f, sent); });
+}
+
+Agent& Manager::add(Role role, const std::string& registry, std::shared_ptr<Link> link) {
+    const unsigned n = next_handle_++;
+    auto a = std::make_unique<Agent>();
+    a->handle = "agent" + std::to_string(n);
+    a->role = role;
+    a->registry = registry;
+    a->tag = ++next_tag_[link.get()];
+    a->link = std::move(link);
+    Agent& ref = *a;
+    tags_[{ref.link.get(), ref.tag}] = &ref;
+    agents_[n] = std::move(a);
+    return ref;
+}
+
+void Manager::discard(Agent& a) {
+    retire(a, "its registration failed");
+}
+
+void Manager::retire(Agent& a, const std::string& why) {
+    if (!a.gone.empty()) return;
+    a.gone = why;
+    tags_.erase({a.link.get(), a.tag});
+    // The structure stays (a body may still be running in it); only the interpreter goes.
+    release_interp(a);
+}
+
+Agent* Manager::find(Tcl_Interp* interp, Tcl_Obj* handle) {
+    const std::string h = Tcl_GetString(handle);
+    for (auto& [n, a] : agents_) {
+        if (a->handle != h) continue;
+        if (a->gone.empty()) return a.get();
+        const std::string m = "agent " + h + " is gone: " + a->gone;
+        Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
+        Tcl_SetErrorCode(interp, "ASNA", "GONE", h.c_str(), nullptr);
+        return nullptr;
+    }
+    const std::string m = "no agent named \"" + h + "\" (ASNA-agents lists them)";
+    Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
+    Tcl_SetErrorCode(interp, "ASNA", "UNKNOWN", h.c_str(), nullptr);
+    return nullptr;
+}
+
+std::vector<const Agent*> Manager::live() const {
+    std::vector<const Agent*> out;
+    for (const auto& [n, a] : agents_) {
+        if (a->gone.empty()) out.push_back(a.get());
+    }
+    return out;
+}
+
+Agent* Manager::by_tag(Link* link, std::uint32_t tag) {
+    auto it = tags_.find({link, tag});
+    return it == tags_.end() ? nullptr : it->second;
+}
+
+void Manager::on_message(Link* link, const appcom::Frame& f) {
+    handle_agent_message(*this, by_tag(link, f.destination), *link, f);
+}
+
+// Other agents, on other registries, carry on.
+void Manager::on_close(Link* link, const std::string& why) {
+    int count = 0;
+    for (auto& [n, a] : agents_) {
+        if (a->link.get() == link && a->gone.empty()) {
+            retire(*a, why);
+            ++count;
+        }
+    }
+    if (count > 0) std::fprintf(stderr, "asna: %s (%d agents gone)\n", why.c_str(), count);
+}
+
+void Manager::record(Link* link, const appcom::Frame& f, bool sent) {
+    const std::uint32_t tag = sent ? f.source : f.destination;
+    const Agent* a = tag == 0 ? nullptr : by_tag(link, tag);
+    std::string text = f.payload;
+    if (f.has(appcom::kReply)) text = (f.has(appcom::kError) ? "error: " : "reply: ") + text;
+    history_.add({now_seconds(), sent ? "sent" : "received",
+                  a != nullptr ? a->handle : (tag == 0 ? "-" : "tag" + std::to_string(tag)), text});
+}
+
+}  // namespace asna

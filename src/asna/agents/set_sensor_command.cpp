@@ -1,0 +1,32 @@
+// ASNA-set-sensor handle value: the sensor agent reports a new value for its proposition and
+// returns once the registry has it.
+#include "command_support.hpp"
+#include "commands.hpp"
+#include "manager.hpp"
+
+namespace asna {
+
+int set_sensor_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+    if (objc != 3) {
+        Tcl_WrongNumArgs(interp, 1, objv, "handle value");
+        return TCL_ERROR;
+    }
+    Agent* a = static_cast<Manager*>(data)->find(interp, objv[1]);
+    if (a == nullptr || require_role(interp, *a, Role::sensor, "ASNA-set-sensor") != TCL_OK) {
+        return TCL_ERROR;
+    }
+    const std::string value = Tcl_GetString(objv[2]);
+    if (value.empty()) return fail(interp, "ASNA-set-sensor: empty value for " + a->proposition);
+    Tcl_Obj* pv[2] = {Tcl_NewStringObj(a->proposition.c_str(), -1), objv[2]};
+    Tcl_Obj* words[2] = {Tcl_NewStringObj("ASNR-update-sensor-value", -1), Tcl_NewListObj(2, pv)};
+    Tcl_Obj* cmd = Tcl_NewListObj(2, words);
+    Tcl_IncrRefCount(cmd);
+    const int code = agent_request(interp, *a, cmd);
+    Tcl_DecrRefCount(cmd);
+    if (code != TCL_OK) return code;
+    a->value = value;
+    Tcl_ResetResult(interp);
+    return TCL_OK;
+}
+
+}  // namespace asna

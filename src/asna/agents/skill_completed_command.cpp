@@ -1,0 +1,28 @@
+// ASNA-skill-completed handle: the skill agent tells the registry it has finished, whatever
+// the world made of it; returns once the registry has it.
+#include "command_support.hpp"
+#include "commands.hpp"
+#include "manager.hpp"
+
+namespace asna {
+
+int skill_completed_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+    if (objc != 2) {
+        Tcl_WrongNumArgs(interp, 1, objv, "handle");
+        return TCL_ERROR;
+    }
+    Agent* a = static_cast<Manager*>(data)->find(interp, objv[1]);
+    if (a == nullptr || require_role(interp, *a, Role::skill, "ASNA-skill-completed") != TCL_OK) {
+        return TCL_ERROR;
+    }
+    Tcl_Obj* words[2] = {Tcl_NewStringObj("ASNR-mark-skill-as-completed", -1),
+                         Tcl_NewStringObj(a->skill.c_str(), -1)};
+    Tcl_Obj* cmd = Tcl_NewListObj(2, words);
+    Tcl_IncrRefCount(cmd);
+    const int code = agent_request(interp, *a, cmd);
+    Tcl_DecrRefCount(cmd);
+    if (code == TCL_OK) Tcl_ResetResult(interp);
+    return code;
+}
+
+}  // namespace asna

@@ -1,0 +1,72 @@
+// The agent commands' argument checks and failures that need no daemon.
+#include <catch2/catch.hpp>
+
+#include "tcl_session.hpp"
+
+TEST_CASE("ASNA- commands check their arguments") {
+    TclSession s;
+    CHECK(s.error("ASNA-become-sensor h 9500 r p") ==
+          "wrong # args: should be \"ASNA-become-sensor host port registry proposition value ?-init script?\"");
+    CHECK(s.error("ASNA-become-goal") ==
+          "wrong # args: should be \"ASNA-become-goal host port registry proposition value ?-init script?\"");
+    CHECK(s.error("ASNA-become-skill h 9500 r s {}") ==
+          "wrong # args: should be \"ASNA-become-skill host port registry name condition-list add-list "
+          "?delete-list? ?-body script? ?-max-invocations n? ?-init script?\"");
+    CHECK(s.error("ASNA-become-unregistered-agent h 9500") ==
+          "wrong # args: should be \"ASNA-become-unregistered-agent host port registry ?-on-tick script? ?-init script?\"");
+    CHECK(s.error("ASNA-send agent1") == "wrong # args: should be \"ASNA-send handle command\"");
+    CHECK(s.error("ASNA-set-sensor agent1") == "wrong # args: should be \"ASNA-set-sensor handle value\"");
+    CHECK(s.error("ASNA-skill-completed") == "wrong # args: should be \"ASNA-skill-completed handle\"");
+    CHECK(s.error("ASNA-disable a b") == "wrong # args: should be \"ASNA-disable handle\"");
+    CHECK(s.error("ASNA-enable") == "wrong # args: should be \"ASNA-enable handle\"");
+    CHECK(s.error("ASNA-kill") == "wrong # args: should be \"ASNA-kill handle\"");
+    CHECK(s.error("ASNA-agents x") == "wrong # args: should be \"ASNA-agents ?-long?\"");
+    CHECK(s.error("ASNA-history a b") == "wrong # args: should be \"ASNA-history ?handle?\"");
+}
+
+TEST_CASE("ASNA- commands name what was wrong") {
+    TclSession s;
+    CHECK(s.error("ASNA-become-sensor h 0 r p T") ==
+          "bad daemon port \"0\": expected an integer from 1 to 65535");
+    CHECK(s.error("ASNA-become-sensor h x r p T") ==
+          "bad daemon port \"x\": expected an integer from 1 to 65535");
+    CHECK(s.error("ASNA-become-sensor {} 9500 r p T") == "empty daemon host");
+    CHECK(s.error("ASNA-become-sensor h 9500 r p T -bogus 1") == "bad option \"-bogus\": must be one of -init");
+    CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T}} {} -max-invocations 0") ==
+          "bad -max-invocations \"0\": expected a positive integer");
+    CHECK(s.error("ASNA-become-skill h 9500 r s {{a T} {b}} {{b T}}") ==
+          "malformed condition list \"{a T} {b}\": expected a list of {proposition value} pairs");
+    CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T} c}") ==
+          "malformed add list \"{b T} c\": expected a list of {proposition value} pairs");
+    CHECK(s.error("ASNA-send agent7 {ASNR-spread-for 1}") ==
+          "no agent named \"agent7\" (ASNA-agents lists them)");
+    CHECK(s.error("ASNA-set-sensor nobody T") == "no agent named \"nobody\" (ASNA-agents lists them)");
+    CHECK(s.eval("ASNA-agents") == "");
+}
+
+TEST_CASE("ASN_DAEMON sets the default daemon address for scripts") {
+    {
+        EnvVar unset("ASN_DAEMON", nullptr);
+        TclSession s;
+        CHECK(s.eval("list $::asna::daemon_host $::asna::daemon_port") == "127.0.0.1 9500");
+    }
+    {
+        EnvVar set("ASN_DAEMON", "localhost:9612");
+        TclSession s;
+        CHECK(s.eval("list $::asna::daemon_host $::asna::daemon_port") == "localhost 9612");
+    }
+    {
+        EnvVar bad("ASN_DAEMON", "nonsense");
+        Tcl_Interp* interp = Tcl_CreateInterp();
+        CHECK(asna::register_agent_commands(interp) == TCL_ERROR);
+        CHECK_THAT(Tcl_GetStringResult(interp), Catch::Contains("ASN_DAEMON=nonsense is not a daemon address"));
+        Tcl_DeleteInterp(interp);
+    }
+}
+
+TEST_CASE("A daemon that cannot be reached is a clear error") {
+    TclSession s;
+    const std::string e = s.error("ASNA-become-sensor no-such-host.invalid 9500 r p T");
+    CHECK_THAT(e, Catch::StartsWith("cannot reach the daemon at no-such-host.invalid:9500: "));
+    CHECK(s.eval("ASNA-agents") == "");
+}

@@ -1,0 +1,60 @@
+#pragma once
+// A Tcl interpreter with asna's agent commands, as asna's main interpreter has them.
+#include <cstdlib>
+#include <string>
+
+#include <tcl.h>
+
+#include "asna/agents.hpp"
+
+// Sets (or, with nullptr, unsets) an environment variable for the life of the object.
+struct EnvVar {
+    std::string name;
+    bool had = false;
+    std::string old;
+    EnvVar(const char* n, const char* value) : name(n) {
+        const char* o = std::getenv(n);
+        had = o != nullptr;
+        if (had) old = o;
+        if (value != nullptr) setenv(n, value, 1);
+        else unsetenv(n);
+    }
+    ~EnvVar() {
+        if (had) setenv(name.c_str(), old.c_str(), 1);
+        else unsetenv(name.c_str());
+    }
+};
+
+struct TclSession {
+    Tcl_Interp* interp;
+
+    TclSession() {
+        // asnd is found beside the running executable, as beside asna.
+        static const bool found = [] {
+            Tcl_FindExecutable(ASN_BIN_DIR "/asna-agents");
+            return true;
+        }();
+        (void)found;
+        interp = Tcl_CreateInterp();
+        if (asna::register_agent_commands(interp) != TCL_OK) {
+            throw std::runtime_error(Tcl_GetStringResult(interp));
+        }
+    }
+    ~TclSession() { Tcl_DeleteInterp(interp); }
+    TclSession(const TclSession&) = delete;
+    TclSession& operator=(const TclSession&) = delete;
+
+    int run(const std::string& script) { return Tcl_EvalEx(interp, script.c_str(), -1, TCL_EVAL_GLOBAL); }
+    std::string result() const { return Tcl_GetStringResult(interp); }
+
+    // The result of a script that must succeed; throws with the error otherwise.
+    std::string eval(const std::string& script) {
+        if (run(script) != TCL_OK) throw std::runtime_error(script + ": " + result());
+        return result();
+    }
+    // The message of a script that must fail.
+    std::string error(const std::string& script) {
+        if (run(script) == TCL_OK) return "(no error; result: " + result() + ")";
+        return result();
+    }
+};

@@ -25,7 +25,7 @@ void sensor_block(const Network::Impl& m, Id p, std::string& out) {
     out += "    proposition = " + pr.name + " has no sensor\n";
   static const char* tag[3] = {"sk_c", "sk_a", "sk_d"};
   for (int k = 0; k < 3; ++k) {
-    std::vector<Ref> l = pr.list[k];
+    std::vector<Ref> l = m.lists[k][p];
     if (l.empty()) {
       out += std::string("  ") + tag[k] + " list is empty.\n";
       continue;
@@ -90,7 +90,7 @@ std::string Network::describe() const {
   bool header = false;
   for (Id p = 0; p < m.props.size(); ++p) {
     const Prop& pr = m.props[p];
-    if (pr.has_sensor || (pr.list[kCond].empty() && pr.list[kAdd].empty() && pr.list[kDel].empty()))
+    if (pr.has_sensor || (m.lists[kCond][p].empty() && m.lists[kAdd][p].empty() && m.lists[kDel][p].empty()))
       continue;
     if (!header) out += "propositions no sensor measures:\n";
     header = true;

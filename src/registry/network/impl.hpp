@@ -57,7 +57,6 @@ struct Prop {
   Id sensor_value = kNone;  // kNone when no sensor: never equal to an entry's value
   Id sensor_pv = kNone;     // pv id of (this, sensor_value), kNone when unknown
   double sensor_weight = 1.0;
-  std::vector<Ref> list[4];   // C(p), A(p), D(p), E(p) (effects: distinct per skill)
   std::uint32_t effect_skills = 0;  // skills with at least one effect on p
 };
 
@@ -107,6 +106,9 @@ struct Network::Impl {
   NameMap<Id> prop_ids;
   NameMap<Id> value_ids;
   std::vector<Prop> props;
+  // C(p), A(p), D(p), E(p) (effects: distinct per skill), by proposition; kept
+  // apart from Prop so the step's random look-ups touch small headers only.
+  std::vector<std::vector<Ref>> lists[4];
   std::vector<Id> sval;  // props[p].sensor_value, contiguous for the step's truth tests
   std::vector<std::string> values;
   std::unordered_map<std::uint64_t, Id> pv_ids;

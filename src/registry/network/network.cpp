@@ -36,6 +36,7 @@ Id Network::Impl::intern_prop(std::string_view name) {
   prop_ids.emplace(std::string(name), id);
   prop_stamp.push_back(0);
   sval.push_back(kNone);
+  for (auto& l : lists) l.emplace_back();
   return id;
 }
 

@@ -68,7 +68,7 @@ Status Network::register_skill(const SkillSpec& spec) {
   for (int k = 0; k < 4; ++k)
     for (Id i = 0; i < sk.list[k].size(); ++i) {
       Entry& e = sk.list[k][i];
-      auto& pl = m.props[e.prop].list[k];
+      auto& pl = m.lists[k][e.prop];
       e.pos = static_cast<Id>(pl.size());
       pl.push_back(Ref{slot, i, e.value});
       ++counter(m.pvs[e.pv], k);
@@ -125,7 +125,7 @@ Status Network::amputate(std::string_view name) {
   for (int k = 0; k < 4; ++k)
     for (const Entry& e : sk.list[k]) {
       --counter(m.pvs[e.pv], k);
-      auto& pl = m.props[e.prop].list[k];
+      auto& pl = m.lists[k][e.prop];
       Ref last = pl.back();
       pl[e.pos] = last;
       m.skills[last.slot].list[k][last.entry].pos = e.pos;
@@ -154,7 +154,7 @@ Status Network::amputate(std::string_view name) {
     m.skills[slot] = std::move(m.skills[last]);
     Skill& moved = m.skills[slot];
     for (int k = 0; k < 4; ++k)
-      for (const Entry& e : moved.list[k]) m.props[e.prop].list[k][e.pos].slot = slot;
+      for (const Entry& e : moved.list[k]) m.lists[k][e.prop][e.pos].slot = slot;
     m.slot_of[moved.id] = slot;
     auto move_one = [&](auto& v) { v[slot] = v[last]; };
     move_one(m.act);

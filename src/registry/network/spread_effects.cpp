@@ -25,20 +25,20 @@ void Network::Impl::spread_effects(bool report) {
     const Prop& pr = props[p];
     if (pr.sensor_pv == kNone || pvs[pr.sensor_pv].cond == 0) continue;
     const double base = pr.sensor_weight * P.phi / pvs[pr.sensor_pv].cond;
-    for (const Ref& r : pr.list[kCond]) {
+    for (const Ref& r : lists[kCond][p]) {
       if (r.value != pr.sensor_value || off[r.slot]) continue;
       const double amt = base / nc[r.slot];
       in[r.slot] += amt;
       if (report) emit(FlowKind::state, pr.name, r.slot, amt, pr.name, values[r.value]);
     }
-    last_visits += pr.list[kCond].size();
+    last_visits += lists[kCond][p].size();
   }
 
   // Goals not yet achieved feed their achievers; achieved ones take from
   // every skill with an effect that would undo them (once per skill).
   for (const Goal& g : goals) {
     const Prop& pr = props[g.prop];
-    const auto& E = pr.list[kEff];
+    const auto& E = lists[kEff][g.prop];
     if (pr.sensor_value != g.value) {
       if (pvs[g.pv].effect == 0) continue;
       const double base = g.weight * P.gamma / pvs[g.pv].effect;
@@ -75,7 +75,7 @@ void Network::Impl::spread_effects(bool report) {
         // Backward: to every other skill with the false condition as an effect.
         for (const Entry& e : sx.list[kCond]) {
           if (is_true(e) || pvs[e.pv].effect == 0) continue;
-          const auto& E = props[e.prop].list[kEff];
+          const auto& E = lists[kEff][e.prop];
           const double base = ax / pvs[e.pv].effect;
           for (const Ref& r : E) {
             if (r.value != e.value || r.slot == x || off[r.slot]) continue;
@@ -90,7 +90,7 @@ void Network::Impl::spread_effects(bool report) {
         // Forward: to every other skill with the not-yet-true effect as a condition.
         for (const Entry& e : sx.list[kEff]) {
           if (is_true(e) || pvs[e.pv].cond == 0) continue;
-          const auto& C = props[e.prop].list[kCond];
+          const auto& C = lists[kCond][e.prop];
           const double base = ax * fwd / pvs[e.pv].cond;
           for (const Ref& r : C) {
             if (r.value != e.value || r.slot == x || off[r.slot]) continue;
@@ -124,7 +124,7 @@ void Network::Impl::spread_effects(bool report) {
       if (!is_true(e)) continue;
       const std::uint32_t u = undoers(e.prop, e.pv);
       if (u == 0) continue;
-      const auto& E = props[e.prop].list[kEff];
+      const auto& E = lists[kEff][e.prop];
       const double base = ax * con / u;
       const std::uint32_t st2 = next_stamp();
       for (const Ref& r : E) {

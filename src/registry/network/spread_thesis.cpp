@@ -19,7 +19,7 @@ void Network::Impl::spread_thesis(bool report) {
   // Input from the state: phi / #C(p) / #c_x per true condition.
   for (Id p : sensors) {
     const Prop& pr = props[p];
-    const auto& C = pr.list[kCond];
+    const auto& C = lists[kCond][p];
     if (C.empty()) continue;
     const double base = pr.sensor_weight * P.phi / static_cast<double>(C.size());
     for (const Ref& r : C) {
@@ -38,23 +38,23 @@ void Network::Impl::spread_thesis(bool report) {
     const PvCounts& c = pvs[g.pv];
     if (c.add > 0) {
       const double base = g.weight * P.gamma / c.add;
-      for (const Ref& r : pr.list[kAdd]) {
+      for (const Ref& r : lists[kAdd][g.prop]) {
         if (r.value != g.value) continue;
         const double amt = base / na[r.slot];
         in[r.slot] += amt;
         if (report) emit(FlowKind::goal, pr.name, r.slot, amt, pr.name, values[g.value]);
       }
-      last_visits += pr.list[kAdd].size();
+      last_visits += lists[kAdd][g.prop].size();
     }
     if (c.del > 0 && pr.sensor_value == g.value) {
       const double base = g.weight * P.delta / c.del;
-      for (const Ref& r : pr.list[kDel]) {
+      for (const Ref& r : lists[kDel][g.prop]) {
         if (r.value != g.value) continue;
         const double amt = std::min(base / nd[r.slot], a[r.slot]);
         in[r.slot] -= amt;
         if (report) emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
       }
-      last_visits += pr.list[kDel].size();
+      last_visits += lists[kDel][g.prop].size();
     }
   }
 
@@ -68,7 +68,7 @@ void Network::Impl::spread_thesis(bool report) {
         // Backward: to every add entry on the proposition of a false condition.
         for (const Entry& e : sx.list[kCond]) {
           if (is_true(e)) continue;
-          const auto& A = props[e.prop].list[kAdd];
+          const auto& A = lists[kAdd][e.prop];
           if (A.empty()) continue;
           const double base = ax / static_cast<double>(A.size());
           for (const Ref& r : A) {
@@ -83,7 +83,7 @@ void Network::Impl::spread_thesis(bool report) {
         // Forward: to every condition entry on the proposition of a false add entry.
         for (const Entry& e : sx.list[kAdd]) {
           if (is_true(e)) continue;
-          const auto& C = props[e.prop].list[kCond];
+          const auto& C = lists[kCond][e.prop];
           if (C.empty()) continue;
           const double base = ax * fwd / static_cast<double>(C.size());
           for (const Ref& r : C) {
@@ -116,7 +116,7 @@ void Network::Impl::spread_thesis(bool report) {
     touched.clear();
     for (const Entry& e : sx.list[kCond]) {
       if (!is_true(e)) continue;
-      const auto& D = props[e.prop].list[kDel];
+      const auto& D = lists[kDel][e.prop];
       if (D.empty()) continue;
       const double base = ax * con / static_cast<double>(D.size());
       for (const Ref& r : D) {

@@ -1,0 +1,148 @@
+// asn-log flows RUN --step N [--to S]: every activation transfer of one
+// step, grouped by kind, with the proposition each went through, then the
+// ranking that decided the selection: "why was this skill chosen?".
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "flow_kinds.hpp"
+#include "run_reader.hpp"
+
+namespace asn::logtool {
+
+namespace {
+
+const char* kHelp =
+    "usage: asn-log flows RUN --step N [--to S]\n"
+    "Every flow of step N grouped by kind (state, goals, protected goals, backward,\n"
+    "forward, followers, conflicters): source, target, amount (+ gained, - taken away)\n"
+    "and the proposition it went through. Then each skill's gains, losses and\n"
+    "activation, ranked, with the threshold the selection compared them with.\n"
+    "  --step N   the step to explain (required)\n"
+    "  --to S     only the flows into skill S\n";
+
+struct Totals {
+  double gained = 0, lost = 0;
+};
+
+void print_flows(const StepRecord& s, const std::string& only_to, RunReader& reader) {
+  std::size_t width = 4;
+  for (const auto& f : s.flows) width = std::max(width, f.from.size() + f.to.size() + 4);
+  for (auto kind : kFlowKinds) {
+    std::vector<const FlowRecord*> mine;
+    for (const auto& f : s.flows)
+      if (parse_kind(f.kind) == kind && (only_to.empty() || f.to == only_to)) mine.push_back(&f);
+    if (mine.empty()) continue;
+    std::printf("%s:\n", std::string(heading(kind)).c_str());
+    for (const FlowRecord* f : mine) {
+      std::string from = f->from;
+      if (!f->value.empty()) from += " = " + f->value;  // goals name their value
+      std::string link = from + (takes_away(kind) ? " -| " : " -> ") + f->to;
+      std::string via = f->via.empty() ? "" : "  via " + f->via;
+      std::printf("  %-*s %c%-14.6f%s\n", static_cast<int>(width), link.c_str(),
+                  takes_away(kind) ? '-' : '+', f->amount, via.c_str());
+    }
+  }
+  for (const auto& f : s.flows)
+    if (!parse_kind(f.kind)) reader.complain(s.line, "unknown flow kind '" + f.kind + "'");
+}
+
+void print_ranking(const StepRecord& s, const std::string& only_to, double threshold_in_force) {
+  std::map<std::string, Totals, std::less<>> totals;
+  for (const auto& f : s.flows) {
+    auto kind = parse_kind(f.kind);
+    if (!kind) continue;
+    (takes_away(*kind) ? totals[f.to].lost : totals[f.to].gained) += f.amount;
+  }
+  std::vector<Level> ranked = final_levels(s);
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const Level& a, const Level& b) { return a.activation > b.activation; });
+  std::size_t width = 5;
+  for (const auto& l : ranked) width = std::max(width, l.skill.size());
+  std::printf("\nactivation (ranked after decay; flows use the previous step's levels):\n");
+  std::printf("  %-*s %12s %12s %14s %14s\n", static_cast<int>(width), "skill", "gained", "lost",
+              "before decay", "after decay");
+  for (const auto& l : ranked) {
+    if (!only_to.empty() && l.skill != only_to) continue;
+    double before = 0;
+    for (const auto& b : s.before)
+      if (b.skill == l.skill) before = b.activation;
+    const Totals& t = totals[l.skill];
+    std::string after = s.decayed ? short_number(l.activation) : "(no decay)";
+    std::printf("  %-*s %12s %12s %14s %14s%s\n", static_cast<int>(width), l.skill.c_str(),
+                ("+" + short_number(t.gained)).c_str(), ("-" + short_number(t.lost)).c_str(),
+                short_number(before).c_str(), after.c_str(),
+                l.skill == s.selected ? "  <- selected" : "");
+  }
+  std::printf("\nthreshold in force: %s; ", short_number(threshold_in_force).c_str());
+  if (s.selected.empty())
+    std::printf("nothing selected (no executable skill reached it); threshold lowered to %s\n",
+                short_number(s.threshold).c_str());
+  else
+    std::printf("selected %s, the most active executable skill at or above it; threshold reset "
+                "to %s\n",
+                s.selected.c_str(), short_number(s.threshold).c_str());
+}
+
+}  // namespace
+
+int cmd_flows(const Words& words) {
+  Args args = parse_args(words, {{"--step", true}, {"--to", true}});
+  if (args.help) {
+    std::cout << kHelp;
+    return kOk;
+  }
+  expect_positional(args, 1, "RUN");
+  if (!args.has("--step")) throw UsageError("--step N is required");
+  std::uint64_t wanted = args.number("--step", 0);
+  std::string only_to = args.value("--to");
+  RunReader reader(resolve_run(args.positional[0]));
+
+  double threshold = 45.0;  // in force for the next step
+  std::uint64_t last = 0;
+  StepRecord s;
+  bool found = false;
+  auto params = [&](const Record& rec) {
+    auto v = rec.json.find("value");
+    if (rec.type == "param" && text_of(rec.json, "name") == "theta" && v != rec.json.end() &&
+        v->is_number())
+      threshold = v->get<double>();
+  };
+  while (next_step(reader, s, params)) {
+    last = s.step;
+    if (s.step == wanted) {
+      found = true;
+      break;
+    }
+    threshold = s.threshold;
+  }
+  if (!found) {
+    std::cerr << "asn-log: " << reader.path() << ": no step " << wanted << " in this run"
+              << (last ? " (its last step is " + std::to_string(last) + ")" : "") << '\n';
+    return kFailure;
+  }
+  if (!s.has_flows) {
+    std::cerr << "asn-log: " << reader.path() << ':' << s.line << ": step " << wanted
+              << " has no flows: the registry wrote this trace without them\n";
+    return kFailure;
+  }
+  bool known = only_to.empty();
+  for (const auto& l : s.before) known = known || l.skill == only_to;
+  if (!known) {
+    std::cerr << "asn-log: " << reader.path() << ": no skill '" << only_to << "' at step "
+              << wanted << '\n';
+    return kFailure;
+  }
+  std::printf("step %llu of %s%s\n", static_cast<unsigned long long>(wanted), reader.path().c_str(),
+              only_to.empty() ? "" : (", flows into " + only_to).c_str());
+  print_flows(s, only_to, reader);
+  print_ranking(s, only_to, threshold);
+  return finish(reader.errors());
+}
+
+}  // namespace asn::logtool

@@ -1,0 +1,80 @@
+// asn-log: reads the JSONL traces registries write and tells their story,
+// prints steps and flows, draws plots and network pictures, compares runs.
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <asn/version.hpp>
+
+#include "cli.hpp"
+#include "commands.hpp"
+
+namespace {
+
+using namespace asn::logtool;
+
+const char* kUsageText =
+    "usage: asn-log COMMAND RUN [options]\n"
+    "Inspects a registry's JSONL trace. RUN is a .jsonl file or a registry name,\n"
+    "read as $ASN_LOG_DIR/NAME.jsonl (default ./asn-logs/NAME.jsonl).\n"
+    "\n"
+    "commands:\n"
+    "  summary RUN                              the story of the run, per-skill figures\n"
+    "  steps RUN [--from N] [--to M] [--skill S]  thesis-style text of some steps\n"
+    "  flows RUN --step N [--to S]              every flow of one step, by kind\n"
+    "  plot RUN -o FILE.png|.svg [--skill S]    activation over time (gnuplot)\n"
+    "  graph RUN -o FILE.png|.svg|.dot [--step N]  the skill network (Graphviz)\n"
+    "  diff RUN1 RUN2                           first step where two runs diverge\n"
+    "\n"
+    "'asn-log COMMAND --help' describes each. Exit status: 0 ok, 1 failure (diff: the\n"
+    "runs differ), 2 usage error (diff: trouble). A malformed line is reported as\n"
+    "FILE:LINE on stderr and skipped; the command finishes with the rest, then exits 1.\n"
+    "  --version   print the version\n";
+
+struct Command {
+  const char* name;
+  int (*run)(const Words&);
+};
+
+const Command kCommands[] = {{"summary", cmd_summary}, {"steps", cmd_steps}, {"flows", cmd_flows},
+                             {"plot", cmd_plot},       {"graph", cmd_graph}, {"diff", cmd_diff}};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::ios::sync_with_stdio(true);
+  if (argc < 2) {
+    std::cerr << kUsageText;
+    return kUsage;
+  }
+  std::string first = argv[1];
+  if (first == "--help" || first == "-h" || first == "help") {
+    std::cout << kUsageText;
+    return kOk;
+  }
+  if (first == "--version") {
+    std::cout << "asn-log " << asn::kVersion << '\n';
+    return kOk;
+  }
+  for (const auto& c : kCommands) {
+    if (first != c.name) continue;
+    Words words(argv + 2, argv + argc);
+    try {
+      return c.run(words);
+    } catch (const UsageError& e) {
+      std::cerr << "asn-log " << c.name << ": " << e.what() << "\nTry 'asn-log " << c.name
+                << " --help'.\n";
+      return kUsage;
+    } catch (const Failure& e) {
+      std::cerr << "asn-log: " << e.what() << '\n';
+      return kFailure;
+    } catch (const std::exception& e) {
+      std::cerr << "asn-log " << c.name << ": " << e.what() << '\n';
+      return kFailure;
+    }
+  }
+  std::cerr << "asn-log: unknown command '" << first << "'\n" << kUsageText;
+  return kUsage;
+}

@@ -1,0 +1,159 @@
+// Streaming JSONL: one getline, one parse, one record.
+#include "run_reader.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "cli.hpp"
+
+namespace asn::logtool {
+
+std::string resolve_run(std::string_view run) {
+  std::string s(run);
+  if (s.ends_with(".jsonl") || s.find('/') != std::string::npos) return s;
+  std::ifstream probe(s);
+  if (probe) return s;
+  const char* dir = std::getenv("ASN_LOG_DIR");
+  std::string base = dir && *dir ? dir : "./asn-logs";
+  return base + "/" + s + ".jsonl";
+}
+
+RunReader::RunReader(std::string path, bool skip_flows)
+    : path_(std::move(path)), in_(path_, std::ios::binary), skip_flows_(skip_flows) {
+  if (!in_) throw Failure("cannot open " + path_ + ": no such run (a .jsonl file, or a name in "
+                          "$ASN_LOG_DIR, default ./asn-logs)");
+}
+
+void RunReader::complain(std::uint64_t line, std::string_view why) {
+  ++errors_;
+  std::cerr << "asn-log: " << path_ << ':' << line << ": " << why << '\n';
+}
+
+// nlohmann's messages start with "[json.exception.parse_error.101] parse
+// error at line 1, column 7: "; keep only the column and the reason.
+static std::string parse_message(const char* what) {
+  std::string m = what;
+  if (auto col = m.find("column "); col != std::string::npos) m = m.substr(col);
+  return "malformed JSON at " + m;
+}
+
+bool RunReader::next(Record& rec) {
+  while (std::getline(in_, buf_)) {
+    ++line_no_;
+    bool truncated = in_.eof();  // the last line had no newline
+    if (!buf_.empty() && buf_.back() == '\r') buf_.pop_back();
+    if (buf_.find_first_not_of(" \t") == std::string::npos) continue;
+    try {
+      if (skip_flows_) {
+        auto drop_flows = [](int depth, Json::parse_event_t ev, Json& parsed) {
+          return !(depth == 1 && ev == Json::parse_event_t::key && parsed == "flows");
+        };
+        rec.json = Json::parse(buf_, drop_flows);
+      } else {
+        rec.json = Json::parse(buf_);
+      }
+    } catch (const Json::parse_error& e) {
+      complain(line_no_, (truncated ? "truncated record (the file ends mid-line): " : "") +
+                             parse_message(e.what()));
+      continue;
+    }
+    const Json& j = rec.json;
+    if (!j.is_object()) {
+      complain(line_no_, "a record must be a JSON object");
+      continue;
+    }
+    auto type = j.find("type");
+    if (type == j.end() || !type->is_string()) {
+      complain(line_no_, "record has no string \"type\"");
+      continue;
+    }
+    auto step = j.find("step");
+    if (step == j.end() || !step->is_number_unsigned()) {
+      complain(line_no_, "record has no whole-number \"step\"");
+      continue;
+    }
+    rec.type = type->get<std::string>();
+    rec.step = step->get<std::uint64_t>();
+    rec.line = line_no_;
+    return true;
+  }
+  return false;
+}
+
+std::string text_of(const Json& j, const char* key) {
+  auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+static std::string levels(const Json& j, const char* field, std::vector<Level>& out) {
+  out.clear();
+  if (!j.is_object()) return std::string("\"") + field + "\" is not an object of skill levels";
+  for (const auto& [name, v] : j.items()) {
+    if (!v.is_number())
+      return std::string("\"") + field + "\" level of skill '" + name + "' is not a number";
+    out.push_back({name, v.get<double>()});
+  }
+  return {};
+}
+
+static std::string text_field(const Json& f, const char* key, std::string& out, bool required) {
+  auto it = f.find(key);
+  if (it == f.end() || it->is_null()) {
+    out.clear();
+    return required ? std::string("flow has no \"") + key + "\"" : std::string();
+  }
+  if (!it->is_string()) return std::string("flow \"") + key + "\" is not a string";
+  out = it->get<std::string>();
+  return {};
+}
+
+std::string parse_step(const Json& j, StepRecord& out) {
+  out.step = j.at("step").get<std::uint64_t>();
+  auto before = j.find("before");
+  if (before == j.end()) return "no \"before\"";
+  if (auto why = levels(*before, "before", out.before); !why.empty()) return why;
+  auto after = j.find("after");
+  if (after == j.end()) return "no \"after\"";
+  out.decayed = !after->is_null();
+  out.after.clear();
+  if (out.decayed)
+    if (auto why = levels(*after, "after", out.after); !why.empty()) return why;
+  auto selected = j.find("selected");
+  if (selected == j.end() || !(selected->is_null() || selected->is_string()))
+    return "\"selected\" must be a skill name or null";
+  out.selected = selected->is_null() ? std::string() : selected->get<std::string>();
+  auto threshold = j.find("threshold");
+  if (threshold == j.end() || !threshold->is_number()) return "\"threshold\" is not a number";
+  out.threshold = threshold->get<double>();
+  out.flows.clear();
+  auto flows = j.find("flows");
+  out.has_flows = flows != j.end();
+  if (!out.has_flows) return {};
+  if (!flows->is_array()) return "\"flows\" is not an array";
+  for (const auto& f : *flows) {
+    if (!f.is_object()) return "a flow is not an object";
+    FlowRecord r;
+    for (auto [key, dst, required] : {std::tuple{"kind", &r.kind, true}, {"from", &r.from, true},
+                                      {"to", &r.to, true}, {"via", &r.via, false},
+                                      {"value", &r.value, false}})
+      if (auto why = text_field(f, key, *dst, required); !why.empty()) return why;
+    auto amount = f.find("amount");
+    if (amount == f.end() || !amount->is_number()) return "flow \"amount\" is not a number";
+    r.amount = amount->get<double>();
+    out.flows.push_back(std::move(r));
+  }
+  return {};
+}
+
+const std::vector<Level>& final_levels(const StepRecord& s) {
+  return s.decayed ? s.after : s.before;
+}
+
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace asn::logtool

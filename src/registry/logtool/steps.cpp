@@ -1,0 +1,152 @@
+// asn-log steps RUN [--from N] [--to M] [--skill S ...]: the thesis-style
+// text of a range of steps, written by the logs library's own TextLog from
+// the trace's records, so the wording is the text log's.
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "asn/logs/text_log.hpp"
+#include "cli.hpp"
+#include "commands.hpp"
+#include "flow_kinds.hpp"
+#include "mirror.hpp"
+#include "run_reader.hpp"
+
+namespace asn::logtool {
+
+namespace {
+
+const char* kHelp =
+    "usage: asn-log steps RUN [--from N] [--to M] [--skill S]...\n"
+    "Prints steps N to M (default: all) as the thesis-style text log does:\n"
+    "'**** Time Step [N]:', one line per flow, the activations before and after decay,\n"
+    "the selection and the threshold, with the events between the steps.\n"
+    "  --from N    first step to print (events just before it included)\n"
+    "  --to M      last step to print\n"
+    "  --skill S   only flows from or to S, S's activation lines and S's own events;\n"
+    "              repeat for several skills\n";
+
+using asn::net::SkillLevel;
+
+class StepPrinter {
+ public:
+  StepPrinter(RunReader& reader, const Args& args)
+      : reader_(reader),
+        from_(args.number("--from", 1)),
+        to_(args.number("--to", UINT64_MAX)),
+        skills_(args.values("--skill").begin(), args.values("--skill").end()),
+        text_(std::cout) {
+    if (from_ > to_) throw UsageError("--from " + std::to_string(from_) + " is after --to " +
+                                      std::to_string(to_));
+  }
+
+  void event(const Record& rec) {
+    bool show = rec.step + 1 >= from_ && rec.step < to_ && concerns(rec);
+    auto& net = mirror_.net();
+    if (show) net.add_observer(&text_);
+    std::string why = mirror_.apply(rec);
+    if (show) net.remove_observer(&text_);
+    if (!why.empty() && rec.type != "param")
+      reader_.complain(rec.line, rec.type + " record: " + why);
+    if (!show) return;
+    const Json& j = rec.json;
+    if (rec.type == "command") {
+      text_.command(text_of(j, "command"));
+    } else if (rec.type == "completed") {
+      auto num = [&](const char* k) {
+        auto it = j.find(k);
+        return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
+      };
+      text_.on_completed(net, text_of(j, "skill"), num("before"), num("activation"),
+                         static_cast<int>(num("cur")), static_cast<int>(num("max")),
+                         static_cast<int>(num("true")), static_cast<int>(num("made")));
+    } else if (rec.type == "param" && !why.empty()) {
+      auto v = j.find("value");
+      text_.on_param(net, text_of(j, "name"),
+                     v == j.end() ? "" : v->is_string() ? v->get<std::string>() : v->dump());
+    }
+  }
+
+  void step(const StepRecord& s) {
+    if (s.step < from_ || s.step > to_) return;
+    const auto& net = mirror_.net();
+    text_.on_step_begin(net, s.step);
+    for (const auto& f : s.flows) {
+      auto kind = parse_kind(f.kind);
+      if (!kind) {
+        reader_.complain(s.line, "unknown flow kind '" + f.kind + "'");
+        continue;
+      }
+      if (wanted(f.from) || wanted(f.to)) text_.on_flow(net, to_flow(f, *kind));
+    }
+    auto before = levels(s.before), after = levels(s.after);
+    asn::net::StepReport r{s.step, before, after, s.decayed, s.selected, s.threshold,
+                           !s.selected.empty()};
+    text_.on_step_end(net, r);
+  }
+
+  bool past_end(std::uint64_t step) const { return step > to_; }
+
+  // Names given with --skill that the run never registered.
+  std::vector<std::string> unknown_skills() const {
+    std::vector<std::string> out;
+    for (const auto& s : skills_)
+      if (!mirror_.ever_registered(s)) out.push_back(s);
+    return out;
+  }
+
+ private:
+  bool wanted(std::string_view skill) const {
+    return skills_.empty() || skills_.count(std::string(skill));
+  }
+
+  // With --skill, events about other skills are left out.
+  bool concerns(const Record& rec) const {
+    if (skills_.empty()) return true;
+    const Json& j = rec.json;
+    if (rec.type == "register" || rec.type == "amputated")
+      return text_of(j, "agent") != "skill" || wanted(text_of(j, "name"));
+    if (rec.type == "completed" || rec.type == "disabled" || rec.type == "enabled")
+      return wanted(text_of(j, "skill"));
+    if (rec.type == "follower") return wanted(text_of(j, "from")) || wanted(text_of(j, "to"));
+    return true;
+  }
+
+  std::vector<SkillLevel> levels(const std::vector<Level>& ls) const {
+    std::vector<SkillLevel> out;
+    for (const auto& l : ls)
+      if (wanted(l.skill)) out.push_back({l.skill, l.activation});
+    return out;
+  }
+
+  RunReader& reader_;
+  std::uint64_t from_, to_;
+  std::set<std::string> skills_;
+  Mirror mirror_;
+  asn::logs::TextLog text_;
+};
+
+}  // namespace
+
+int cmd_steps(const Words& words) {
+  Args args = parse_args(words, {{"--from", true}, {"--to", true}, {"--skill", true}});
+  if (args.help) {
+    std::cout << kHelp;
+    return kOk;
+  }
+  expect_positional(args, 1, "RUN");
+  RunReader reader(resolve_run(args.positional[0]));
+  StepPrinter printer(reader, args);
+  StepRecord s;
+  while (next_step(reader, s, [&](const Record& rec) { printer.event(rec); })) {
+    if (printer.past_end(s.step)) break;  // steps only grow: stop reading
+    printer.step(s);
+  }
+  auto unknown = printer.unknown_skills();
+  for (const auto& name : unknown)
+    std::cerr << "asn-log: " << reader.path() << ": no skill '" << name << "' in this run\n";
+  return unknown.empty() ? finish(reader.errors()) : kFailure;
+}
+
+}  // namespace asn::logtool

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 
+#include <fcntl.h>
 #include <netdb.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -61,6 +62,9 @@ bool start_daemon(const std::string& host, std::uint16_t port, std::string& why)
         return false;
     }
     if (pid == 0) {
+        // asnd prints the address it listens on; that line is not the script's output.
+        const int null = ::open("/dev/null", O_WRONLY);
+        if (null >= 0) dup2(null, STDOUT_FILENO);
         execl(program.c_str(), program.c_str(), "--listen", listen.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }

@@ -1,0 +1,106 @@
+// Looking at the network and acting on agents by name.
+#include "asn/dispatcher/pv_list.hpp"
+#include "commands.hpp"
+
+namespace asn::reg {
+
+namespace {
+
+Registry& reg_of(ClientData cd) { return *static_cast<Registry*>(cd); }
+
+}  // namespace
+
+int ShowAgentCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  if (objc != 2) {
+    Tcl_WrongNumArgs(interp, 1, objv, "name");
+    return TCL_ERROR;
+  }
+  auto r = reg.net().describe_agent(Tcl_GetString(objv[1]));
+  if (!r.ok()) return cmd_error(interp, objv[0], r.error);
+  reg.show(*r.value);
+  return cmd_result(interp, *r.value);
+}
+
+int ShowNetworkCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  if (objc != 1) {
+    Tcl_WrongNumArgs(interp, 1, objv, "");
+    return TCL_ERROR;
+  }
+  std::string text = reg.net().describe();
+  reg.show(text);
+  return cmd_result(interp, text);
+}
+
+int AmputateCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  if (objc != 2) {
+    Tcl_WrongNumArgs(interp, 1, objv, "name");
+    return TCL_ERROR;
+  }
+  std::string name = Tcl_GetString(objv[1]);
+  for (Role r : {Role::skill, Role::sensor, Role::goal}) {
+    if (Agent* a = reg.agent_named(r, name)) {
+      reg.amputate_agent(a->id, "amputated by request");
+      return cmd_result(interp, "ok");
+    }
+  }
+  // Declared without an agent (a script, or a goal named by its pair).
+  if (reg.net().has_skill(name)) {
+    auto st = reg.net().amputate(name);
+    if (!st.ok()) return cmd_error(interp, objv[0], st.error);
+  } else if (reg.net().sensor_value(name)) {
+    auto st = reg.net().amputate_sensor(name);
+    if (!st.ok()) return cmd_error(interp, objv[0], st.error);
+  } else {
+    asn::net::PvPair pv;
+    std::string err;
+    if (!parse_pv_pair(interp, objv[1], pv, err) || !reg.net().remove_goal(pv.proposition, pv.value).ok()) {
+      return cmd_error(interp, objv[0], "no skill, sensor or goal named <" + name + ">");
+    }
+  }
+  return cmd_result(interp, "ok");
+}
+
+int DisableCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  if (objc != 2) {
+    Tcl_WrongNumArgs(interp, 1, objv, "skill-name");
+    return TCL_ERROR;
+  }
+  auto st = reg.net().disable(Tcl_GetString(objv[1]));
+  if (!st.ok()) return cmd_error(interp, objv[0], st.error);
+  return cmd_result(interp, "ok");
+}
+
+int EnableCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  if (objc != 2) {
+    Tcl_WrongNumArgs(interp, 1, objv, "skill-name");
+    return TCL_ERROR;
+  }
+  auto st = reg.net().enable(Tcl_GetString(objv[1]));
+  if (!st.ok()) return cmd_error(interp, objv[0], st.error);
+  return cmd_result(interp, "ok");
+}
+
+int ListAgentsCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  if (objc != 1) {
+    Tcl_WrongNumArgs(interp, 1, objv, "");
+    return TCL_ERROR;
+  }
+  // One {role name tag disabled} element per agent, in registration order.
+  Tcl_Obj* out = Tcl_NewListObj(0, nullptr);
+  for (const Agent* a : reg.agents_in_order()) {
+    Tcl_Obj* e[4] = {Tcl_NewStringObj(std::string(to_string(a->role)).c_str(), -1),
+                     Tcl_NewStringObj(a->name.c_str(), -1), Tcl_NewWideIntObj(a->tag),
+                     Tcl_NewBooleanObj(a->disabled)};
+    Tcl_ListObjAppendElement(nullptr, out, Tcl_NewListObj(4, e));
+  }
+  Tcl_SetObjResult(interp, out);
+  return TCL_OK;
+}
+
+}  // namespace asn::reg

@@ -1,0 +1,99 @@
+// ASNR-register-*: a new tag becomes an agent, or (in a script) a sensor,
+// goal or skill is declared directly.
+#include <cstring>
+
+#include "asn/dispatcher/pv_list.hpp"
+#include "asn/network/params.hpp"
+#include "commands.hpp"
+
+namespace asn::reg {
+
+namespace {
+
+Registry& reg_of(ClientData cd) { return *static_cast<Registry*>(cd); }
+
+}  // namespace
+
+int RegisterSensorCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  if (objc != 3) {
+    Tcl_WrongNumArgs(interp, 1, objv, "proposition value");
+    return TCL_ERROR;
+  }
+  std::string p = Tcl_GetString(objv[1]), v = Tcl_GetString(objv[2]);
+  if (!reg.script_mode() && reg.agent_named(Role::sensor, p)) {
+    return cmd_error(interp, objv[0], "a sensor agent for <" + p + "> is already registered");
+  }
+  auto st = reg.net().register_sensor(p, v);
+  if (!st.ok()) return cmd_error(interp, objv[0], st.error);
+  reg.add_agent(reg.caller(), Role::sensor, p, v);
+  return cmd_result(interp, "ok");
+}
+
+int RegisterGoalCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  if (objc != 3) {
+    Tcl_WrongNumArgs(interp, 1, objv, "proposition value");
+    return TCL_ERROR;
+  }
+  std::string p = Tcl_GetString(objv[1]), v = Tcl_GetString(objv[2]);
+  auto st = reg.net().register_goal(p, v);
+  if (!st.ok()) return cmd_error(interp, objv[0], st.error);
+  reg.add_agent(reg.caller(), Role::goal, p, v);
+  return cmd_result(interp, "ok");
+}
+
+int RegisterSkillCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  // Options may follow the lists; the lists are the words before the first -option.
+  int lists = objc;
+  for (int i = 2; i < objc; ++i) {
+    if (Tcl_GetString(objv[i])[0] == '-') {
+      lists = i;
+      break;
+    }
+  }
+  if (lists < 4 || lists > 5 || (objc - lists) % 2 != 0) {
+    Tcl_WrongNumArgs(interp, 1, objv,
+                     "name condition-list add-list ?delete-list? ?-max-invocations n?");
+    return TCL_ERROR;
+  }
+  asn::net::SkillSpec spec;
+  spec.name = Tcl_GetString(objv[1]);
+  std::string err;
+  if (!parse_pv_list(interp, objv[2], "condition list", spec.condition, err) ||
+      !parse_pv_list(interp, objv[3], "add list", spec.add, err) ||
+      (lists == 5 && !parse_pv_list(interp, objv[4], "delete list", spec.del, err))) {
+    return cmd_error(interp, objv[0], err);
+  }
+  for (int i = lists; i < objc; i += 2) {
+    const char* opt = Tcl_GetString(objv[i]);
+    if (std::strcmp(opt, "-max-invocations") != 0) {
+      return cmd_error(interp, objv[0],
+                       std::string("unknown option \"") + opt + "\": should be -max-invocations");
+    }
+    int n = 0;
+    if (Tcl_GetIntFromObj(nullptr, objv[i + 1], &n) != TCL_OK || n < 1) {
+      return cmd_error(interp, objv[0],
+                       std::string("-max-invocations must be a whole number >= 1, not \"") +
+                           Tcl_GetString(objv[i + 1]) + "\"");
+    }
+    spec.max_invocations = n;
+  }
+  auto st = reg.net().register_skill(spec);
+  if (!st.ok()) return cmd_error(interp, objv[0], st.error);
+  reg.add_agent(reg.caller(), Role::skill, spec.name, "");
+  return cmd_result(interp, "ok");
+}
+
+int RegisterUnregisteredCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  if (objc != 1) {
+    Tcl_WrongNumArgs(interp, 1, objv, "");
+    return TCL_ERROR;
+  }
+  reg.add_agent(reg.caller(), Role::control, "", "");
+  return cmd_result(interp, "ok");
+}
+
+}  // namespace asn::reg

@@ -1,0 +1,73 @@
+#include "commands.hpp"
+
+namespace asn::reg {
+
+namespace {
+
+enum : unsigned {
+  N = 1u << static_cast<int>(Role::newcomer),
+  D = 1u << static_cast<int>(Role::daemon),
+  C = 1u << static_cast<int>(Role::control),
+  G = 1u << static_cast<int>(Role::goal),
+  S = 1u << static_cast<int>(Role::sensor),
+  K = 1u << static_cast<int>(Role::skill),
+  X = 1u << static_cast<int>(Role::script),
+  Agents = C | G | S | K,
+};
+
+struct CommandDef {
+  const char* name;
+  Tcl_ObjCmdProc* proc;
+  unsigned roles;
+};
+
+const CommandDef kCommands[] = {
+    {"ASNR-register-sensor", RegisterSensorCmd, N | X},
+    {"ASNR-register-goal", RegisterGoalCmd, N | X},
+    {"ASNR-register-skill", RegisterSkillCmd, N | X},
+    {"ASNR-register-unregistered-agent", RegisterUnregisteredCmd, N},
+    {"ASNR-update-sensor-value", UpdateSensorCmd, S | C | X},
+    {"ASNR-update-sensors-values", UpdateSensorsCmd, S | C | X},
+    {"ASNR-update-goal-value", UpdateGoalCmd, G},
+    {"ASNR-withdraw-goal", WithdrawGoalCmd, G},
+    {"ASNR-mark-skill-as-completed", CompletedCmd, K | C | X},
+    {"ASNR-spread-for", SpreadForCmd, C | X},
+    {"ASNR-start-spreading", StartSpreadingCmd, C | X},
+    {"ASNR-stop-spreading", StopSpreadingCmd, C | X},
+    {"ASNR-subscribe-ticks", SubscribeTicksCmd, Agents},
+    {"ASNR-unsubscribe-ticks", UnsubscribeTicksCmd, Agents},
+    {"ASNR-set", SetCmd, C | X},
+    {"ASNR-get", GetCmd, C | X},
+    {"ASNR-add-follower", AddFollowerCmd, C | X},
+    {"ASNR-set-weight", SetWeightCmd, C | X},
+    {"ASNR-show-agent", ShowAgentCmd, C | X},
+    {"ASNR-show-network", ShowNetworkCmd, C | X},
+    {"ASNR-amputate", AmputateCmd, C | X},
+    {"ASNR-disable", DisableCmd, C | X},
+    {"ASNR-enable", EnableCmd, C | X},
+    {"ASNR-list-agents", ListAgentsCmd, C | X},
+    {"ASNR-info", InfoCmd, D | C},
+    {"ASNR-shutdown", ShutdownCmd, D},
+};
+
+}  // namespace
+
+void add_role_commands(Tcl_Interp* interp, Role role, Registry* reg) {
+  unsigned bit = 1u << static_cast<int>(role);
+  for (const CommandDef& c : kCommands) {
+    if (c.roles & bit) Tcl_CreateObjCommand(interp, c.name, c.proc, reg, nullptr);
+  }
+}
+
+int cmd_error(Tcl_Interp* interp, Tcl_Obj* cmd, const std::string& why) {
+  std::string msg = std::string(Tcl_GetString(cmd)) + ": " + why;
+  Tcl_SetObjResult(interp, Tcl_NewStringObj(msg.c_str(), static_cast<int>(msg.size())));
+  return TCL_ERROR;
+}
+
+int cmd_result(Tcl_Interp* interp, const std::string& text) {
+  Tcl_SetObjResult(interp, Tcl_NewStringObj(text.c_str(), static_cast<int>(text.size())));
+  return TCL_OK;
+}
+
+}  // namespace asn::reg

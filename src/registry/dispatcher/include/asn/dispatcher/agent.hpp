@@ -1,0 +1,46 @@
+// An agent as the registry knows it: who it is (its role and the name it
+// registered), where it lives (a connection and a tag on it) and how well it
+// answers (the disabled/amputation bookkeeping).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+
+namespace asn::reg {
+
+// The roles a message can come from. Each has its own safe interpreter.
+enum class Role {
+  newcomer,  // a tag that has not registered yet: only ASNR-register-*
+  daemon,    // the asnd channel
+  control,   // an unregistered agent
+  goal,
+  sensor,
+  skill,
+  script,    // asnr --script: every registry-side command
+};
+
+std::string_view to_string(Role r);
+
+using Clock = std::chrono::steady_clock;
+
+struct Agent {
+  std::uint64_t id = 0;
+  Role role = Role::control;
+  std::string name;   // skill name, sensor proposition, goal proposition; "" for control
+  std::string value;  // a goal's value (sensors' values live in the network)
+  std::uint64_t peer = 0;  // connection id; 0 = declared by a script, no channel
+  std::uint32_t tag = 0;
+  bool disabled = false;   // stopped answering (skills are also disabled in the network)
+  bool ticks = false;      // subscribed to ASNA-tick
+  int misses = 0;          // unanswered messages since it last answered
+  // seq -> when it was sent, for every message that expects an answer.
+  std::map<std::uint32_t, Clock::time_point> waiting;
+
+  // "skill <walk-to-door>", "sensor <tap-on-foot>", "goal <door-is-open T>", "control agent 7"
+  std::string label() const;
+};
+
+}  // namespace asn::reg

@@ -1,0 +1,28 @@
+// asnr's command line.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "appcom/endpoint.hpp"
+
+namespace asn::reg {
+
+struct Options {
+  std::string name;
+  appcom::Endpoint listen{"127.0.0.1", 0};
+  std::optional<appcom::Endpoint> daemon;
+  std::string log_dir;   // default: $ASN_LOG_DIR, else ./asn-logs
+  std::string log_file;  // process log; empty = stderr
+  std::string script;
+  bool keep_going = false;
+  bool help = false;
+  bool version = false;
+};
+
+// False with err set (a usage error: exit status 2) when argv is wrong.
+bool parse_options(int argc, char** argv, Options& out, std::string& err);
+
+extern const char kUsage[];
+
+}  // namespace asn::reg

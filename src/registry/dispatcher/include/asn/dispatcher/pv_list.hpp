@@ -1,0 +1,23 @@
+// Condition/add/delete lists in both forms the thesis uses:
+// {{p v} {p v}} and the extra-wrapped {{{p v} {p v}}}.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "asn/network/network.hpp"
+
+struct Tcl_Interp;
+struct Tcl_Obj;
+
+namespace asn::reg {
+
+// Parses `list` into pairs. On failure returns false and sets err to a
+// sentence naming the list (`what`, e.g. "condition list") and the element.
+bool parse_pv_list(Tcl_Interp* interp, Tcl_Obj* list, std::string_view what, asn::net::PvList& out,
+                   std::string& err);
+
+// One {proposition value} pair given as one word or as two words.
+bool parse_pv_pair(Tcl_Interp* interp, Tcl_Obj* pair, asn::net::PvPair& out, std::string& err);
+
+}  // namespace asn::reg

@@ -1,0 +1,152 @@
+// One dude: the skill network, its agents, the safe interpreters their
+// messages are evaluated in, and the logs. It owns no socket and no clock
+// of its own: the server (or the script runner) calls evaluate() for each
+// message, step() when a step is due and check_disabled() when the disabled
+// agents should be checked, in the order of the thesis' Appendix A.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "asn/dispatcher/agent.hpp"
+#include "asn/dispatcher/outbox.hpp"
+#include "asn/dispatcher/tunables.hpp"
+#include "asn/logs/jsonl_log.hpp"
+#include "asn/logs/text_log.hpp"
+#include "asn/network/network.hpp"
+
+struct Tcl_Interp;
+
+namespace appcom {
+class Log;
+}
+
+namespace asn::reg {
+
+// Who sent the message being evaluated.
+struct Caller {
+  Role role = Role::script;
+  std::uint64_t agent = 0;  // 0 for newcomers, the daemon and scripts
+  std::uint64_t peer = 0;   // the connection it came on (0: none)
+  std::uint32_t tag = 0;
+};
+
+struct Outcome {
+  bool ok = true;
+  std::string text;                // the answer, or the error message
+  std::uint64_t reply_at_step = 0; // non-zero: answer once this step has run
+};
+
+// ,"key":"value" with the value escaped for JSON.
+std::string json_field(std::string_view key, std::string_view value);
+
+class Registry {
+ public:
+  // outbox may be null (script mode); plog is the process log (may be null).
+  Registry(std::string name, Outbox* outbox, appcom::Log* plog);
+  ~Registry();
+  Registry(const Registry&) = delete;
+  Registry& operator=(const Registry&) = delete;
+
+  const std::string& name() const { return name_; }
+
+  // Creates dir if missing and opens NAME.log and NAME.jsonl there
+  // (truncated: one run per file).
+  bool open_logs(const std::string& dir, std::string& err);
+
+  // Evaluates one message in the caller's role interpreter and logs it.
+  Outcome evaluate(const Caller& caller, std::string_view script);
+
+  // --- The inner loop's parts ------------------------------------------
+  // Spreading is on or steps are owed, and (in lockstep) every answer the
+  // previous step asked for has come in.
+  bool wants_step() const;
+  bool spreading() const { return spreading_ || spread_until_ > net_.steps(); }
+  void step();
+  std::uint64_t steps() const { return net_.steps(); }
+  // Pings agents that have nothing outstanding, marks disabled those that
+  // let a message go unanswered past the timeout, amputates after the
+  // configured misses.
+  void check_disabled(Clock::time_point now);
+  // An agent answered the message with this seq.
+  void answered(std::uint64_t agent, std::uint32_t seq, bool error, const std::string& text);
+  // Its connection broke or sent garbage: every agent on it goes at once.
+  void peer_lost(std::uint64_t peer, const std::string& reason);
+  void amputate_agent(std::uint64_t id, const std::string& reason);
+
+  // --- What the commands and the server look up --------------------------
+  asn::net::Network& net() { return net_; }
+  Tunables& tunables() { return tunables_; }
+  const Tunables& tunables() const { return tunables_; }
+  Agent* agent(std::uint64_t id);
+  Agent* agent_at(std::uint64_t peer, std::uint32_t tag);
+  // The agent hosting a skill / sensor, or null.
+  Agent* agent_named(Role role, std::string_view name);
+  std::size_t agent_count() const { return agents_.size(); }
+  std::vector<const Agent*> agents_in_order() const;
+  bool has_agents_on(std::uint64_t peer) const;
+  // Creates the agent for a registration from the network (no-op for
+  // scripts, whose declarations have no channel).
+  void add_agent(const Caller& caller, Role role, std::string name, std::string value);
+  const Caller& caller() const { return caller_; }
+  Outbox* outbox() { return outbox_; }
+
+  // Spreading control.
+  // ASNR-spread-for from an agent: answer when this step has run.
+  void defer_reply(std::uint64_t step) { reply_step_ = step; }
+  void spread_for(std::uint64_t n) { spread_until_ = std::max(spread_until_, net_.steps() + n); }
+  void start_spreading() { spreading_ = true; }
+  void stop_spreading();
+  bool script_mode() const { return outbox_ == nullptr; }
+  void set_logging(Logging l);
+
+  // Log lines the commands write themselves.
+  void note(const std::string& text);           // text log + process log
+  // {"type":TYPE,"step":N<fields>}; fields is "" or starts with a comma.
+  void record(std::string_view type, const std::string& fields);
+  void show(const std::string& text);           // ASNR-show-*: text log
+
+ private:
+  Tcl_Interp* role_interp(Role r);
+  void send_execute(const std::string& skill, std::uint64_t step);
+  void send_ticks(std::uint64_t step);
+  void expect(Agent& a, std::uint32_t seq, bool step_message);
+  void forget_agent(Agent& a);
+
+  std::string name_;
+  Outbox* outbox_;
+  appcom::Log* plog_;
+  asn::net::Network net_;
+  Tunables tunables_;
+  Caller caller_;
+  std::uint64_t reply_step_ = 0;
+
+  std::unordered_map<std::uint64_t, Agent> agents_;
+  std::map<std::pair<std::uint64_t, std::uint32_t>, std::uint64_t> by_tag_;
+  std::unordered_map<std::string, std::uint64_t> skills_, sensors_;
+  std::uint64_t next_agent_ = 1;
+  std::set<std::pair<std::uint64_t, std::uint32_t>> step_waiting_;  // lockstep: agent, seq
+
+  bool spreading_ = false;
+  std::uint64_t spread_until_ = 0;
+
+  Tcl_Interp* master_ = nullptr;
+  std::map<Role, Tcl_Interp*> interps_;
+
+  std::FILE* text_file_ = nullptr;
+  std::FILE* jsonl_file_ = nullptr;
+  std::unique_ptr<asn::logs::TextLog> text_;
+  std::unique_ptr<asn::logs::JsonlLog> jsonl_;
+  std::unique_ptr<asn::logs::Sink> jsonl_sink_;  // the dispatcher's own records
+  Logging attached_ = Logging::off;
+};
+
+}  // namespace asn::reg

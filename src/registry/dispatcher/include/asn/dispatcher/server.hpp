@@ -1,0 +1,97 @@
+// The networked registry: one listening port, many connections, many
+// agents per connection (tags), the optional asnd channel, and the
+// Appendix A inner loop that ties them to the Registry.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "appcom/connection.hpp"
+#include "appcom/endpoint.hpp"
+#include "appcom/event_loop.hpp"
+#include "appcom/listener.hpp"
+#include "appcom/log.hpp"
+#include "asn/dispatcher/registry.hpp"
+
+namespace asn::reg {
+
+class Server : public Outbox {
+ public:
+  Server(std::string name, appcom::Log& plog);
+  ~Server() override;
+
+  bool listen(const appcom::Endpoint& at, std::string& err);
+  bool open_logs(const std::string& dir, std::string& err) { return registry_.open_logs(dir, err); }
+  // Registers with asnd at `daemon` and keeps the channel up from then on.
+  void use_daemon(const appcom::Endpoint& daemon) { daemon_ = daemon; }
+  std::uint16_t port() const { return listener_ ? listener_->port() : 0; }
+  Registry& registry() { return registry_; }
+
+  // The inner loop, until ASNR-shutdown or stop_requested() turns true.
+  void run(const volatile bool& stop_requested);
+
+  // Outbox
+  std::uint32_t send(const Agent& agent, const std::string& payload, bool expect_reply) override;
+  void forget(const Agent& agent) override;
+  std::string info() const override;
+  void shutdown() override { stopping_ = true; }
+
+ private:
+  struct Peer {
+    std::uint64_t id = 0;
+    std::unique_ptr<appcom::Connection> conn;
+    int fd = -1;  // kept: appcom closes a failed connection itself
+    bool daemon = false;
+    bool broken = false;
+    std::string why;                                  // why it broke
+    std::map<std::uint32_t, std::uint64_t> replies;   // seq we sent -> agent
+  };
+  struct Inbound {
+    std::uint64_t peer;
+    appcom::Frame frame;
+  };
+  struct Deferred {
+    std::uint64_t step;
+    std::uint64_t peer;
+    appcom::Frame request;
+  };
+
+  void accept_all();
+  void on_io(std::uint64_t peer, int mask);
+  void service();
+  void handle(const Inbound& in);
+  void reply(std::uint64_t peer, const appcom::Frame& request, const std::string& text, bool error);
+  void answer_deferred(bool all);
+  void reap();
+  void sync_masks();
+  void keep_daemon_channel(Clock::time_point now);
+  std::chrono::milliseconds wait_time(Clock::time_point now) const;
+  std::uint64_t add_peer(std::unique_ptr<appcom::Connection> conn, bool daemon);
+
+  appcom::Log& plog_;
+  Registry registry_;
+  appcom::EventLoop loop_;
+  std::unique_ptr<appcom::Listener> listener_;
+  std::string host_;
+  std::map<std::uint64_t, Peer> peers_;
+  std::uint64_t next_peer_ = 1;
+  std::vector<Inbound> inbox_;
+  std::vector<Deferred> deferred_;
+  bool stopping_ = false;
+
+  std::optional<appcom::Endpoint> daemon_;
+  std::uint64_t daemon_peer_ = 0;
+  Clock::time_point daemon_retry_{};
+  bool daemon_failure_logged_ = false;
+  std::uint32_t daemon_register_seq_ = 0;
+
+  Clock::time_point next_step_{};
+  Clock::time_point next_check_{};
+};
+
+}  // namespace asn::reg

@@ -1,0 +1,31 @@
+// The registry's own settings (as opposed to the network's parameters):
+// pacing, lockstep, logging and the disabled-agent checks. ASNR-set and
+// ASNR-get reach them by name; docs/asnr.md lists names and defaults.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace asn::reg {
+
+enum class Logging { all, jsonl, off };
+
+struct Tunables {
+  double rate = 0.0;             // steps per second while spreading; 0 = as fast as possible
+  bool lockstep = false;         // a step waits for every answer the previous one asked for
+  Logging logging = Logging::all;
+  double ping_interval = 2.0;    // seconds between checks for disabled agents
+  double ping_timeout = 10.0;    // seconds an agent has to answer a message
+  int ping_misses = 3;           // unanswered messages before an agent is amputated
+  double eval_time_limit = 1.0;  // seconds one message's evaluation may take
+};
+
+// Sets a tunable by name. Returns false if `name` is not a tunable; sets
+// err (and changes nothing) if the value is refused.
+bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std::string& err);
+// The tunable's value as text; false if `name` is not a tunable.
+bool get_tunable(const Tunables& t, std::string_view name, std::string& out);
+// Every tunable's name, for error messages and ASNR-show-network.
+const char* const* tunable_names();
+
+}  // namespace asn::reg

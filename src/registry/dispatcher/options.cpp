@@ -1,0 +1,81 @@
+#include "asn/dispatcher/options.hpp"
+
+#include <cstdlib>
+#include <cstring>
+
+namespace asn::reg {
+
+const char kUsage[] =
+    "usage: asnr --name NAME [--listen HOST:PORT] [--daemon HOST:PORT] [--log-dir DIR] [--log FILE]\n"
+    "       asnr --script FILE [--name NAME] [--keep-going] [--log-dir DIR] [--log FILE]\n"
+    "       asnr --help | --version\n";
+
+bool parse_options(int argc, char** argv, Options& out, std::string& err) {
+  const char* env = std::getenv("ASN_LOG_DIR");
+  out.log_dir = env && *env ? env : "./asn-logs";
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto value = [&](std::string& dst) {
+      if (i + 1 >= argc) {
+        err = "option " + a + " needs a value";
+        return false;
+      }
+      dst = argv[++i];
+      return true;
+    };
+    auto endpoint = [&](appcom::Endpoint& dst) {
+      std::string text;
+      if (!value(text)) return false;
+      std::string why;
+      if (!appcom::parse_endpoint(text, dst, why)) {
+        err = "bad address for " + a + ": " + why;
+        return false;
+      }
+      return true;
+    };
+    if (a == "--help" || a == "-h") {
+      out.help = true;
+    } else if (a == "--version") {
+      out.version = true;
+    } else if (a == "--keep-going") {
+      out.keep_going = true;
+    } else if (a == "--name") {
+      if (!value(out.name)) return false;
+    } else if (a == "--log-dir") {
+      if (!value(out.log_dir)) return false;
+    } else if (a == "--log") {
+      if (!value(out.log_file)) return false;
+    } else if (a == "--script") {
+      if (!value(out.script)) return false;
+    } else if (a == "--listen") {
+      if (!endpoint(out.listen)) return false;
+    } else if (a == "--daemon") {
+      appcom::Endpoint d;
+      if (!endpoint(d)) return false;
+      out.daemon = d;
+    } else {
+      err = "unknown argument \"" + a + "\"";
+      return false;
+    }
+  }
+  if (out.help || out.version) return true;
+  if (out.script.empty() && out.name.empty()) {
+    err = "--name NAME is required (or --script FILE)";
+    return false;
+  }
+  if (!out.script.empty() && (out.daemon || out.listen.port != 0)) {
+    err = "--script runs with no network: --daemon and --listen do not apply";
+    return false;
+  }
+  if (out.script.empty() && out.keep_going) {
+    err = "--keep-going applies only to --script";
+    return false;
+  }
+  if (!out.name.empty() && out.name.find_first_of(" \t\n/{}\\") != std::string::npos) {
+    err = "registry name \"" + out.name + "\" may not contain spaces, braces, slashes or backslashes";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace asn::reg

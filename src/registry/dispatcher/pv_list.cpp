@@ -1,0 +1,70 @@
+#include "asn/dispatcher/pv_list.hpp"
+
+#include <tcl.h>
+
+namespace asn::reg {
+
+namespace {
+
+// A {proposition value} pair: exactly two words, neither empty.
+bool is_pair(Tcl_Interp* interp, Tcl_Obj* obj, asn::net::PvPair* out) {
+  int n = 0;
+  Tcl_Obj** v = nullptr;
+  if (Tcl_ListObjGetElements(interp, obj, &n, &v) != TCL_OK) {
+    Tcl_ResetResult(interp);
+    return false;
+  }
+  if (n != 2) return false;
+  if (out) *out = {Tcl_GetString(v[0]), Tcl_GetString(v[1])};
+  return true;
+}
+
+}  // namespace
+
+bool parse_pv_pair(Tcl_Interp* interp, Tcl_Obj* pair, asn::net::PvPair& out, std::string& err) {
+  if (is_pair(interp, pair, &out)) return true;
+  err = "expected a {proposition value} pair, got \"" + std::string(Tcl_GetString(pair)) + "\"";
+  return false;
+}
+
+bool parse_pv_list(Tcl_Interp* interp, Tcl_Obj* list, std::string_view what, asn::net::PvList& out,
+                   std::string& err) {
+  int n = 0;
+  Tcl_Obj** v = nullptr;
+  if (Tcl_ListObjGetElements(interp, list, &n, &v) != TCL_OK) {
+    err = "malformed " + std::string(what) + " \"" + Tcl_GetString(list) +
+          "\": " + Tcl_GetStringResult(interp);
+    Tcl_ResetResult(interp);
+    return false;
+  }
+  // The thesis' wrapped form: one element that is itself a list of pairs.
+  // ({{p v}} is one pair: its words are not pairs themselves.)
+  if (n == 1) {
+    int m = 0;
+    Tcl_Obj** w = nullptr;
+    if (Tcl_ListObjGetElements(interp, v[0], &m, &w) == TCL_OK) {
+      bool all = true;
+      for (int i = 0; i < m && all; ++i) all = is_pair(interp, w[i], nullptr);
+      if (all) {
+        n = m;
+        v = w;
+      }
+    } else {
+      Tcl_ResetResult(interp);
+    }
+  }
+  out.clear();
+  for (int i = 0; i < n; ++i) {
+    asn::net::PvPair p;
+    if (!is_pair(interp, v[i], &p)) {
+      err = "malformed " + std::string(what) + " \"" + Tcl_GetString(list) + "\": element " +
+            std::to_string(i + 1) + " \"" + Tcl_GetString(v[i]) +
+            "\" is not a {proposition value} pair";
+      return false;
+    }
+    out.push_back(std::move(p));
+  }
+  return true;
+}
+
+}  // namespace asn::reg

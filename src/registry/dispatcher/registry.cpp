@@ -1,0 +1,181 @@
+#include "asn/dispatcher/registry.hpp"
+
+#include <tcl.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <system_error>
+
+#include "appcom/log.hpp"
+#include "asn/logs/json.hpp"
+#include "commands.hpp"
+#include "safe_interp.hpp"
+
+namespace asn::reg {
+
+std::string json_field(std::string_view key, std::string_view value) {
+  std::string out = ",";
+  asn::logs::append_json_string(out, key);
+  out += ':';
+  asn::logs::append_json_string(out, value);
+  return out;
+}
+
+Registry::Registry(std::string name, Outbox* outbox, appcom::Log* plog)
+    : name_(std::move(name)), outbox_(outbox), plog_(plog) {
+  static const bool tcl_ready = (Tcl_FindExecutable(nullptr), true);
+  (void)tcl_ready;
+  master_ = Tcl_CreateInterp();
+}
+
+Registry::~Registry() {
+  set_logging(Logging::off);
+  Tcl_DeleteInterp(master_);
+  if (text_file_) std::fclose(text_file_);
+  if (jsonl_file_) std::fclose(jsonl_file_);
+}
+
+bool Registry::open_logs(const std::string& dir, std::string& err) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    err = "cannot create log directory " + dir + ": " + ec.message();
+    return false;
+  }
+  std::string base = (std::filesystem::path(dir) / name_).string();
+  text_file_ = std::fopen((base + ".log").c_str(), "w");
+  jsonl_file_ = std::fopen((base + ".jsonl").c_str(), "w");
+  if (!text_file_ || !jsonl_file_) {
+    err = "cannot open " + base + (text_file_ ? ".jsonl" : ".log") + " for writing";
+    return false;
+  }
+  text_ = std::make_unique<asn::logs::TextLog>(text_file_);
+  jsonl_ = std::make_unique<asn::logs::JsonlLog>(jsonl_file_);
+  jsonl_sink_ = std::make_unique<asn::logs::Sink>(jsonl_file_);
+  set_logging(tunables_.logging);
+  return true;
+}
+
+void Registry::set_logging(Logging l) {
+  bool text_was = attached_ == Logging::all, jsonl_was = attached_ != Logging::off;
+  bool text_now = text_ && l == Logging::all, jsonl_now = jsonl_ && l != Logging::off;
+  if (text_was && !text_now) net_.remove_observer(text_.get());
+  if (!text_was && text_now) net_.add_observer(text_.get());
+  if (jsonl_was && !jsonl_now) net_.remove_observer(jsonl_.get());
+  if (!jsonl_was && jsonl_now) net_.add_observer(jsonl_.get());
+  attached_ = !jsonl_now ? Logging::off : text_now ? Logging::all : Logging::jsonl;
+}
+
+void Registry::note(const std::string& text) {
+  if (attached_ == Logging::all) text_->note(text);
+  if (plog_) plog_->info(name_ + ": " + text);
+}
+
+void Registry::show(const std::string& text) {
+  if (attached_ == Logging::all) text_->note(text);
+}
+
+void Registry::record(std::string_view type, const std::string& fields) {
+  if (attached_ == Logging::off) return;
+  std::string line = "{\"type\":";
+  asn::logs::append_json_string(line, type);
+  line += ",\"step\":" + std::to_string(net_.steps()) + fields + "}";
+  jsonl_sink_->line(line);
+}
+
+Tcl_Interp* Registry::role_interp(Role r) {
+  auto it = interps_.find(r);
+  if (it != interps_.end()) return it->second;
+  std::string name(to_string(r));
+  Tcl_Interp* child = make_safe_interp(master_, name.c_str());
+  add_role_commands(child, r, this);
+  interps_[r] = child;
+  return child;
+}
+
+Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
+  caller_ = caller;
+  reply_step_ = 0;
+  std::string text(script);
+  if (attached_ == Logging::all) text_->command(text);
+  if (attached_ != Logging::off) jsonl_->command(net_, text);
+  Outcome out;
+  out.ok = eval_bounded(role_interp(caller.role), text, tunables_.eval_time_limit, out.text,
+                        caller.role == Role::script);
+  if (!out.ok) {
+    if (out.text.rfind("invalid command name", 0) == 0) {
+      out.text += caller.role == Role::newcomer
+                      ? " (the first message from a new agent must be ASNR-register-sensor, "
+                        "ASNR-register-goal, ASNR-register-skill or "
+                        "ASNR-register-unregistered-agent)"
+                  : caller.role == Role::script
+                      ? " (not a registry-side command)"
+                      : " (not available to a " + std::string(to_string(caller.role)) +
+                            " agent)";
+    }
+    if (attached_ == Logging::all) text_->note("error: " + out.text);
+    if (plog_ && !script_mode()) plog_->info(name_ + ": error: " + out.text);
+    record("error", json_field("command", text) + json_field("error", out.text));
+  } else {
+    out.reply_at_step = reply_step_;
+  }
+  caller_ = Caller{};
+  return out;
+}
+
+Agent* Registry::agent(std::uint64_t id) {
+  auto it = agents_.find(id);
+  return it == agents_.end() ? nullptr : &it->second;
+}
+
+Agent* Registry::agent_at(std::uint64_t peer, std::uint32_t tag) {
+  auto it = by_tag_.find({peer, tag});
+  return it == by_tag_.end() ? nullptr : agent(it->second);
+}
+
+Agent* Registry::agent_named(Role role, std::string_view name) {
+  std::string key(name);
+  if (role == Role::skill || role == Role::sensor) {
+    auto& index = role == Role::skill ? skills_ : sensors_;
+    auto it = index.find(key);
+    return it == index.end() ? nullptr : agent(it->second);
+  }
+  for (auto& [id, a] : agents_) {
+    if (a.role == role && a.name == key) return &a;
+  }
+  return nullptr;
+}
+
+std::vector<const Agent*> Registry::agents_in_order() const {
+  std::vector<const Agent*> out;
+  for (const auto& [id, a] : agents_) out.push_back(&a);
+  std::sort(out.begin(), out.end(), [](const Agent* x, const Agent* y) { return x->id < y->id; });
+  return out;
+}
+
+bool Registry::has_agents_on(std::uint64_t peer) const {
+  auto it = by_tag_.lower_bound({peer, 0});
+  return it != by_tag_.end() && it->first.first == peer;
+}
+
+void Registry::add_agent(const Caller& caller, Role role, std::string name, std::string value) {
+  if (caller.role != Role::newcomer) return;  // a declaration: no channel, no agent
+  Agent a;
+  a.id = next_agent_++;
+  a.role = role;
+  a.name = std::move(name);
+  a.value = std::move(value);
+  a.peer = caller.peer;
+  a.tag = caller.tag;
+  by_tag_[{a.peer, a.tag}] = a.id;
+  if (role == Role::skill) skills_[a.name] = a.id;
+  if (role == Role::sensor) sensors_[a.name] = a.id;
+  agents_.emplace(a.id, std::move(a));
+}
+
+void Registry::stop_spreading() {
+  spreading_ = false;
+  spread_until_ = net_.steps();
+}
+
+}  // namespace asn::reg

@@ -1,0 +1,134 @@
+// The parts of the Appendix A inner loop that belong to the registry
+// itself: the step with its execute and tick messages, and the checks for
+// disabled and dead agents.
+#include <cstdio>
+
+#include "asn/dispatcher/registry.hpp"
+
+namespace asn::reg {
+
+bool Registry::wants_step() const {
+  return spreading() && (!tunables_.lockstep || step_waiting_.empty());
+}
+
+void Registry::step() {
+  asn::net::StepResult r = net_.step();
+  if (!r.selected.empty()) send_execute(r.selected, r.step);
+  send_ticks(r.step);
+}
+
+void Registry::expect(Agent& a, std::uint32_t seq, bool step_message) {
+  if (seq == 0) return;
+  a.waiting[seq] = Clock::now();
+  if (step_message) step_waiting_.insert({a.id, seq});
+}
+
+void Registry::send_execute(const std::string& skill, std::uint64_t step) {
+  record("execute", json_field("skill", skill));
+  Agent* a = agent_named(Role::skill, skill);
+  if (!a || !outbox_) {
+    note("skill <" + skill + "> has no agent: ASNA-execute " + std::to_string(step) +
+         " is sent nowhere");
+    return;
+  }
+  expect(*a, outbox_->send(*a, "ASNA-execute " + std::to_string(step), true), true);
+}
+
+void Registry::send_ticks(std::uint64_t step) {
+  if (!outbox_) return;
+  for (const Agent* c : agents_in_order()) {
+    if (!c->ticks) continue;
+    Agent& a = agents_.at(c->id);
+    expect(a, outbox_->send(a, "ASNA-tick " + std::to_string(step), true), true);
+  }
+}
+
+void Registry::answered(std::uint64_t id, std::uint32_t seq, bool error, const std::string& text) {
+  Agent* a = agent(id);
+  if (!a || a->waiting.erase(seq) == 0) return;  // a late answer to a forgotten message
+  step_waiting_.erase({id, seq});
+  a->misses = 0;
+  if (error) note(a->label() + " answered with an error: " + text);
+  if (a->disabled) {
+    a->disabled = false;
+    note(a->label() + " has responded again - marking it enabled");
+    record("enabled-agent", json_field("agent", a->label()));
+    if (a->role == Role::skill) net_.enable(a->name);
+  }
+}
+
+void Registry::check_disabled(Clock::time_point now) {
+  const auto timeout = std::chrono::duration<double>(tunables_.ping_timeout);
+  std::vector<std::uint64_t> dead;
+  for (const Agent* c : agents_in_order()) {
+    if (c->peer == 0) continue;
+    Agent& a = agents_.at(c->id);
+    for (auto it = a.waiting.begin(); it != a.waiting.end();) {
+      double ago = std::chrono::duration<double>(now - it->second).count();
+      if (now - it->second < timeout) {
+        ++it;
+        continue;
+      }
+      step_waiting_.erase({a.id, it->first});
+      it = a.waiting.erase(it);
+      ++a.misses;
+      char secs[32];
+      std::snprintf(secs, sizeof secs, "%.1f", ago);
+      std::string who = a.role == Role::control ? "control-" + std::to_string(a.tag) : a.name;
+      if (!a.disabled) {
+        a.disabled = true;
+        note("agent <" + who + "> has not responded to a message sent " + secs +
+             " seconds ago - marking it disabled");
+        record("disabled-agent", json_field("agent", a.label()));
+        if (a.role == Role::skill) net_.disable(a.name);
+      } else {
+        note("agent <" + who + "> has not responded to a message sent " + secs +
+             " seconds ago (" + std::to_string(a.misses) + " of " +
+             std::to_string(tunables_.ping_misses) + " misses)");
+      }
+    }
+    if (a.misses >= tunables_.ping_misses) {
+      dead.push_back(a.id);
+    } else if (a.waiting.empty() && outbox_) {
+      expect(a, outbox_->send(a, "ASNA-ping", true), false);
+    }
+  }
+  for (std::uint64_t id : dead) {
+    amputate_agent(id, "did not answer " + std::to_string(tunables_.ping_misses) + " messages");
+  }
+}
+
+void Registry::peer_lost(std::uint64_t peer, const std::string& reason) {
+  std::vector<std::uint64_t> ids;
+  for (const Agent* a : agents_in_order()) {
+    if (a->peer == peer) ids.push_back(a->id);
+  }
+  for (std::uint64_t id : ids) amputate_agent(id, reason);
+}
+
+void Registry::amputate_agent(std::uint64_t id, const std::string& reason) {
+  Agent* a = agent(id);
+  if (!a) return;
+  std::string who = a->role == Role::control ? "control-" + std::to_string(a->tag) : a->name;
+  note("amputating agent <" + who + ">: " + reason);
+  record("amputated-agent", json_field("agent", a->label()) + json_field("reason", reason));
+  if (a->role == Role::skill && net_.has_skill(a->name)) net_.amputate(a->name);
+  if (a->role == Role::sensor) net_.amputate_sensor(a->name);
+  if (a->role == Role::goal && !a->value.empty()) net_.remove_goal(a->name, a->value);
+  if (outbox_ && a->peer != 0) {
+    outbox_->send(*a, "ASNA-amputated {" + reason + "}", false);
+  }
+  forget_agent(*a);
+}
+
+void Registry::forget_agent(Agent& a) {
+  for (const auto& [seq, when] : a.waiting) step_waiting_.erase({a.id, seq});
+  by_tag_.erase({a.peer, a.tag});
+  if (a.role == Role::skill) skills_.erase(a.name);
+  if (a.role == Role::sensor) sensors_.erase(a.name);
+  Agent copy = std::move(a);
+  agents_.erase(copy.id);
+  if (outbox_ && copy.peer != 0) outbox_->forget(copy);
+}
+
+}  // namespace asn::reg

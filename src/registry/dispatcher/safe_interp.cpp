@@ -1,0 +1,106 @@
+#include "safe_interp.hpp"
+
+#include <tcl.h>
+
+
+namespace asn::reg {
+
+namespace {
+
+// Run once in the child while it still has its full safe command set.
+// Namespaces first: ensembles (info, chan, namespace, ...) live there.
+const char kStrip[] = R"tcl(
+foreach cmd {::tcl::Bgerror ::tcl::pkgconfig ::tcl::string::repeat
+             ::tcl::mathfunc::rand ::tcl::mathfunc::srand} {
+  if {[llength [info commands $cmd]]} { rename $cmd {} }
+}
+foreach ns {::oo ::tcl::chan ::tcl::clock ::tcl::unsupported ::tcl::encoding ::tcl::file
+            ::tcl::binary ::tcl::zlib ::tcl::info ::tcl::namespace} {
+  namespace delete $ns
+}
+)tcl";
+
+// Global commands that touch the outside world, the clock, the event loop,
+// or define state (commands, traces, namespaces) that outlives a message.
+const char* const kDelete[] = {
+    "after", "vwait", "update", "proc", "rename", "namespace", "trace", "interp", "info",
+    "global", "upvar", "uplevel", "variable", "coroutine", "yield", "yieldto", "tailcall",
+    "chan", "puts", "gets", "read", "close", "flush", "eof", "fblocked", "fcopy", "fileevent",
+    "seek", "tell", "package", "pid", "clock", "time", "binary", "zlib", "lrepeat", "array",
+    "socket", "exit", "load", nullptr};
+
+// The helper that lists variables: kept hidden, so only the registry can call it.
+constexpr const char* kVars = "asn_vars";
+
+}  // namespace
+
+Tcl_Interp* make_safe_interp(Tcl_Interp* master, const char* name) {
+  Tcl_Interp* child = Tcl_CreateChild(master, name, 1);
+  if (!child) return nullptr;
+  Tcl_Eval(child, "rename ::tcl::info::vars ::asn_vars");
+  Tcl_Eval(child, kStrip);
+  Tcl_HideCommand(child, kVars, kVars);
+  for (const char* const* c = kDelete; *c; ++c) Tcl_DeleteCommand(child, *c);
+  // Commands that are hidden already (exec, open, source, file, ...) stay
+  // hidden; the child cannot expose them.
+  Tcl_ResetResult(child);
+  return child;
+}
+
+namespace {
+
+void unset_everything(Tcl_Interp* interp) {
+  for (const char* pattern : {"::*", "::tcl::*", "::tcl::mathop::*", "::tcl::mathfunc::*",
+                              "::tcl::prefix::*", "::tcl::string::*", "::tcl::dict::*",
+                              "::tcl::array::*"}) {
+    Tcl_Obj* objv[2] = {Tcl_NewStringObj(kVars, -1), Tcl_NewStringObj(pattern, -1)};
+    for (Tcl_Obj* o : objv) Tcl_IncrRefCount(o);
+    if (Tcl_EvalObjv(interp, 2, objv, TCL_EVAL_INVOKE | TCL_EVAL_GLOBAL) == TCL_OK) {
+      Tcl_Obj* list = Tcl_GetObjResult(interp);
+      Tcl_IncrRefCount(list);
+      int n = 0;
+      Tcl_Obj** v = nullptr;
+      if (Tcl_ListObjGetElements(nullptr, list, &n, &v) == TCL_OK) {
+        for (int i = 0; i < n; ++i) {
+          const char* var = Tcl_GetString(v[i]);
+          // Global names come back unqualified.
+          std::string full = pattern[2] == '*' ? std::string("::") + var : std::string(var);
+          Tcl_UnsetVar2(interp, full.c_str(), nullptr, TCL_GLOBAL_ONLY);
+        }
+      }
+      Tcl_DecrRefCount(list);
+    }
+    for (Tcl_Obj* o : objv) Tcl_DecrRefCount(o);
+  }
+}
+
+}  // namespace
+
+bool eval_bounded(Tcl_Interp* interp, std::string_view script, double seconds, std::string& result,
+                  bool keep_variables) {
+  Tcl_Time now;
+  Tcl_GetTime(&now);
+  long long us = static_cast<long long>(now.sec) * 1000000 + now.usec +
+                 static_cast<long long>(seconds * 1e6);
+  Tcl_Time limit{static_cast<long>(us / 1000000), static_cast<long>(us % 1000000)};
+  Tcl_LimitTypeSet(interp, TCL_LIMIT_TIME);
+  Tcl_LimitSetTime(interp, &limit);
+  Tcl_LimitSetGranularity(interp, TCL_LIMIT_TIME, 1);
+
+  int rc = Tcl_EvalEx(interp, script.data(), static_cast<int>(script.size()), TCL_EVAL_GLOBAL);
+  if (rc == TCL_RETURN) rc = TCL_OK;
+  result = Tcl_GetStringResult(interp);
+  if (rc != TCL_OK && Tcl_LimitExceeded(interp)) {
+    result = "evaluation stopped: time limit exceeded";
+  } else if (rc == TCL_BREAK || rc == TCL_CONTINUE) {
+    result = rc == TCL_BREAK ? "invoked \"break\" outside of a loop"
+                             : "invoked \"continue\" outside of a loop";
+    rc = TCL_ERROR;
+  }
+  Tcl_LimitTypeReset(interp, TCL_LIMIT_TIME);
+  if (!keep_variables) unset_everything(interp);
+  Tcl_ResetResult(interp);
+  return rc == TCL_OK;
+}
+
+}  // namespace asn::reg

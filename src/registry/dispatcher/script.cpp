@@ -1,0 +1,66 @@
+#include "asn/dispatcher/script.hpp"
+
+#include <tcl.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "appcom/log.hpp"
+#include "asn/dispatcher/registry.hpp"
+
+namespace asn::reg {
+
+int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
+  std::ifstream in(opt.file, std::ios::binary);
+  if (!in) {
+    std::fprintf(err, "asnr: cannot read script %s\n", opt.file.c_str());
+    return 1;
+  }
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  std::string name = opt.name.empty() ? std::filesystem::path(opt.file).stem().string() : opt.name;
+
+  Registry reg(name, nullptr, &plog);
+  std::string why;
+  if (!reg.open_logs(opt.log_dir, why)) {
+    std::fprintf(err, "asnr: %s\n", why.c_str());
+    return 1;
+  }
+  // Only for Tcl_ParseCommand's error messages; nothing is evaluated in it.
+  Tcl_Interp* parser = Tcl_CreateInterp();
+  int status = 0;
+  const char* p = text.c_str();
+  const char* end = p + text.size();
+  while (p < end) {
+    Tcl_Parse parse;
+    int line = 1 + static_cast<int>(std::count(text.c_str(), p, '\n'));
+    if (Tcl_ParseCommand(parser, p, static_cast<int>(end - p), 0, &parse) != TCL_OK) {
+      std::fprintf(err, "%s:%d: %s\n", opt.file.c_str(), line, Tcl_GetStringResult(parser));
+      status = 1;
+      break;  // the rest of the file cannot be split into commands
+    }
+    if (parse.numWords > 0) {
+      line = 1 + static_cast<int>(std::count(text.c_str(), parse.commandStart, '\n'));
+      std::string cmd(parse.commandStart, parse.commandSize);
+      while (!cmd.empty() && (cmd.back() == '\n' || cmd.back() == ';' || cmd.back() == ' ' ||
+                              cmd.back() == '\t' || cmd.back() == '\r')) {
+        cmd.pop_back();
+      }
+      Outcome out = reg.evaluate(Caller{}, cmd);
+      if (!out.ok) {
+        std::fprintf(err, "%s:%d: %s\n", opt.file.c_str(), line, out.text.c_str());
+        status = 1;
+      }
+    }
+    p = parse.commandStart + parse.commandSize;
+    Tcl_FreeParse(&parse);
+    if (status != 0 && !opt.keep_going) break;
+  }
+  Tcl_DeleteInterp(parser);
+  return status;
+}
+
+}  // namespace asn::reg

@@ -1,0 +1,327 @@
+#include "asn/dispatcher/server.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+
+#include "appcom/errors.hpp"
+
+namespace asn::reg {
+
+using appcom::Frame;
+
+Server::Server(std::string name, appcom::Log& plog)
+    : plog_(plog), registry_(std::move(name), this, &plog) {}
+
+Server::~Server() {
+  for (auto& [id, p] : peers_) {
+    loop_.unwatch(p.fd);
+  }
+  if (listener_) loop_.unwatch(listener_->fd());
+}
+
+bool Server::listen(const appcom::Endpoint& at, std::string& err) {
+  std::error_code ec;
+  listener_ = appcom::Listener::listen(at.host, at.port, ec, &err);
+  if (!listener_) return false;
+  host_ = at.host;
+  loop_.watch(listener_->fd(), appcom::EventLoop::kReadable, [this](int, int) { accept_all(); });
+  return true;
+}
+
+std::string Server::info() const {
+  std::string host = host_;
+  if (host.empty() || host == "*" || host == "0.0.0.0" || host == "::") {
+    auto it = peers_.find(daemon_peer_);
+    host = "127.0.0.1";
+    if (it != peers_.end() && it->second.conn && !it->second.conn->closed()) {
+      appcom::Endpoint local;
+      std::string err;
+      if (appcom::parse_endpoint(appcom::local_of(it->second.conn->fd()), local, err)) host = local.host;
+    }
+  }
+  return host + " " + std::to_string(port());
+}
+
+std::uint64_t Server::add_peer(std::unique_ptr<appcom::Connection> conn, bool daemon) {
+  std::uint64_t id = next_peer_++;
+  int fd = conn->fd();
+  Peer& p = peers_[id];
+  p.id = id;
+  p.conn = std::move(conn);
+  p.fd = fd;
+  p.daemon = daemon;
+  loop_.watch(fd, appcom::EventLoop::kReadable, [this, id](int, int mask) { on_io(id, mask); });
+  return id;
+}
+
+void Server::accept_all() {
+  for (;;) {
+    std::error_code ec;
+    auto conn = listener_->accept(ec);
+    if (ec) {
+      plog_.warn("accept failed: " + ec.message());
+      return;
+    }
+    if (!conn) return;
+    plog_.debug("connection from " + conn->peer());
+    add_peer(std::move(conn), false);
+  }
+}
+
+void Server::on_io(std::uint64_t id, int mask) {
+  auto it = peers_.find(id);
+  if (it == peers_.end() || it->second.broken) return;
+  Peer& p = it->second;
+  if (mask & appcom::EventLoop::kWritable) {
+    std::error_code ec = p.conn->on_writable();
+    if (ec) {
+      p.broken = true;
+      p.why = p.conn->describe(ec);
+      return;
+    }
+  }
+  if (mask & appcom::EventLoop::kReadable) {
+    std::vector<Frame> frames;
+    std::error_code ec = p.conn->on_readable(frames);
+    for (Frame& f : frames) inbox_.push_back({id, std::move(f)});
+    if (ec) {
+      p.broken = true;
+      p.why = ec == appcom::errc::connection_closed ? "connection closed by " + p.conn->peer()
+                                                     : p.conn->describe(ec);
+    }
+  }
+}
+
+// Appendix A: the daemon first, then unregistered (control) agents and
+// newcomers, then everyone else; within each, in the order received.
+void Server::service() {
+  std::vector<Inbound> batch;
+  batch.swap(inbox_);
+  auto rank = [this](const Inbound& in) {
+    auto it = peers_.find(in.peer);
+    if (it != peers_.end() && it->second.daemon) return 0;
+    if (in.frame.has(appcom::kReply)) return 2;
+    Agent* a = registry_.agent_at(in.peer, in.frame.source);
+    return !a || a->role == Role::control ? 1 : 2;
+  };
+  std::stable_sort(batch.begin(), batch.end(),
+                   [&](const Inbound& x, const Inbound& y) { return rank(x) < rank(y); });
+  for (const Inbound& in : batch) handle(in);
+}
+
+void Server::handle(const Inbound& in) {
+  auto it = peers_.find(in.peer);
+  if (it == peers_.end() || it->second.broken) return;
+  Peer& p = it->second;
+  const Frame& f = in.frame;
+  if (f.has(appcom::kReply)) {
+    auto r = p.replies.find(f.seq);
+    if (r == p.replies.end()) return;
+    std::uint64_t agent = r->second;
+    p.replies.erase(r);
+    if (p.daemon && f.seq == daemon_register_seq_) {
+      if (f.has(appcom::kError)) {
+        plog_.error("asnd refused the registration: " + f.payload);
+      } else {
+        plog_.info("registered with asnd as " + registry_.name());
+      }
+      return;
+    }
+    registry_.answered(agent, f.seq, f.has(appcom::kError), f.payload);
+    return;
+  }
+  Caller c;
+  c.peer = in.peer;
+  c.tag = f.source;
+  if (p.daemon) {
+    c.role = Role::daemon;
+  } else if (Agent* a = registry_.agent_at(in.peer, f.source)) {
+    c.role = a->role;
+    c.agent = a->id;
+  } else {
+    c.role = Role::newcomer;
+  }
+  Outcome out = registry_.evaluate(c, f.payload);
+  if (out.ok && out.reply_at_step > registry_.steps()) {
+    deferred_.push_back({out.reply_at_step, in.peer, f});
+    return;
+  }
+  reply(in.peer, f, out.text, !out.ok);
+}
+
+void Server::reply(std::uint64_t id, const Frame& request, const std::string& text, bool error) {
+  if (!request.has(appcom::kReplyExpected)) return;
+  auto it = peers_.find(id);
+  if (it == peers_.end() || it->second.broken) return;
+  Frame r = appcom::make_reply(request, text, error);
+  r.flags |= appcom::kString;
+  if (r.payload.size() > it->second.conn->max_payload()) {
+    r = appcom::make_reply(request, "answer too large for one frame", true);
+    r.flags |= appcom::kString;
+  }
+  std::error_code ec = it->second.conn->send(r);
+  if (ec && ec != appcom::errc::data_too_large) {
+    it->second.broken = true;
+    it->second.why = it->second.conn->describe(ec);
+  }
+}
+
+void Server::answer_deferred(bool all) {
+  std::uint64_t now = registry_.steps();
+  std::vector<Deferred> keep;
+  for (Deferred& d : deferred_) {
+    if (all || d.step <= now) {
+      reply(d.peer, d.request, std::to_string(now), false);
+    } else {
+      keep.push_back(std::move(d));
+    }
+  }
+  deferred_.swap(keep);
+}
+
+std::uint32_t Server::send(const Agent& agent, const std::string& payload, bool expect_reply) {
+  auto it = peers_.find(agent.peer);
+  if (it == peers_.end() || it->second.broken) return 0;
+  Peer& p = it->second;
+  Frame f;
+  f.flags = appcom::kString | (expect_reply ? appcom::kReplyExpected : appcom::kNonBlocking);
+  f.destination = agent.tag;
+  f.seq = expect_reply ? p.conn->next_seq() : 0;
+  f.payload = payload;
+  std::error_code ec = p.conn->send(f);
+  if (ec) {
+    p.broken = true;
+    p.why = p.conn->describe(ec);
+    return 0;
+  }
+  if (expect_reply) p.replies[f.seq] = agent.id;
+  return f.seq;
+}
+
+void Server::forget(const Agent& agent) {
+  auto it = peers_.find(agent.peer);
+  if (it == peers_.end()) return;
+  Peer& p = it->second;
+  for (auto r = p.replies.begin(); r != p.replies.end();) {
+    r = r->second == agent.id ? p.replies.erase(r) : std::next(r);
+  }
+  if (!p.broken && !registry_.has_agents_on(p.id)) {
+    // No agent left on it: write what is queued (ASNA-amputated), then close.
+    p.conn->flush(std::chrono::milliseconds(1000));
+    p.broken = true;
+    p.why = "no agent left on the connection";
+  }
+}
+
+// Closes broken connections; their agents are amputated at once.
+void Server::reap() {
+  for (;;) {
+    auto it = std::find_if(peers_.begin(), peers_.end(), [](auto& kv) { return kv.second.broken; });
+    if (it == peers_.end()) return;
+    std::uint64_t id = it->first;
+    std::string why = it->second.why;
+    bool daemon = it->second.daemon;
+    loop_.unwatch(it->second.fd);
+    it->second.conn->close();
+    plog_.info("closing connection " + std::to_string(id) + ": " + why);
+    if (daemon) {
+      daemon_peer_ = 0;
+      daemon_failure_logged_ = false;
+      daemon_retry_ = Clock::now() + std::chrono::seconds(1);
+      plog_.warn("lost the asnd channel: " + why + "; retrying every second");
+    } else {
+      registry_.peer_lost(id, "connection broke: " + why);
+    }
+    peers_.erase(id);
+  }
+}
+
+void Server::sync_masks() {
+  for (auto& [id, p] : peers_) {
+    if (p.broken || p.conn->closed()) continue;
+    int mask = appcom::EventLoop::kReadable | (p.conn->wants_write() ? appcom::EventLoop::kWritable : 0);
+    loop_.set_mask(p.conn->fd(), mask);
+  }
+}
+
+void Server::keep_daemon_channel(Clock::time_point now) {
+  if (!daemon_ || daemon_peer_ != 0 || now < daemon_retry_) return;
+  daemon_retry_ = now + std::chrono::seconds(1);
+  std::error_code ec;
+  std::string why;
+  auto conn = appcom::Connection::connect(daemon_->host, daemon_->port,
+                                          std::chrono::milliseconds(1000), ec, &why);
+  if (!conn) {
+    if (!daemon_failure_logged_) plog_.warn("cannot reach asnd: " + why + "; retrying every second");
+    daemon_failure_logged_ = true;
+    return;
+  }
+  daemon_peer_ = add_peer(std::move(conn), true);
+  Peer& p = peers_[daemon_peer_];
+  Frame f;
+  f.flags = appcom::kString | appcom::kReplyExpected;
+  f.seq = daemon_register_seq_ = p.conn->next_seq();
+  f.payload = "ASND-register-registry " + registry_.name() + " " + info() + " " +
+              std::to_string(::getpid());
+  p.replies[f.seq] = 0;
+  ec = p.conn->send(f);
+  if (ec) {
+    p.broken = true;
+    p.why = p.conn->describe(ec);
+  }
+  daemon_failure_logged_ = false;
+}
+
+std::chrono::milliseconds Server::wait_time(Clock::time_point now) const {
+  using std::chrono::milliseconds;
+  auto until = [now](Clock::time_point t) {
+    return std::max(milliseconds(0), std::chrono::duration_cast<milliseconds>(t - now));
+  };
+  milliseconds wait(200);  // also how soon a stop request is seen
+  if (!inbox_.empty()) return milliseconds(0);
+  if (registry_.wants_step()) wait = std::min(wait, until(next_step_));
+  wait = std::min(wait, until(next_check_));
+  if (daemon_ && daemon_peer_ == 0) wait = std::min(wait, until(daemon_retry_));
+  return wait;
+}
+
+void Server::run(const volatile bool& stop_requested) {
+  auto now = Clock::now();
+  next_check_ = now + std::chrono::duration_cast<Clock::duration>(
+                          std::chrono::duration<double>(registry_.tunables().ping_interval));
+  while (!stopping_ && !stop_requested) {
+    now = Clock::now();
+    keep_daemon_channel(now);
+    sync_masks();
+    loop_.run_once(wait_time(now));
+    // 1. the daemon's, the control agents' and the other agents' messages
+    service();
+    reap();
+    answer_deferred(false);
+    // 2. one step, if spreading is on and it is due
+    now = Clock::now();
+    if (registry_.wants_step() && now >= next_step_) {
+      registry_.step();
+      double rate = registry_.tunables().rate;
+      next_step_ = rate > 0 ? now + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(1.0 / rate))
+                            : now;
+      answer_deferred(false);
+    }
+    if (!registry_.spreading()) answer_deferred(true);
+    // 3. the disabled agents, when due
+    if (now >= next_check_) {
+      registry_.check_disabled(now);
+      next_check_ = now + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>(registry_.tunables().ping_interval));
+    }
+    reap();
+  }
+  answer_deferred(true);
+  for (auto& [id, p] : peers_) {
+    if (!p.broken && !p.conn->closed()) p.conn->flush(std::chrono::milliseconds(1000));
+  }
+}
+
+}  // namespace asn::reg

@@ -1,0 +1,94 @@
+#include "asn/dispatcher/tunables.hpp"
+
+#include <cmath>
+
+#include "asn/network/params.hpp"
+
+namespace asn::reg {
+
+namespace {
+
+const char* const kNames[] = {"rate", "lockstep", "logging", "ping-interval", "ping-timeout",
+                              "ping-misses", "eval-time-limit", nullptr};
+
+bool positive(std::string_view name, std::string_view text, bool allow_zero, double& out,
+              std::string& err) {
+  auto r = asn::net::parse_number(text);
+  if (!r.ok() || *r.value < 0 || (!allow_zero && *r.value == 0)) {
+    err = std::string(name) + " must be a number " + (allow_zero ? ">= 0" : "> 0") + ", not \"" +
+          std::string(text) + "\"";
+    return false;
+  }
+  out = *r.value;
+  return true;
+}
+
+}  // namespace
+
+const char* const* tunable_names() { return kNames; }
+
+bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std::string& err) {
+  double d = 0;
+  if (name == "rate") {
+    if (positive(name, value, true, d, err)) t.rate = d;
+  } else if (name == "lockstep") {
+    if (value == "on" || value == "1" || value == "true") {
+      t.lockstep = true;
+    } else if (value == "off" || value == "0" || value == "false") {
+      t.lockstep = false;
+    } else {
+      err = "lockstep must be on or off, not \"" + std::string(value) + "\"";
+    }
+  } else if (name == "logging") {
+    if (value == "all") {
+      t.logging = Logging::all;
+    } else if (value == "jsonl") {
+      t.logging = Logging::jsonl;
+    } else if (value == "off") {
+      t.logging = Logging::off;
+    } else {
+      err = "logging must be all, jsonl or off, not \"" + std::string(value) + "\"";
+    }
+  } else if (name == "ping-interval") {
+    if (positive(name, value, false, d, err)) t.ping_interval = d;
+  } else if (name == "ping-timeout") {
+    if (positive(name, value, false, d, err)) t.ping_timeout = d;
+  } else if (name == "eval-time-limit") {
+    if (positive(name, value, false, d, err)) t.eval_time_limit = d;
+  } else if (name == "ping-misses") {
+    if (positive(name, value, false, d, err)) {
+      if (d != std::floor(d) || d > 1000000) {
+        err = "ping-misses must be a whole number >= 1, not \"" + std::string(value) + "\"";
+      } else {
+        t.ping_misses = static_cast<int>(d);
+      }
+    }
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool get_tunable(const Tunables& t, std::string_view name, std::string& out) {
+  using asn::net::format_number;
+  if (name == "rate") {
+    out = format_number(t.rate);
+  } else if (name == "lockstep") {
+    out = t.lockstep ? "on" : "off";
+  } else if (name == "logging") {
+    out = t.logging == Logging::all ? "all" : t.logging == Logging::jsonl ? "jsonl" : "off";
+  } else if (name == "ping-interval") {
+    out = format_number(t.ping_interval);
+  } else if (name == "ping-timeout") {
+    out = format_number(t.ping_timeout);
+  } else if (name == "ping-misses") {
+    out = std::to_string(t.ping_misses);
+  } else if (name == "eval-time-limit") {
+    out = format_number(t.eval_time_limit);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace asn::reg

@@ -1,0 +1,63 @@
+// asnr: one registry/dispatcher, holding one dude's skill network.
+#include <csignal>
+#include <cstdio>
+#include <string>
+
+#include "appcom/log.hpp"
+#include "asn/dispatcher/options.hpp"
+#include "asn/dispatcher/script.hpp"
+#include "asn/dispatcher/server.hpp"
+#include "asn/version.hpp"
+
+namespace {
+
+volatile bool g_stop = false;
+
+void on_signal(int) { g_stop = true; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  asn::reg::Options opt;
+  std::string err;
+  if (!asn::reg::parse_options(argc, argv, opt, err)) {
+    std::fprintf(stderr, "asnr: %s\n%s", err.c_str(), asn::reg::kUsage);
+    return 2;
+  }
+  if (opt.help) {
+    std::fputs(asn::reg::kUsage, stdout);
+    return 0;
+  }
+  if (opt.version) {
+    std::printf("asnr %s\n", asn::kVersion);
+    return 0;
+  }
+  appcom::Log plog("asnr");
+  if (!opt.log_file.empty() && !plog.open(opt.log_file, err)) {
+    std::fprintf(stderr, "asnr: %s\n", err.c_str());
+    return 1;
+  }
+  if (!opt.script.empty()) {
+    asn::reg::ScriptOptions so{opt.script, opt.name, opt.log_dir, opt.keep_going};
+    return asn::reg::run_script(so, plog, stderr);
+  }
+
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  asn::reg::Server server(opt.name, plog);
+  if (!server.listen(opt.listen, err) || !server.open_logs(opt.log_dir, err)) {
+    plog.error(err);
+    std::fprintf(stderr, "asnr: %s\n", err.c_str());
+    return 1;
+  }
+  if (opt.daemon) server.use_daemon(*opt.daemon);
+  std::string where = server.info();
+  where[where.find(' ')] = ':';
+  std::printf("asnr %s listening on %s\n", opt.name.c_str(), where.c_str());
+  std::fflush(stdout);
+  plog.info("registry " + opt.name + " listening on " + where);
+  server.run(g_stop);
+  plog.info("registry " + opt.name + " stopped");
+  return 0;
+}

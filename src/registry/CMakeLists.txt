@@ -2,3 +2,8 @@
 add_subdirectory(network)
 add_subdirectory(logs)
 add_subdirectory(logtool)
+
+# asnr: the registry/dispatcher.
+add_subdirectory(dispatcher)
+add_executable(asnr main.cpp)
+target_link_libraries(asnr PRIVATE asn_dispatcher asn_version)

@@ -2,7 +2,6 @@
 
 #include <catch2/catch.hpp>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "appcom/log.hpp"
@@ -14,6 +13,24 @@ std::string read_file(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// Splits "YYYY-MM-DD HH:MM:SS.mmm PROG[PID] LEVEL: MESSAGE"; false if the
+// stamp or the prefix is off. (No std::regex: GCC 12 warns inside it under ASan.)
+bool split_line(const std::string& l, const std::string& prefix, std::string& level, std::string& msg) {
+  const std::string stamp = "dddd-dd-dd dd:dd:dd.ddd ";
+  if (l.size() < stamp.size()) return false;
+  for (std::size_t i = 0; i < stamp.size(); ++i) {
+    bool digit = l[i] >= '0' && l[i] <= '9';
+    if (stamp[i] == 'd' ? !digit : l[i] != stamp[i]) return false;
+  }
+  if (l.compare(stamp.size(), prefix.size(), prefix) != 0) return false;
+  auto rest = l.substr(stamp.size() + prefix.size());
+  auto colon = rest.find(": ");
+  if (colon == std::string::npos) return false;
+  level = rest.substr(0, colon);
+  msg = rest.substr(colon + 2);
+  return true;
 }
 
 std::string temp_path() {
@@ -40,16 +57,15 @@ TEST_CASE("log: lines carry time, program, pid and level, filtered by level") {
     // Flushed per line: readable before the log is closed.
     std::string text = read_file(path);
     std::string pid = std::to_string(getpid());
-    std::regex line(R"(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d\.\d{3} asnd\[)" + pid + R"(\] (\w+): (.*))");
     std::istringstream in(text);
     std::string l;
     std::vector<std::string> levels, messages;
     while (std::getline(in, l)) {
-      std::smatch m;
+      std::string level, msg;
       INFO(l);
-      REQUIRE(std::regex_match(l, m, line));
-      levels.push_back(m[1]);
-      messages.push_back(m[2]);
+      REQUIRE(split_line(l, "asnd[" + pid + "] ", level, msg));
+      levels.push_back(level);
+      messages.push_back(msg);
     }
     REQUIRE(levels == std::vector<std::string>{"info", "warn", "debug"});
     REQUIRE(messages == std::vector<std::string>{"listening on 127.0.0.1:9500", "3 agents, ok", "now shown"});

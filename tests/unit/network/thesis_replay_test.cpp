@@ -88,3 +88,31 @@ TEST_CASE("thesis replay: cat walk cycle") { replay("cat"); }
 TEST_CASE("thesis replay: dude take 1") { replay("dude-take1"); }
 TEST_CASE("thesis replay: dude take 2") { replay("dude-take2"); }
 TEST_CASE("thesis replay: dude take 3") { replay("dude-take3"); }
+
+TEST_CASE("thesis: locate-door feeds its whole activation back to itself; close-door at 5") {
+  const auto& ex = thesis::logs().at("examples").at("dude-take1");
+  asn::net::Network net;
+  thesis::build(net, ex);
+  struct SelfFlow : asn::net::Observer {
+    double amount = -1;
+    void on_flow(const asn::net::Network&, const asn::net::Flow& f) override {
+      if (f.kind == asn::net::FlowKind::backward && f.from == "locate-door" && f.to == "locate-door")
+        amount = f.amount;
+    }
+  } self;
+  Capture cap;
+  net.add_observer(&cap);
+  for (int t = 1; t <= 13; ++t) {
+    thesis::events_before(net, ex, t);
+    double before = *net.activation("locate-door");
+    if (t >= 8) net.add_observer(&self);
+    net.step();
+    if (t >= 8) {
+      // door-is-located is now T: its condition (door-is-located F) fails and
+      // the only add entry on that proposition is its own.
+      INFO("step " << t);
+      CHECK(self.amount == Approx(before).epsilon(1e-12));
+    }
+  }
+  CHECK(cap.last.before.at("close-door") == Approx(5.0).epsilon(1e-12));
+}

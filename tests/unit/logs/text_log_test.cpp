@@ -1,13 +1,31 @@
 // The cat walk cycle (reference-traces.md) through the thesis-style text
 // log: the lines the thesis printed, in its wording, with its numbers.
 #include <cstdio>
-#include <regex>
 #include <sstream>
 
 #include "asn/logs/text_log.hpp"
 #include "thesis_logs.hpp"
 
 namespace {
+
+// "<prefix><number with six decimals><suffix>": the number, or -1 when the
+// line has another form.
+double number_in(const std::string& line, const std::string& prefix, const std::string& suffix = "") {
+  if (line.rfind(prefix, 0) != 0 || line.size() < prefix.size() + suffix.size()) return -1;
+  if (line.compare(line.size() - suffix.size(), suffix.size(), suffix) != 0) return -1;
+  std::string num = line.substr(prefix.size(), line.size() - prefix.size() - suffix.size());
+  auto dot = num.find('.');
+  if (dot == std::string::npos || num.size() - dot - 1 != 6) return -1;
+  if (num.find_first_not_of("0123456789.") != std::string::npos) return -1;
+  return std::stod(num);
+}
+
+bool is_sensor_input(const std::string& line) {
+  auto close = line.find("] activation to skill <");
+  return line.rfind("sending [", 0) == 0 && close != std::string::npos &&
+         number_in(line.substr(0, close), "sending [") >= 0 &&
+         line.find("> from sensor <", close) != std::string::npos && line.back() == '.';
+}
 
 std::vector<std::string> lines_of(const std::string& s) {
   std::vector<std::string> out;
@@ -87,25 +105,20 @@ TEST_CASE("cat: step 46 inputs, and the selection at step 36") {
 TEST_CASE("cat: every logged step's dump has the thesis' form and numbers") {
   const auto& ex = thesis::logs().at("examples").at("cat");
   auto log = lines_of(cat_log());
-  const std::regex level(R"(skill <([^>]+)> = (-?[0-9]+\.[0-9]{6}))");
-  const std::regex thr(R"((lowering|resetting) threshold to ([0-9]+\.[0-9]{6}))");
-  const std::regex input(
-      R"(sending \[[0-9]+\.[0-9]{6}\] activation to skill <[^>]+> from sensor <[^>]+>\.)");
   for (const auto& [key, want] : ex.at("logged").items()) {
     int t = std::stoi(key);
     INFO("step " << t);
     auto b = block(log, t);
     std::size_t i = 0;
-    while (i < b.size() && std::regex_match(b[i], input)) ++i;
+    while (i < b.size() && is_sensor_input(b[i])) ++i;
     REQUIRE(i < b.size());
     CHECK(b[i++] == "Skills' activation level before decay:");
     auto dump = [&](const nlohmann::json& values) {
       for (const auto& name : {"flexion-reflex", "extension-reflex"}) {
-        std::smatch m;
         REQUIRE(i < b.size());
-        REQUIRE(std::regex_match(b[i], m, level));
-        CHECK(m[1] == name);
-        CHECK(thesis::close(std::stod(m[2]), values.at(name).get<double>()));
+        double v = number_in(b[i], std::string("skill <") + name + "> = ");
+        REQUIRE(v >= 0);
+        CHECK(thesis::close(v, values.at(name).get<double>()));
         ++i;
       }
     };
@@ -119,11 +132,11 @@ TEST_CASE("cat: every logged step's dump has the thesis' form and numbers") {
     if (ex.at("logged_selections").contains(key))
       CHECK(b[i++] == "skill <" + ex["logged_selections"][key].get<std::string>() +
                           "> has been determined to be active.");
-    std::smatch m;
     REQUIRE(i < b.size());
-    REQUIRE(std::regex_match(b[i], m, thr));
-    CHECK(m[1] == (ex.at("logged_selections").contains(key) ? "resetting" : "lowering"));
-    CHECK(thesis::close(std::stod(m[2]), ex.at("logged_thresholds").at(key).get<double>()));
+    std::string verb = ex.at("logged_selections").contains(key) ? "resetting" : "lowering";
+    double thr = number_in(b[i], verb + " threshold to ");
+    REQUIRE(thr >= 0);
+    CHECK(thesis::close(thr, ex.at("logged_thresholds").at(key).get<double>()));
     CHECK(i + 1 == b.size());
   }
 }

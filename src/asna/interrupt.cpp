@@ -61,17 +61,18 @@ int on_async(ClientData, Tcl_Interp*, int code) {
 }  // namespace
 
 void install_interrupt_handler(Tcl_Interp* interp) {
-    if (g_async != nullptr) return;
-    if (pipe2(g_pipe, O_CLOEXEC) != 0) return;  // no pipe: Ctrl-C keeps its default action
-    fcntl(g_pipe[1], F_SETFL, O_NONBLOCK);
     g_interp = interp;
-    g_async = Tcl_AsyncCreate(on_async, nullptr);
-    std::thread([fd = g_pipe[0]] {
-        sigset_t all;
-        sigfillset(&all);
-        pthread_sigmask(SIG_BLOCK, &all, nullptr);  // signals belong to the main thread
-        watch(fd);
-    }).detach();
+    if (g_async == nullptr) {
+        if (pipe2(g_pipe, O_CLOEXEC) != 0) return;  // no pipe: Ctrl-C keeps its default action
+        fcntl(g_pipe[1], F_SETFL, O_NONBLOCK);
+        g_async = Tcl_AsyncCreate(on_async, nullptr);
+        std::thread([fd = g_pipe[0]] {
+            sigset_t all;
+            sigfillset(&all);
+            pthread_sigmask(SIG_BLOCK, &all, nullptr);  // signals belong to the main thread
+            watch(fd);
+        }).detach();
+    }
 
     struct sigaction action = {};
     action.sa_handler = on_sigint;

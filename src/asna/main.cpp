@@ -88,14 +88,18 @@ int main(int argc, char** argv) {
     }
 
     if (!o.file.empty()) {
-        Tcl_Obj* path = Tcl_NewStringObj(o.file.c_str(), -1);
-        Tcl_IncrRefCount(path);
+        // As a `source` command: a top-level evaluation clears a Ctrl-C's cancellation
+        // when it ends, so the console after -i starts clean.
+        Tcl_Obj* source = Tcl_NewListObj(0, nullptr);
+        Tcl_IncrRefCount(source);
+        Tcl_ListObjAppendElement(nullptr, source, Tcl_NewStringObj("source", -1));
+        Tcl_ListObjAppendElement(nullptr, source, Tcl_NewStringObj(o.file.c_str(), -1));
         int code;
         {
             asna::RunningCommand running;
-            code = Tcl_FSEvalFileEx(interp, path, nullptr);
+            code = Tcl_EvalObjEx(interp, source, TCL_EVAL_GLOBAL);
         }
-        Tcl_DecrRefCount(path);
+        Tcl_DecrRefCount(source);
         if (code != TCL_OK) asna::print_error(interp, code, true);
         if (!o.interactive) Tcl_Exit(code == TCL_OK ? 0 : 1);
     }

@@ -41,7 +41,7 @@ TEST_CASE("a missing script is reported and exits 1") {
     CHECK(o.err.find("asna-no-such-script.tcl") != std::string::npos);
 }
 
-TEST_CASE("--help and --version print and exit 0") {
+TEST_CASE("the help and version options print and exit 0") {
     const Outcome help = run_asna({"--help"});
     CHECK(help.status == 0);
     CHECK(help.out.find("Usage: asna") == 0);
@@ -98,7 +98,7 @@ TEST_CASE("piped commands: Tcl events are served") {
     CHECK(o.status == 0);
 }
 
-TEST_CASE("-i FILE sources the file, then reads stdin") {
+TEST_CASE("asna -i FILE sources the file, then reads stdin") {
     TempDir dir;
     const auto script = dir.write("lib.tcl", "proc hello {} {return hi-from-file}\n");
     const Outcome o = run_asna({"-i", script}, "puts [hello]\n");

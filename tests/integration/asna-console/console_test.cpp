@@ -255,7 +255,7 @@ TEST_CASE("Tcl events are served while the user types") {
     quit(asna);
 }
 
-TEST_CASE("-i FILE sources the file, then stays in the console") {
+TEST_CASE("asna -i FILE sources the file, then stays in the console") {
     Home home;
     const auto script = home.dir.write("lib.tcl", "proc hello {} {return hi-from-file}\n");
     PtySession asna({"-i", script}, home.env());

@@ -10,7 +10,8 @@
 
 namespace asna {
 
-// Installs the SIGINT handler for interp. Call once, from the interpreter's thread.
+// Installs the SIGINT handler for interp, from the interpreter's thread. Calling it again
+// installs the handler again (if something replaced it) and moves Ctrl-C to interp.
 void install_interrupt_handler(Tcl_Interp* interp);
 
 // What Ctrl-C does when no command is running.

@@ -27,6 +27,7 @@ struct Agent {
     std::string on_tick;      // unregistered: run on ASNA-tick (subscribes to ticks)
     Tcl_Interp* interp = nullptr;
     bool disabled = false;
+    unsigned long ignored = 0;  // registry messages ignored while disabled
     std::string gone;  // why the agent no longer works (killed, amputated, connection lost)
 
     // "agent3 (sensor door-is-open)", for messages.

@@ -72,6 +72,7 @@ void handle_agent_message(Manager& m, Agent* a, Link& link, const appcom::Frame&
         m.retire(*a, "amputated by registry " + a->registry + ": " + reason);
     } else if (a->disabled) {
         // A disabled agent ignores the registry, as a broken one would.
+        ++a->ignored;
     } else if (what == "ASNA-ping") {
         if (n != 1) bad = "ASNA-ping takes no arguments";
         else answer(link, f, "pong", false);

@@ -1,5 +1,6 @@
 // ASNA-agents ?-long?: the live agents' handles, oldest first; -long gives one
-// {handle role registry what state} record each.
+// {handle role registry what state ignored} record each (ignored: registry messages left
+// unanswered while disabled).
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "manager.hpp"
@@ -21,11 +22,12 @@ int agents_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
         }
         std::string what = a->skill;
         if (a->role == Role::sensor || a->role == Role::goal) what = a->proposition + " " + a->value;
-        Tcl_Obj* fields[5] = {h, Tcl_NewStringObj(role_name(a->role), -1),
+        Tcl_Obj* fields[6] = {h, Tcl_NewStringObj(role_name(a->role), -1),
                               Tcl_NewStringObj(a->registry.c_str(), -1),
                               Tcl_NewStringObj(what.c_str(), -1),
-                              Tcl_NewStringObj(a->disabled ? "disabled" : "enabled", -1)};
-        Tcl_ListObjAppendElement(nullptr, out, Tcl_NewListObj(5, fields));
+                              Tcl_NewStringObj(a->disabled ? "disabled" : "enabled", -1),
+                              Tcl_NewWideIntObj(static_cast<Tcl_WideInt>(a->ignored))};
+        Tcl_ListObjAppendElement(nullptr, out, Tcl_NewListObj(6, fields));
     }
     Tcl_SetObjResult(interp, out);
     return TCL_OK;

@@ -21,6 +21,7 @@ namespace eval ::world {
     variable step 0
     variable control ""
     variable quiet 0
+    variable actor "the dude"       ;# who chooses, in the story
 }
 
 # The thesis' lists, with or without their extra braces, as a plain list of pairs.
@@ -125,7 +126,7 @@ proc world::started {handle step} {
     }
     set world::step $step
     lappend world::selected [list $step $skill]
-    world::say [format "step %3d: the dude chose %s" $step $skill]
+    world::say [format "step %3d: %s chose %s" $step $world::actor $skill]
     if {$skill in $world::silent} {
         world::say "          $skill falls silent: it will not answer the registry again"
         ASNA-disable $handle

@@ -16,6 +16,8 @@ function(asn_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300)
 endfunction()
 
+add_subdirectory(support)
+
 # Each component's tests live in their own folder with their own CMakeLists.txt.
 foreach(kind unit integration bench fuzz)
   file(GLOB parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${kind}

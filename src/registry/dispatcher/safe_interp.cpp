@@ -50,26 +50,29 @@ Tcl_Interp* make_safe_interp(Tcl_Interp* master, const char* name) {
 namespace {
 
 void unset_everything(Tcl_Interp* interp) {
+  // Hidden commands are invoked from the parent: {path invokehidden asn_vars pattern}.
+  Tcl_Interp* parent = Tcl_GetMaster(interp);
+  if (!parent || Tcl_GetInterpPath(parent, interp) != TCL_OK) return;
+  std::string path = Tcl_GetStringResult(parent);
+  Tcl_ResetResult(parent);
   for (const char* pattern : {"::*", "::tcl::*", "::tcl::mathop::*", "::tcl::mathfunc::*",
                               "::tcl::prefix::*", "::tcl::string::*", "::tcl::dict::*",
                               "::tcl::array::*"}) {
-    Tcl_Obj* objv[2] = {Tcl_NewStringObj(kVars, -1), Tcl_NewStringObj(pattern, -1)};
+    Tcl_Obj* objv[4] = {Tcl_NewStringObj(path.c_str(), -1), Tcl_NewStringObj("invokehidden", -1),
+                        Tcl_NewStringObj(kVars, -1), Tcl_NewStringObj(pattern, -1)};
     for (Tcl_Obj* o : objv) Tcl_IncrRefCount(o);
-    if (Tcl_EvalObjv(interp, 2, objv, TCL_EVAL_INVOKE | TCL_EVAL_GLOBAL) == TCL_OK) {
-      Tcl_Obj* list = Tcl_GetObjResult(interp);
+    if (Tcl_EvalObjv(parent, 4, objv, 0) == TCL_OK) {
+      Tcl_Obj* list = Tcl_GetObjResult(parent);
       Tcl_IncrRefCount(list);
       int n = 0;
       Tcl_Obj** v = nullptr;
       if (Tcl_ListObjGetElements(nullptr, list, &n, &v) == TCL_OK) {
-        for (int i = 0; i < n; ++i) {
-          const char* var = Tcl_GetString(v[i]);
-          // Global names come back unqualified.
-          std::string full = pattern[2] == '*' ? std::string("::") + var : std::string(var);
-          Tcl_UnsetVar2(interp, full.c_str(), nullptr, TCL_GLOBAL_ONLY);
-        }
+        // A qualified pattern gives qualified names.
+        for (int i = 0; i < n; ++i) Tcl_UnsetVar2(interp, Tcl_GetString(v[i]), nullptr, TCL_GLOBAL_ONLY);
       }
       Tcl_DecrRefCount(list);
     }
+    Tcl_ResetResult(parent);
     for (Tcl_Obj* o : objv) Tcl_DecrRefCount(o);
   }
 }

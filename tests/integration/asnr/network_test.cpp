@@ -1,0 +1,237 @@
+// A real asnr on an ephemeral port, driven over real sockets by the test
+// support client: many agents on one connection, roles, dead agents, bad input.
+#include <catch2/catch.hpp>
+
+#include <arpa/inet.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <random>
+
+#include "support/agent_client.hpp"
+#include "support/process.hpp"
+#include "temp_dir.hpp"
+#include "thesis_runs.hpp"
+
+using namespace asnr_test;
+using asn::test::AgentClient;
+using asn::test::ChildProcess;
+using asn::test::Reply;
+
+namespace {
+
+struct Registry {
+  TempDir dir;
+  std::unique_ptr<ChildProcess> proc;
+  std::uint16_t port = 0;
+  explicit Registry(const std::string& name = "dude") {
+    proc = std::make_unique<ChildProcess>(
+        std::vector<std::string>{asnr_bin(), "--name", name, "--listen", "127.0.0.1:0",
+                                 "--log-dir", dir / "logs", "--log", dir / "asnr.log"});
+    port = proc->wait_for_port();
+  }
+  std::string jsonl(const std::string& name = "dude") { return dir / ("logs/" + name + ".jsonl"); }
+};
+
+// The cat run of thesis-logs.json: sensors and skills as agents on one
+// connection, the control agent spreading.
+void drive_cat(AgentClient& c, bool lockstep) {
+  json ex = thesis_logs()["examples"]["cat"];
+  std::map<std::string, std::uint32_t> sensor_tag, skill_tag;
+  std::uint32_t tag = 100;
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  if (lockstep) REQUIRE(c.request(1, "ASNR-set lockstep on").ok);
+  for (const auto& p : ex["sensors"]) {
+    sensor_tag[p[0]] = ++tag;
+    REQUIRE(c.request(tag, "ASNR-register-sensor " + p[0].get<std::string>() + " " + p[1].get<std::string>()).ok);
+  }
+  for (const auto& sk : ex["skills"]) {
+    skill_tag[sk["name"]] = ++tag;
+    REQUIRE(c.request(tag, register_skill(sk)).ok);
+  }
+  for (const Segment& seg : timeline(ex)) {
+    for (const json& e : seg.events) {
+      std::uint32_t from = e.contains("sense") ? sensor_tag[e["sense"][0]] : skill_tag[e["complete"]];
+      REQUIRE(c.request(from, event_command(e)).ok);
+    }
+    Reply r = c.request(1, "ASNR-spread-for " + std::to_string(seg.steps));
+    REQUIRE(r.ok);
+  }
+}
+
+
+}  // namespace
+
+TEST_CASE("the cat run over one connection matches the thesis and the script run") {
+  Registry reg;
+  {
+    AgentClient c("127.0.0.1", reg.port);
+    drive_cat(c, false);
+    // Both reflexes were told to execute, each at the step the thesis selected it.
+    std::vector<std::string> executes;
+    for (const auto& m : c.received()) {
+      if (m.payload.rfind("ASNA-execute", 0) == 0) executes.push_back(m.payload);
+    }
+    CHECK(executes == std::vector<std::string>{"ASNA-execute 36", "ASNA-execute 45"});
+  }
+  json ex = thesis_logs()["examples"]["cat"];
+  auto net_steps = step_records(reg.jsonl());
+  auto bad = compare(ex, net_steps);
+  INFO((bad.empty() ? "" : bad.front()));
+  CHECK(bad.empty());
+
+  std::string script = reg.dir.file("cat.tcl", as_script(ex));
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", reg.dir / "s"}) == 0);
+  auto script_steps = step_records(reg.dir / "s/cat.jsonl");
+  REQUIRE(script_steps.size() == 46);
+  CHECK(script_steps == net_steps);
+}
+
+TEST_CASE("lockstep: the same networked run twice gives byte-identical JSONL") {
+  std::string first;
+  for (int run = 0; run < 2; ++run) {
+    Registry reg;
+    {
+      AgentClient c("127.0.0.1", reg.port);
+      drive_cat(c, true);
+      REQUIRE(c.request(1, "ASNR-get step").text == "46");
+    }
+    std::ifstream in(reg.jsonl());
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    REQUIRE(text.size() > 1000);
+    if (run == 0) first = text; else CHECK(text == first);
+  }
+}
+
+TEST_CASE("roles are enforced and a refusal leaves the registry serving") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(2, "ASNR-register-sensor a F").ok);
+  REQUIRE(c.request(3, "ASNR-register-sensor b F").ok);
+  REQUIRE(c.request(4, "ASNR-register-skill s {{a T}} {{b T}}").ok);
+  REQUIRE(c.request(5, "ASNR-register-skill t {{{b T} {a T}}} {{{c T}}}").ok);
+
+  struct Case { std::uint32_t tag; const char* cmd; const char* says; };
+  const Case cases[] = {
+      {2, "ASNR-update-sensor-value {b T}", "may only update its own value"},
+      {2, "ASNR-spread-for 3", "invalid command name \"ASNR-spread-for\""},
+      {4, "ASNR-mark-skill-as-completed t", "may only report its own completion"},
+      {1, "ASNR-mark-skill-as-completed s", "not executing"},
+      {6, "ASNR-register-skill s {{a T}} {{b T}}", "s"},
+      {7, "ASNR-register-skill u {{a T} {b}} {{c T}}", "malformed condition list"},
+      {8, "ASNR-register-frobnicator x", "first message from a new agent"},
+      {1, "ASNR-frobnicate", "invalid command name"},
+      {9, "ASNR-register-thing", "invalid command name"},
+  };
+  for (const Case& k : cases) {
+    Reply r = c.request(k.tag, k.cmd);
+    INFO(k.cmd << " -> " << r.text);
+    CHECK_FALSE(r.ok);
+    CHECK_FALSE(r.timed_out);
+    CHECK(r.text.find(k.says) != std::string::npos);
+  }
+  for (std::uint32_t tag : {1u, 2u, 4u}) {
+    for (const char* cmd : {"exec ls", "open /etc/passwd", "source /etc/passwd", "proc p {} {}",
+                            "rename list {}", "interp create x", "after 1", "info script"}) {
+      Reply r = c.request(tag, cmd);
+      INFO(cmd << " -> " << r.text);
+      CHECK_FALSE(r.ok);
+      CHECK(r.text.find("invalid command name") != std::string::npos);
+    }
+    Reply r = c.request(tag, "while 1 {}");
+    CHECK_FALSE(r.ok);
+    CHECK(r.text.find("time limit") != std::string::npos);
+  }
+  // Nothing one agent leaves behind reaches the next.
+  REQUIRE(c.request(2, "set secret 42").ok);
+  CHECK_FALSE(c.request(3, "set secret").ok);
+  CHECK(c.request(2, "expr {[llength [list a b]] + [string length abc]}").text == "5");
+  // Still serving: the sensor updates its own value, the control agent spreads.
+  CHECK(c.request(2, "ASNR-update-sensor-value {a T}").ok);
+  CHECK(c.request(1, "ASNR-spread-for 2").text == "2");
+}
+
+TEST_CASE("an agent whose connection closes is amputated at once, a silent one is disabled and then amputated") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-interval 0.05").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-timeout 0.2").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-misses 2").ok);
+  REQUIRE(c.request(2, "ASNR-register-skill walk-to-door {{a T}} {{b T}}").ok);
+  {
+    AgentClient other("127.0.0.1", reg.port);
+    REQUIRE(other.request(7, "ASNR-register-sensor a T").ok);
+  }
+  // The sensor's connection closed: its sensor is gone.
+  bool gone = false;
+  for (int i = 0; i < 600 && !gone; ++i) {
+    gone = c.request(1, "ASNR-update-sensor-value {a F}").text.find("no sensor") != std::string::npos;
+    if (!gone) c.pump(std::chrono::milliseconds(10));
+  }
+  CHECK(gone);
+
+  c.mute(2);
+  CHECK(c.wait_for([](const asn::test::Message& m) { return m.tag == 2 && m.payload.rfind("ASNA-amputated", 0) == 0; },
+                   std::chrono::seconds(60)));
+  CHECK(c.request(1, "ASNR-show-agent walk-to-door").ok == false);
+  std::string log = reg.dir.slurp("logs/dude.log");
+  CHECK(log.find("agent <walk-to-door> has not responded to a message sent") != std::string::npos);
+  CHECK(log.find("seconds ago - marking it disabled") != std::string::npos);
+  CHECK(log.find("amputating agent <walk-to-door>") != std::string::npos);
+}
+
+TEST_CASE("10,000 agents on one connection while another connection is answered") {
+  Registry reg;
+  AgentClient many("127.0.0.1", reg.port);
+  AgentClient one("127.0.0.1", reg.port);
+  REQUIRE(one.request(1, "ASNR-register-sensor watched F").ok);
+  std::vector<std::uint32_t> seqs;
+  for (std::uint32_t i = 0; i < 10000; ++i) {
+    seqs.push_back(many.send_request(1000 + i, "ASNR-register-sensor p" + std::to_string(i) + " F"));
+  }
+  // The other connection is served while the burst is in the registry's hands.
+  for (int i = 0; i < 20; ++i) {
+    Reply r = one.request(1, std::string("ASNR-update-sensor-value {watched ") + (i % 2 ? "T" : "F") + "}");
+    CHECK(r.ok);
+  }
+  int ok = 0;
+  for (std::uint32_t s : seqs) ok += many.await(s).ok ? 1 : 0;
+  CHECK(ok == 10000);
+  REQUIRE(many.request(5, "ASNR-register-unregistered-agent").ok);
+  CHECK(many.request(5, "llength [ASNR-list-agents]").text == "10002");
+}
+
+TEST_CASE("random bytes or an oversized frame close that connection only") {
+  Registry reg;
+  AgentClient good("127.0.0.1", reg.port);
+  REQUIRE(good.request(1, "ASNR-register-unregistered-agent").ok);
+  {
+    AgentClient bad("127.0.0.1", reg.port);
+    std::mt19937 rng(7);
+    std::string junk(4096, '\0');
+    for (char& ch : junk) ch = static_cast<char>(rng());
+    REQUIRE(::send(bad.connection().fd(), junk.data(), junk.size(), MSG_NOSIGNAL) > 0);
+    bad.pump(std::chrono::seconds(5));
+    CHECK(bad.closed());
+  }
+  {
+    AgentClient big("127.0.0.1", reg.port);
+    // A header announcing a 100 MB payload.
+    appcom::Frame f;
+    f.flags = appcom::kString;
+    f.payload = "x";
+    std::string bytes;
+    appcom::encode(f, bytes);
+    std::uint32_t huge = htonl(100u << 20);
+    std::memcpy(&bytes[4], &huge, 4);  // the length field
+    REQUIRE(::send(big.connection().fd(), bytes.data(), appcom::kHeaderSize, MSG_NOSIGNAL) > 0);
+    big.pump(std::chrono::seconds(5));
+    CHECK(big.closed());
+  }
+  CHECK(good.request(1, "ASNR-get n").text == "0");
+  std::string plog = reg.dir.slurp("asnr.log");
+  CHECK(plog.find("closing connection") != std::string::npos);
+}

@@ -1,0 +1,77 @@
+// asnr --script: the thesis' four logged runs, errors with file:line, --keep-going.
+#include <catch2/catch.hpp>
+
+#include "support/process.hpp"
+#include "temp_dir.hpp"
+#include "thesis_runs.hpp"
+
+using namespace asnr_test;
+
+TEST_CASE("a script of each thesis run reproduces every logged value") {
+  json logs = thesis_logs();
+  for (const char* name : {"cat", "dude-take1", "dude-take2", "dude-take3"}) {
+    TempDir dir;
+    std::string script = dir.file(std::string(name) + ".tcl", as_script(logs["examples"][name]));
+    std::string err;
+    int rc = asn::test::run_to_completion(
+        {asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err);
+    INFO(name << ": " << err);
+    REQUIRE(rc == 0);
+    auto bad = compare(logs["examples"][name], step_records(dir / ("logs/" + std::string(name) + ".jsonl")));
+    INFO(name << ": " << (bad.empty() ? "" : bad.front()));
+    CHECK(bad.empty());
+  }
+}
+
+TEST_CASE("a failing line stops the script with file:line and exit status 1") {
+  TempDir dir;
+  std::string script = dir.file("bad.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-skill s {{a T}} {{b T}}\n"
+                                "\n"
+                                "ASNR-register-skill s {{a T}} {{b T}}\n"
+                                "ASNR-spread-for 3\n");
+  std::string err;
+  int rc = asn::test::run_to_completion(
+      {asnr_bin(), "--script", script, "--log-dir", dir / "logs", "--name", "x"}, &err);
+  CHECK(rc == 1);
+  CHECK(err.find("bad.tcl:4: ASNR-register-skill") != std::string::npos);
+  CHECK(step_records(dir / "logs/x.jsonl").empty());
+
+  rc = asn::test::run_to_completion(
+      {asnr_bin(), "--script", script, "--log-dir", dir / "logs", "--name", "y", "--keep-going"}, &err);
+  CHECK(rc == 1);
+  CHECK(err.find("bad.tcl:4:") != std::string::npos);
+  CHECK(step_records(dir / "logs/y.jsonl").size() == 3);
+}
+
+TEST_CASE("a script is safe: no exec, open, source or proc, and runaway loops stop") {
+  TempDir dir;
+  for (const char* cmd : {"exec ls", "open /etc/passwd", "source /etc/passwd", "proc p {} {}",
+                          "while 1 {}", "ASNR-register-skill s {{a}} {}", "ASNR-frobnicate"}) {
+    std::string script = dir.file("s.tcl", std::string(cmd) + "\n");
+    std::string err;
+    int rc = asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err);
+    INFO(cmd << " -> " << err);
+    CHECK(rc == 1);
+    CHECK(err.find("s.tcl:1: ") != std::string::npos);
+  }
+}
+
+TEST_CASE("the same script twice gives byte-identical JSONL") {
+  json logs = thesis_logs();
+  TempDir dir;
+  std::string script = dir.file("run.tcl", as_script(logs["examples"]["dude-take2"]));
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "a"}) == 0);
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "b"}) == 0);
+  std::string a = dir.slurp("a/run.jsonl"), b = dir.slurp("b/run.jsonl");
+  CHECK(a.size() > 1000);
+  CHECK(a == b);
+}
+
+TEST_CASE("usage errors exit with status 2") {
+  CHECK(asn::test::run_to_completion({asnr_bin()}) == 2);
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--name", "x", "--listen", "nowhere"}) == 2);
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--frob"}) == 2);
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--help"}) == 0);
+}

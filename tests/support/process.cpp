@@ -1,0 +1,117 @@
+#include "support/process.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <stdexcept>
+
+namespace asn::test {
+
+namespace {
+
+std::vector<char*> c_argv(std::vector<std::string>& argv) {
+  std::vector<char*> out;
+  for (auto& a : argv) out.push_back(a.data());
+  out.push_back(nullptr);
+  return out;
+}
+
+int decode(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+}  // namespace
+
+ChildProcess::ChildProcess(std::vector<std::string> argv, std::string stderr_file) {
+  int p[2];
+  if (pipe(p) != 0) throw std::runtime_error("pipe failed");
+  pid_ = fork();
+  if (pid_ < 0) throw std::runtime_error("fork failed");
+  if (pid_ == 0) {
+    dup2(p[1], 1);
+    close(p[0]);
+    close(p[1]);
+    if (!stderr_file.empty()) {
+      int fd = open(stderr_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd >= 0) dup2(fd, 2);
+    }
+    auto args = c_argv(argv);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  close(p[1]);
+  out_ = p[0];
+}
+
+ChildProcess::~ChildProcess() {
+  if (status_ < 0 && pid_ > 0) {
+    kill(pid_, SIGTERM);
+    wait();
+  }
+  if (out_ >= 0) close(out_);
+}
+
+std::uint16_t ChildProcess::wait_for_port() {
+  std::string line;
+  char c;
+  while (read(out_, &c, 1) == 1) {
+    if (c != '\n') {
+      line += c;
+      continue;
+    }
+    auto at = line.find("listening on ");
+    if (at != std::string::npos) {
+      auto colon = line.rfind(':');
+      return static_cast<std::uint16_t>(std::stoi(line.substr(colon + 1)));
+    }
+    line.clear();
+  }
+  throw std::runtime_error("the child exited before it printed its port (status " +
+                           std::to_string(wait()) + ")");
+}
+
+int ChildProcess::wait() {
+  if (status_ >= 0) return status_;
+  int st = 0;
+  if (waitpid(pid_, &st, 0) != pid_) return -1;
+  status_ = decode(st);
+  return status_;
+}
+
+void ChildProcess::signal(int sig) {
+  if (status_ < 0) kill(pid_, sig);
+}
+
+int run_to_completion(const std::vector<std::string>& argv_in, std::string* err) {
+  std::vector<std::string> argv = argv_in;
+  int p[2];
+  if (pipe(p) != 0) return -1;
+  pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    dup2(p[1], 2);
+    int null = open("/dev/null", O_WRONLY);
+    if (null >= 0) dup2(null, 1);
+    close(p[0]);
+    close(p[1]);
+    auto args = c_argv(argv);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  close(p[1]);
+  std::string text;
+  char buf[4096];
+  ssize_t n;
+  while ((n = read(p[0], buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
+  close(p[0]);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  if (err) *err = text;
+  return decode(st);
+}
+
+}  // namespace asn::test

@@ -1,0 +1,26 @@
+#include <catch2/catch.hpp>
+
+#include "asn/dispatcher/tunables.hpp"
+
+using namespace asn::reg;
+
+TEST_CASE("tunables have sane defaults and refuse bad values") {
+  Tunables t;
+  std::string v, err;
+  REQUIRE(get_tunable(t, "ping-interval", v));
+  CHECK(v == "2");
+  REQUIRE(get_tunable(t, "ping-timeout", v));
+  CHECK(v == "10");
+  REQUIRE(get_tunable(t, "ping-misses", v));
+  CHECK(v == "3");
+  CHECK(set_tunable(t, "lockstep", "on", err));
+  CHECK(err.empty());
+  CHECK(t.lockstep);
+  CHECK(set_tunable(t, "ping-misses", "2.5", err));
+  CHECK(err.find("ping-misses") != std::string::npos);
+  CHECK(t.ping_misses == 3);
+  err.clear();
+  CHECK(set_tunable(t, "rate", "-1", err));
+  CHECK(err.find("rate must be a number >= 0") != std::string::npos);
+  CHECK_FALSE(set_tunable(t, "gamma", "1", err));
+}

@@ -2,6 +2,11 @@
 # header-only; compiling its main once keeps the build fast).
 add_library(asn_catch_main STATIC catch_main.cpp)
 target_link_libraries(asn_catch_main PUBLIC Catch2::Catch2)
+# Catch2's own std::regex use trips g++ 12's false maybe-uninitialized warning
+# under the sanitizers; the warning is about Catch2's code, not ours.
+if(ASN_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(asn_catch_main PRIVATE -Wno-maybe-uninitialized)
+endif()
 target_compile_definitions(asn_catch_main PUBLIC
   ASN_SHARED_DIR="${ASN_SHARED_DIR}"
   ASN_SOURCE_DIR="${ASN_SOURCE_DIR}"

@@ -79,7 +79,7 @@ struct Comparer {
 // Where a record sits in the run's time line.
 std::string when(const Record& r) {
   if (r.type == "step") return "step " + std::to_string(r.step);
-  return "after step " + std::to_string(r.step) + " (" + r.type + " record)";
+  return "a " + r.type + " record after step " + std::to_string(r.step);
 }
 
 bool next_wanted(RunReader& reader, Record& rec, bool steps_only) {

@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
 #include "commands.hpp"
 #include "flow_kinds.hpp"
+#include "mirror.hpp"
 #include "run_reader.hpp"
 
 namespace asn::logtool {
@@ -30,6 +32,28 @@ struct Totals {
   double gained = 0, lost = 0;
 };
 
+// Whether a skill could be selected in this step, from the rebuilt network
+// (sensor values, disabled flags) and the selections and completions so far.
+std::string state_of(const asn::net::Network& net, const std::string& skill,
+                     const std::set<std::string>& executing) {
+  auto k = net.skill(skill);
+  if (!k) return "";
+  if (k->disabled) return "disabled";
+  if (executing.count(skill)) return "executing";
+  std::string missing;
+  for (const auto& c : k->condition)
+    if (net.sensor_value(c.proposition) != c.value)
+      missing += (missing.empty() ? "" : ", ") + c.proposition + " " + c.value;
+  if (!missing.empty()) return "not executable: wants " + missing;
+  if (net.params().semantics == asn::net::Semantics::effects) {
+    bool changes = false;
+    for (const auto* l : {&k->add, &k->del})
+      for (const auto& e : *l) changes = changes || net.sensor_value(e.proposition) != e.value;
+    if (!changes) return "not executable: changes nothing";
+  }
+  return "executable";
+}
+
 void print_flows(const StepRecord& s, const std::string& only_to, RunReader& reader) {
   std::size_t width = 4;
   for (const auto& f : s.flows) width = std::max(width, f.from.size() + f.to.size() + 4);
@@ -43,7 +67,8 @@ void print_flows(const StepRecord& s, const std::string& only_to, RunReader& rea
       std::string from = f->from;
       if (!f->value.empty()) from += " = " + f->value;  // goals name their value
       std::string link = from + (takes_away(kind) ? " -| " : " -> ") + f->to;
-      std::string via = f->via.empty() ? "" : "  via " + f->via;
+      bool plain = f->via.empty() || (kind == asn::net::FlowKind::state && f->via == f->from);
+      std::string via = plain ? "" : "  via " + f->via;
       std::printf("  %-*s %c%-14.6f%s\n", static_cast<int>(width), link.c_str(),
                   takes_away(kind) ? '-' : '+', f->amount, via.c_str());
     }
@@ -52,7 +77,8 @@ void print_flows(const StepRecord& s, const std::string& only_to, RunReader& rea
     if (!parse_kind(f.kind)) reader.complain(s.line, "unknown flow kind '" + f.kind + "'");
 }
 
-void print_ranking(const StepRecord& s, const std::string& only_to, double threshold_in_force) {
+void print_ranking(const StepRecord& s, const std::string& only_to, double threshold_in_force,
+                   const asn::net::Network& net, const std::set<std::string>& executing) {
   std::map<std::string, Totals, std::less<>> totals;
   for (const auto& f : s.flows) {
     auto kind = parse_kind(f.kind);
@@ -74,10 +100,10 @@ void print_ranking(const StepRecord& s, const std::string& only_to, double thres
       if (b.skill == l.skill) before = b.activation;
     const Totals& t = totals[l.skill];
     std::string after = s.decayed ? short_number(l.activation) : "(no decay)";
-    std::printf("  %-*s %12s %12s %14s %14s%s\n", static_cast<int>(width), l.skill.c_str(),
+    std::string state = l.skill == s.selected ? "SELECTED" : state_of(net, l.skill, executing);
+    std::printf("  %-*s %12s %12s %14s %14s  %s\n", static_cast<int>(width), l.skill.c_str(),
                 ("+" + short_number(t.gained)).c_str(), ("-" + short_number(t.lost)).c_str(),
-                short_number(before).c_str(), after.c_str(),
-                l.skill == s.selected ? "  <- selected" : "");
+                short_number(before).c_str(), after.c_str(), state.c_str());
   }
   std::printf("\nthreshold in force: %s; ", short_number(threshold_in_force).c_str());
   if (s.selected.empty())
@@ -107,7 +133,13 @@ int cmd_flows(const Words& words) {
   std::uint64_t last = 0;
   StepRecord s;
   bool found = false;
+  Mirror mirror;
+  std::set<std::string> executing;
   auto params = [&](const Record& rec) {
+    if (rec.type == "completed") executing.erase(text_of(rec.json, "skill"));
+    if (rec.type == "amputated") executing.erase(text_of(rec.json, "name"));
+    std::string why = mirror.apply(rec);
+    if (!why.empty() && rec.type != "param") reader.complain(rec.line, rec.type + " record: " + why);
     auto v = rec.json.find("value");
     if (rec.type == "param" && text_of(rec.json, "name") == "theta" && v != rec.json.end() &&
         v->is_number())
@@ -120,6 +152,7 @@ int cmd_flows(const Words& words) {
       break;
     }
     threshold = s.threshold;
+    if (!s.selected.empty()) executing.insert(s.selected);
   }
   if (!found) {
     std::cerr << "asn-log: " << reader.path() << ": no step " << wanted << " in this run"
@@ -141,7 +174,7 @@ int cmd_flows(const Words& words) {
   std::printf("step %llu of %s%s\n", static_cast<unsigned long long>(wanted), reader.path().c_str(),
               only_to.empty() ? "" : (", flows into " + only_to).c_str());
   print_flows(s, only_to, reader);
-  print_ranking(s, only_to, threshold);
+  print_ranking(s, only_to, threshold, mirror.net(), executing);
   return finish(reader.errors());
 }
 

@@ -56,6 +56,7 @@ struct Survey {
 
 Survey survey(const std::string& path) {
   RunReader reader(path, /*skip_flows=*/true);
+  reader.set_quiet(true);  // the second pass reports the bad lines
   Survey sv;
   std::set<std::string> seen;
   auto add = [&](const std::string& name) {
@@ -156,7 +157,7 @@ int cmd_plot(const Words& words) {
   int width = 900 + key_px;
   int height = std::max<int>(560, 180 + 17 * static_cast<int>(skills.size() + 2));
   double right = 1.0 - static_cast<double>(key_px) / width;
-  double split = 150.0 / height;  // the event panel's share of the height
+  double split = 170.0 / height;  // the event panel's share of the height
 
   std::ofstream gp(tmp.file("plot.gp"));
   gp << "set encoding utf8\n";
@@ -188,7 +189,7 @@ int cmd_plot(const Words& words) {
        << " title 'selected'";
   }
   gp << "\n";
-  gp << "unset title\nunset key\nset tmargin at screen " << split << "\nset bmargin at screen 0.07\n"
+  gp << "unset title\nunset key\nset tmargin at screen " << split << "\nset bmargin at screen " << 50.0 / height << "\n"
      << "set format x '%g'\nset xlabel 'step'\nset ylabel ''\nset yrange [0.5:3.5]\nset offsets 0,0,0,0\n"
      << "set ytics ('completed' 1, 'sensor changed' 2, 'disabled/amputated' 3)\n"
      << "unset grid\nset grid xtics lc rgb '#eeeeee'\n"

@@ -27,7 +27,7 @@ RunReader::RunReader(std::string path, bool skip_flows)
 
 void RunReader::complain(std::uint64_t line, std::string_view why) {
   ++errors_;
-  std::cerr << "asn-log: " << path_ << ':' << line << ": " << why << '\n';
+  if (!quiet_) std::cerr << "asn-log: " << path_ << ':' << line << ": " << why << '\n';
 }
 
 // nlohmann's messages start with "[json.exception.parse_error.101] parse

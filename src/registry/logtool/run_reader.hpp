@@ -39,6 +39,9 @@ class RunReader {
   // The next well-formed record; false at the end of the file.
   bool next(Record& rec);
 
+  // A first pass that will read the file again reports nothing (but counts).
+  void set_quiet(bool quiet) { quiet_ = quiet; }
+
   const std::string& path() const { return path_; }
   std::uint64_t errors() const { return errors_; }
   // Reports a problem with a record that parsed but does not make sense.
@@ -48,6 +51,7 @@ class RunReader {
   std::string path_;
   std::ifstream in_;
   bool skip_flows_;
+  bool quiet_ = false;
   std::uint64_t line_no_ = 0;
   std::uint64_t errors_ = 0;
   std::string buf_;

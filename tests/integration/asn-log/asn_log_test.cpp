@@ -1,0 +1,411 @@
+// asn-log on real traces of the thesis' runs: the story, the flows of one
+// step, the thesis-style text, the pictures, diff, bad lines, usage.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "replay.hpp"
+#include "tool.hpp"
+
+using namespace asnlog_test;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+std::string f6(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%f", v);
+  return buf;
+}
+
+// The trace's records, parsed by the test itself.
+std::vector<Json> records(const std::string& path) {
+  std::vector<Json> out;
+  for (const auto& l : lines(read_file(path))) out.push_back(Json::parse(l));
+  return out;
+}
+
+Json step_record(const std::string& path, int step) {
+  for (auto& r : records(path))
+    if (r["type"] == "step" && r["step"] == step) return r;
+  FAIL("no step " << step << " in " << path);
+  return {};
+}
+
+std::vector<std::string> skill_names(const std::string& path) {
+  std::vector<std::string> out;
+  for (auto& r : records(path))
+    if (r["type"] == "register" && r["agent"] == "skill") out.push_back(r["name"]);
+  return out;
+}
+
+// The lines of `out` below the heading that starts with `title`, up to the next heading.
+std::vector<std::string> section(const std::string& out, const std::string& title) {
+  std::vector<std::string> got;
+  bool in = false;
+  for (const auto& l : lines(out)) {
+    bool heading = !l.empty() && l[0] != ' ';
+    if (heading) in = l.rfind(title, 0) == 0;
+    else if (in) got.push_back(l);
+  }
+  return got;
+}
+
+struct Png {
+  bool signature = false;
+  unsigned width = 0, height = 0;
+};
+
+Png png_of(const std::string& bytes) {
+  Png p;
+  const std::string sig = "\x89PNG\r\n\x1a\n";
+  p.signature = bytes.size() > 24 && bytes.compare(0, 8, sig) == 0 &&
+                bytes.compare(12, 4, "IHDR") == 0;
+  if (!p.signature) return p;
+  auto be32 = [&](std::size_t at) {
+    unsigned v = 0;
+    for (int i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  p.width = be32(16);
+  p.height = be32(20);
+  return p;
+}
+
+// SVG text with its character references decoded (Graphviz writes '-' as &#45;).
+std::string svg_text(const std::string& svg) {
+  std::string out;
+  for (std::size_t i = 0; i < svg.size(); ++i) {
+    if (svg[i] == '&' && i + 2 < svg.size() && svg[i + 1] == '#') {
+      std::size_t end = svg.find(';', i);
+      if (end != std::string::npos) {
+        out += static_cast<char>(std::stoi(svg.substr(i + 2, end - i - 2)));
+        i = end;
+        continue;
+      }
+    }
+    out += svg[i];
+  }
+  return out;
+}
+
+// An SVG document: the root element with a width and a height, closed.
+void check_svg(const std::string& svg) {
+  std::smatch m;
+  REQUIRE(std::regex_search(svg, m, std::regex(R"(<svg[^>]*\swidth="([0-9.]+)[a-z]*"[^>]*\sheight="([0-9.]+)[a-z]*")")));
+  CHECK(std::stod(m[1]) > 100);
+  CHECK(std::stod(m[2]) > 100);
+  CHECK(contains(svg, "</svg>"));
+}
+
+}  // namespace
+
+TEST_CASE("summary lists the thesis' logged selections in order, at their steps") {
+  Scratch dir;
+  for (std::string name : {"cat", "dude-take1", "dude-take2", "dude-take3"}) {
+    INFO(name);
+    std::string trace = make_trace(name, dir);
+    Outcome r = run("asn-log", {"summary", trace});
+    INFO(r.out << r.err);
+    REQUIRE(r.status == 0);
+    // Every "step N  selected S" line, in output order.
+    std::vector<std::pair<int, std::string>> told;
+    std::regex sel(R"(^\s+step (\d+)\s+selected (\S+) \(activation)");
+    for (const auto& l : lines(r.out)) {
+      std::smatch m;
+      if (std::regex_search(l, m, sel)) told.push_back({std::stoi(m[1]), m[2]});
+    }
+    // The thesis' logged selections are a subsequence of them, in step order.
+    const auto& logged = thesis_logs()["examples"][name]["logged_selections"];
+    std::map<int, std::string> want;
+    for (const auto& [step, skill] : logged.items()) want[std::stoi(step)] = skill;
+    REQUIRE(!want.empty());
+    std::size_t at = 0;
+    for (const auto& [step, skill] : want) {
+      while (at < told.size() && told[at].first < step) ++at;
+      REQUIRE(at < told.size());
+      CHECK(told[at].first == step);
+      CHECK(told[at].second == skill);
+    }
+    // Steps only grow.
+    for (std::size_t i = 1; i < told.size(); ++i) CHECK(told[i - 1].first < told[i].first);
+  }
+}
+
+TEST_CASE("summary tells completions, sensors, goals, disabling and amputation") {
+  Scratch dir;
+  Outcome r2 = run("asn-log", {"summary", make_trace("dude-take2", dir)});
+  REQUIRE(r2.status == 0);
+  CHECK(contains(r2.out, "after 22   completed close-window"));
+  CHECK(contains(r2.out, "after 20   sensor dude-is-at-window = T"));
+  CHECK(contains(r2.out, "goal window-is-open = F achieved"));
+  CHECK(contains(r2.out, "window-is-open = F: achieved after step 22"));
+  Outcome r3 = run("asn-log", {"summary", make_trace("dude-take3", dir)});
+  REQUIRE(r3.status == 0);
+  CHECK(contains(r3.out, "disabled walk-to-door"));
+  CHECK(contains(r3.out, "amputated skill walk-to-door"));
+  CHECK(contains(r3.out, "registered skill crawl-to-door"));
+  std::regex row(R"(\n\s+walk-to-door\s+1\s+10\s+10\s+0\s+\S+\s+\d+\s+\(amputated\))");
+  CHECK(std::regex_search(r3.out, row));
+}
+
+TEST_CASE("flows at Take 2 step 22: walk-to-door feeds itself forward, stand-up inhibits pick-up-glass") {
+  Scratch dir;
+  std::string trace = make_trace("dude-take2", dir);
+  Json step = step_record(trace, 22);
+  double self_forward = -1, inhibition = -1;
+  for (const auto& f : step["flows"]) {
+    if (f["kind"] == "forward" && f["from"] == "walk-to-door" && f["to"] == "walk-to-door")
+      self_forward = f["amount"];
+    if (f["kind"] == "conflicter" && f["from"] == "stand-up" && f["to"] == "pick-up-glass")
+      inhibition = f["amount"];
+  }
+  REQUIRE(self_forward > 0);
+  REQUIRE(inhibition > 0);
+
+  Outcome r = run("asn-log", {"flows", trace, "--step", "22"});
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  auto forward = section(r.out, "forward");
+  auto conflicters = section(r.out, "conflicters");
+  std::regex fwd("^\\s+walk-to-door -> walk-to-door\\s+\\+" + f6(self_forward) +
+                 "\\s+via dude-is-at-door$");
+  std::regex inh("^\\s+stand-up -\\| pick-up-glass\\s+-" + f6(inhibition) +
+                 "\\s+via a-hand-is-free$");
+  CHECK(std::any_of(forward.begin(), forward.end(), [&](auto& l) { return std::regex_search(l, fwd); }));
+  CHECK(std::any_of(conflicters.begin(), conflicters.end(),
+                    [&](auto& l) { return std::regex_search(l, inh); }));
+  // Every flow of the step is listed once.
+  std::size_t listed = 0;
+  for (const auto& l : lines(r.out)) listed += std::regex_search(l, std::regex(" (->|-\\|) .* [-+][0-9]"));
+  CHECK(listed == step["flows"].size());
+  // The ranking says why: close-window was selected, open-door could not be.
+  CHECK(std::regex_search(r.out, std::regex(R"(\n\s+close-window .* SELECTED\n)")));
+  CHECK(std::regex_search(r.out, std::regex(R"(\n\s+open-door .* not executable: wants dude-is-at-door T\n)")));
+
+  Outcome only = run("asn-log", {"flows", trace, "--step", "22", "--to", "pick-up-glass"});
+  REQUIRE(only.status == 0);
+  for (const auto& l : lines(only.out))
+    if (std::regex_search(l, std::regex(" (->|-\\|) "))) CHECK((contains(l, "> pick-up-glass") || contains(l, "| pick-up-glass")));
+  CHECK(contains(only.out, "stand-up -| pick-up-glass"));
+
+  CHECK(run("asn-log", {"flows", trace, "--step", "99"}).status == 1);
+  CHECK(run("asn-log", {"flows", trace}).status == 2);
+}
+
+TEST_CASE("steps prints the thesis-style text of a range, for some skills if asked") {
+  Scratch dir;
+  std::string cat = make_trace("cat", dir);
+  Outcome r = run("asn-log", {"steps", cat, "--from", "11", "--to", "11"});
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("**** Time Step [11]:") != std::string::npos);
+  CHECK(!contains(r.out, "Time Step [10]"));
+  CHECK(!contains(r.out, "Time Step [12]"));
+  // reference-traces.md: tap-on-foot sends 5.0 to each reflex; no decay; threshold 14.121477.
+  CHECK(contains(r.out, "sending [5.000000] activation to skill <flexion-reflex> from sensor <tap-on-foot>."));
+  CHECK(contains(r.out, "sending [5.000000] activation to skill <extension-reflex> from sensor <tap-on-foot>."));
+  CHECK(contains(r.out, "Skills' activation level before decay:\nskill <flexion-reflex> = 5.000000\nskill <extension-reflex> = 5.000000\nDidn't need to decay skills' activation level this time.\nlowering threshold to 14.121477"));
+  CHECK(contains(r.out, "sensor <tap-on-foot>"));  // the sensor update just before step 11
+
+  std::string take2 = make_trace("dude-take2", dir);
+  Json step = step_record(take2, 22);
+  Outcome s = run("asn-log", {"steps", take2, "--from", "22", "--to", "22", "--skill", "close-window"});
+  INFO(s.out << s.err);
+  REQUIRE(s.status == 0);
+  CHECK(contains(s.out, "skill <close-window> = " + f6(step["after"]["close-window"].get<double>())));
+  CHECK(contains(s.out, "skill <close-window> has been determined to be active.\nresetting threshold to 45.000000"));
+  for (const auto& name : skill_names(take2))
+    if (name != "close-window") CHECK(!contains(s.out, "skill <" + name + "> = "));
+  CHECK(run("asn-log", {"steps", take2, "--skill", "no-such-skill"}).status == 1);
+  CHECK(run("asn-log", {"steps", take2, "--from", "5", "--to", "2"}).status == 2);
+}
+
+TEST_CASE("plot writes a valid PNG and an SVG naming every skill") {
+  Scratch dir;
+  std::string trace = make_trace("dude-take2", dir);
+  std::string png = dir.file("plot.png"), svg = dir.file("plot.svg");
+  Outcome a = run("asn-log", {"plot", trace, "-o", png});
+  INFO(a.err);
+  REQUIRE(a.status == 0);
+  Png p = png_of(read_file(png));
+  CHECK(p.signature);
+  CHECK(p.width >= 900);
+  CHECK(p.height >= 500);
+  Outcome b = run("asn-log", {"plot", trace, "-o", svg});
+  REQUIRE(b.status == 0);
+  std::string text = svg_text(read_file(svg));
+  check_svg(text);
+  for (const auto& name : skill_names(trace)) CHECK(contains(text, ">" + name + "<"));
+  CHECK(contains(text, "threshold"));
+
+  Outcome one = run("asn-log", {"plot", trace, "-o", svg, "--skill", "open-door"});
+  REQUIRE(one.status == 0);
+  text = svg_text(read_file(svg));
+  CHECK(contains(text, ">open-door<"));
+  CHECK(!contains(text, ">close-window<"));
+  CHECK(run("asn-log", {"plot", trace, "-o", dir.file("plot.gif")}).status == 2);
+  CHECK(run("asn-log", {"plot", trace}).status == 2);
+}
+
+TEST_CASE("graph writes DOT with every node, and valid PNG and SVG") {
+  Scratch dir;
+  std::string trace = make_trace("dude-take2", dir);
+  std::string dot = dir.file("net.dot"), png = dir.file("net.png"), svg = dir.file("net.svg");
+  REQUIRE(run("asn-log", {"graph", trace, "-o", dot}).status == 0);
+  std::string text = read_file(dot);
+  CHECK(text.rfind("digraph ", 0) == 0);
+  const auto& ex = thesis_logs()["examples"]["dude-take2"];
+  for (const auto& s : ex["skills"]) CHECK(contains(text, "\"skill:" + s["name"].get<std::string>() + "\" ["));
+  for (const auto& s : ex["sensors"]) CHECK(contains(text, "\"sensor:" + s[0].get<std::string>() + "\" ["));
+  for (const auto& g : ex["goals"])
+    CHECK(contains(text, "\"goal:" + g[0].get<std::string>() + "=" + g[1].get<std::string>() + "\" ["));
+  // Excitatory links solid, inhibitory dashed.
+  CHECK(std::regex_search(text, std::regex(R"("skill:walk-to-door" -> "skill:open-door" \[label="dude-is-at-door", color)")));
+  CHECK(std::regex_search(text, std::regex(R"("skill:stand-up" -> "skill:pick-up-glass" \[label="a-hand-is-free", style=dashed, arrowhead=tee)")));
+
+  Outcome p = run("asn-log", {"graph", trace, "-o", png, "--step", "22"});
+  INFO(p.err);
+  REQUIRE(p.status == 0);
+  Png info = png_of(read_file(png));
+  CHECK(info.signature);
+  CHECK(info.width > 200);
+  CHECK(info.height > 200);
+  REQUIRE(run("asn-log", {"graph", trace, "-o", svg, "--step", "22"}).status == 0);
+  std::string s = svg_text(read_file(svg));
+  check_svg(s);
+  for (const auto& k : ex["skills"]) CHECK(contains(s, ">" + k["name"].get<std::string>() + "</text>"));
+
+  // At step 22 close-window is the selected one, outlined thick.
+  REQUIRE(run("asn-log", {"graph", trace, "-o", dot, "--step", "22"}).status == 0);
+  CHECK(std::regex_search(read_file(dot), std::regex(R"("skill:close-window" \[[^\n]*penwidth=3)")));
+  CHECK(run("asn-log", {"graph", trace, "-o", dot, "--step", "500"}).status == 1);
+}
+
+TEST_CASE("graph rebuilds the network from registrations and amputations (Take 3)") {
+  Scratch dir;
+  std::string trace = make_trace("dude-take3", dir);
+  std::string dot = dir.file("net.dot");
+  REQUIRE(run("asn-log", {"graph", trace, "-o", dot, "--step", "13"}).status == 0);
+  std::string before = read_file(dot);
+  CHECK(std::regex_search(before, std::regex(R"("skill:walk-to-door" \[[^\n]*\(disabled\))")));
+  CHECK(contains(before, "\"skill:crawl-to-door\" ["));
+  REQUIRE(run("asn-log", {"graph", trace, "-o", dot}).status == 0);
+  std::string after = read_file(dot);
+  CHECK(!contains(after, "skill:walk-to-door"));
+  CHECK(contains(after, "\"skill:crawl-to-door\" ["));
+}
+
+TEST_CASE("diff finds a planted divergence and calls identical runs identical") {
+  Scratch dir;
+  std::string a = make_trace("dude-take2", dir);
+  Outcome same = run("asn-log", {"diff", a, a});
+  CHECK(same.status == 0);
+  CHECK(contains(same.out, "are identical"));
+
+  auto recs = records(a);
+  for (int k : {1, 14, 23}) {
+    INFO("planted at step " << k);
+    std::string text;
+    for (auto r : recs) {
+      if (r["type"] == "step" && r["step"] == k) {
+        auto& levels = r["after"].is_null() ? r["before"] : r["after"];
+        levels["stand-up"] = levels["stand-up"].get<double>() + 1e-9;
+      }
+      text += r.dump() + "\n";
+    }
+    std::string b = dir.file("planted.jsonl");
+    write_file(b, text);
+    Outcome d = run("asn-log", {"diff", a, b});
+    INFO(d.out << d.err);
+    CHECK(d.status == 1);
+    CHECK(contains(d.out, "runs differ at step " + std::to_string(k) + " "));
+    CHECK(contains(d.out, "stand-up"));
+    CHECK(run("asn-log", {"diff", a, b, "--tolerance", "1e-6"}).status == 0);
+  }
+  // A run cut short differs where it ends.
+  std::string text;
+  for (const auto& r : recs) {
+    if (r["type"] == "step" && r["step"] == 20) break;
+    text += r.dump() + "\n";
+  }
+  write_file(dir.file("short.jsonl"), text);
+  Outcome shorter = run("asn-log", {"diff", a, dir.file("short.jsonl")});
+  CHECK(shorter.status == 1);
+  CHECK(contains(shorter.out, "runs differ at step 20"));
+  CHECK(run("asn-log", {"diff", a, dir.file("missing.jsonl")}).status == 2);
+}
+
+TEST_CASE("a malformed or truncated line is reported with its line number, and the rest still works") {
+  Scratch dir;
+  std::string good = make_trace("dude-take2", dir);
+  auto all = lines(read_file(good));
+  REQUIRE(all.size() > 40);
+  std::string bad = dir.file("bad.jsonl");
+  std::string text;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    text += (i == 29 ? all[i].substr(0, all[i].size() / 2) : all[i]) + "\n";  // line 30 cut
+  write_file(bad, text);
+  Outcome r = run("asn-log", {"summary", bad});
+  CHECK(r.status == 1);
+  CHECK(contains(r.err, "asn-log: " + bad + ":30: malformed JSON"));
+  CHECK(lines(r.err).size() == 1);
+  CHECK(contains(r.out, "selected open-door"));  // step 23, after the bad line
+  CHECK(contains(r.out, "selected close-window"));
+
+  // The file ends in the middle of its last line.
+  std::string cut = dir.file("cut.jsonl");
+  std::string whole = read_file(good);
+  write_file(cut, whole.substr(0, whole.size() - 30));
+  Outcome t = run("asn-log", {"summary", cut});
+  CHECK(t.status == 1);
+  CHECK(contains(t.err, cut + ":" + std::to_string(all.size()) + ": truncated record"));
+  CHECK(contains(t.out, "selected close-window"));
+
+  // Well-formed JSON that is not a record.
+  write_file(bad, all[0] + "\n[1, 2]\n{\"type\":\"step\",\"step\":\"x\"}\n" + all[1] + "\n");
+  Outcome j = run("asn-log", {"steps", bad});
+  CHECK(j.status == 1);
+  CHECK(contains(j.err, bad + ":2: a record must be a JSON object"));
+  CHECK(contains(j.err, bad + ":3: record has no whole-number \"step\""));
+
+  // Each command finishes its job; diff reports trouble with status 2.
+  std::string png = dir.file("p.png");
+  CHECK(run("asn-log", {"plot", cut, "-o", png}).status == 1);
+  CHECK(png_of(read_file(png)).signature);
+  CHECK(run("asn-log", {"diff", good, cut}).status == 2);
+}
+
+TEST_CASE("usage errors exit 2, --help and --version answer") {
+  Outcome none = run("asn-log", {});
+  CHECK(none.status == 2);
+  CHECK(contains(none.err, "usage: asn-log"));
+  Outcome v = run("asn-log", {"--version"});
+  CHECK(v.status == 0);
+  CHECK(std::regex_match(v.out, std::regex("asn-log [0-9]+\\.[0-9]+\\.[0-9]+\n")));
+  for (std::string sub : {"summary", "steps", "flows", "plot", "graph", "diff"}) {
+    Outcome h = run("asn-log", {sub, "--help"});
+    CHECK(h.status == 0);
+    CHECK(contains(h.out, "usage: asn-log " + sub));
+  }
+  Outcome unknown = run("asn-log", {"frobnicate"});
+  CHECK(unknown.status == 2);
+  CHECK(contains(unknown.err, "unknown command 'frobnicate'"));
+  Outcome opt = run("asn-log", {"summary", "x.jsonl", "--bogus"});
+  CHECK(opt.status == 2);
+  CHECK(contains(opt.err, "unknown option '--bogus'"));
+  Outcome step = run("asn-log", {"flows", "x.jsonl", "--step", "seven"});
+  CHECK(step.status == 2);
+  CHECK(contains(step.err, "--step wants a whole number"));
+  Outcome missing = run("asn-log", {"summary", "no-such-run"});
+  CHECK(missing.status == 1);
+  CHECK(contains(missing.err, "no-such-run.jsonl"));
+}

@@ -133,6 +133,7 @@ int run_console(Tcl_Interp* interp, History& history) {
     g.history = &history;
     rl_readline_name = "asna";
     rl_catch_signals = 0;  // Ctrl-C is asna's: see interrupt.hpp
+    rl_persistent_signal_handlers = 1;  // window resizes while the prompt waits count too
     rl_attempted_completion_function = attempt_completion;
     rl_completer_word_break_characters = " \t\n\"[]{};$";
     history.load();

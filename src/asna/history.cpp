@@ -4,12 +4,23 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fcntl.h>
 #include <fstream>
+#include <unistd.h>
 #include <vector>
 
 #include <readline/history.h>
 
 namespace asna {
+namespace {
+
+// Commands may hold secrets: a new history file is readable by its owner only.
+void create_private(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
+    if (fd >= 0) ::close(fd);
+}
+
+}  // namespace
 
 History::History(std::string path, std::size_t limit) : path_(std::move(path)), limit_(limit) {
     stifle_history(static_cast<int>(limit_));
@@ -70,6 +81,7 @@ void History::add(const std::string& entry) {
     add_history(entry.c_str());
     using_history();
     if (path_.empty()) return;
+    create_private(path_);
     std::ofstream out(path_, std::ios::app);
     out << escape(entry) << '\n';
     if (++lines_in_file_ > limit_) {
@@ -81,6 +93,8 @@ void History::add(const std::string& entry) {
 // Writes readline's list (already cut to the limit) to a new file that replaces the old one.
 void History::rewrite() {
     const std::string temporary = path_ + ".new";
+    ::unlink(temporary.c_str());
+    create_private(temporary);
     {
         std::ofstream out(temporary, std::ios::trunc);
         for (int i = 0; i < history_length; ++i) {

@@ -264,3 +264,16 @@ TEST_CASE("asna -i FILE sources the file, then stays in the console") {
     asna.expect("hi-from-file\r\n");
     quit(asna);
 }
+
+TEST_CASE("Ctrl-C during the -i FILE script returns to a working console") {
+    Home home;
+    const auto script = home.dir.write("spin.tcl", "puts started\nwhile 1 {}\n");
+    PtySession asna({"-i", script}, home.env());
+    asna.expect("started\r\n");
+    asna.send(kCtrlC);
+    asna.expect("error: interrupted\r\n");
+    asna.expect(kPrompt);
+    asna.send("expr 1+1\r");
+    asna.expect("\r\n2\r\n");
+    quit(asna);
+}

@@ -64,6 +64,8 @@ TEST_CASE("entries are appended at once, repeats skipped, the file kept to the l
     h.add("two\nlines");
     h.add("x\\y");
     CHECK(f.lines() == Lines{"one", "two\\nlines", "x\\\\y"});
+    CHECK((std::filesystem::status(f.path).permissions() & std::filesystem::perms::all) ==
+          (std::filesystem::perms::owner_read | std::filesystem::perms::owner_write));
     h.add("four");
     CHECK(f.lines() == Lines{"two\\nlines", "x\\\\y", "four"});
     CHECK(in_memory() == Lines{"two\nlines", "x\\y", "four"});

@@ -255,7 +255,10 @@ void Asnd::start(const std::vector<std::string>& more, const std::string& listen
 Asnd::~Asnd() {
   if (proc) {
     proc->signal(SIGTERM);
-    proc->wait();
+    int status = proc->wait();
+    // A clean stop: also what a sanitizer build reports through.
+    INFO(dir.read("asnd.stderr"));
+    CHECK(status == 0);
   }
   // Registries outlive asnd by design: stop the ones this test started.
   std::error_code ec;

@@ -69,8 +69,11 @@ void print_flows(const StepRecord& s, const std::string& only_to, RunReader& rea
       std::string link = from + (takes_away(kind) ? " -| " : " -> ") + f->to;
       bool plain = f->via.empty() || (kind == asn::net::FlowKind::state && f->via == f->from);
       std::string via = plain ? "" : "  via " + f->via;
-      std::printf("  %-*s %c%-14.6f%s\n", static_cast<int>(width), link.c_str(),
-                  takes_away(kind) ? '-' : '+', f->amount, via.c_str());
+      char amount[64];
+      std::snprintf(amount, sizeof amount, "%c%-14.6f", takes_away(kind) ? '-' : '+', f->amount);
+      std::string text = amount;
+      if (via.empty()) text.erase(text.find_last_not_of(' ') + 1);  // no trailing blanks
+      std::printf("  %-*s %s%s\n", static_cast<int>(width), link.c_str(), text.c_str(), via.c_str());
     }
   }
   for (const auto& f : s.flows)

@@ -20,23 +20,24 @@ std::shared_ptr<Link> Link::open(const std::string& host, std::uint16_t port,
     return link;
 }
 
-Link::Link(std::unique_ptr<appcom::Connection> c) : conn_(std::move(c)), peer_(conn_->peer()) {}
+Link::Link(std::unique_ptr<appcom::Connection> c)
+    : conn_(std::move(c)), fd_(conn_->fd()), peer_(conn_->peer()) {}
 
 Link::~Link() {
-    if (!closed_) Tcl_DeleteFileHandler(conn_->fd());
+    if (!closed_) Tcl_DeleteFileHandler(fd_);
 }
 
 // Writable only while output waits, or the notifier would spin.
 void Link::watch() {
-    if (closed_) return;
+    if (closed_ || conn_->closed()) return;
     int mask = TCL_READABLE;
     if (conn_->wants_write()) mask |= TCL_WRITABLE;
-    Tcl_CreateFileHandler(conn_->fd(), mask, on_event, this);
+    Tcl_CreateFileHandler(fd_, mask, on_event, this);
 }
 
 void Link::close(const std::string& why) {
     if (closed_) return;
-    Tcl_DeleteFileHandler(conn_->fd());
+    Tcl_DeleteFileHandler(fd_);
     conn_->close();
     closed_ = true;
     close_reason_ = why;

@@ -60,6 +60,7 @@ private:
     void dispatch();
 
     std::unique_ptr<appcom::Connection> conn_;
+    int fd_;  // kept: the connection forgets its fd when it closes, the notifier must not
     std::string peer_;
     bool closed_ = false;
     std::string close_reason_;

@@ -5,4 +5,11 @@ if(NOT TARGET asna_agents)
 endif()
 asn_add_test(asna-agents
   agent_commands_test.cpp
+  registry_failures_test.cpp
+  ../scenarios/daemons.cpp
   LIBS asna_agents)
+foreach(program asnd asnr)
+  if(TARGET ${program})
+    add_dependencies(asna-agents ${program})
+  endif()
+endforeach()

@@ -52,6 +52,11 @@ struct TclSession {
         if (run(script) != TCL_OK) throw std::runtime_error(script + ": " + result());
         return result();
     }
+    // Serves events until the Tcl expression holds (at most about a minute, so a failure ends).
+    void wait_for(const std::string& condition) {
+        eval("for {set i 0} {![expr {" + condition + "}] && $i < 6000} {incr i} "
+             "{after 10 {set ::asna_test_tick 1}; vwait ::asna_test_tick}");
+    }
     // The message of a script that must fail.
     std::string error(const std::string& script) {
         if (run(script) == TCL_OK) return "(no error; result: " + result() + ")";

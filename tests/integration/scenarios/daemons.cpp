@@ -76,37 +76,43 @@ Daemons::Daemons() {
     pid_ = std::atoi(slurp(dir_ + "/asnd.pid").c_str());
 }
 
-// Stops the registries this daemon started (they outlive it), then the daemon.
-Daemons::~Daemons() {
+std::vector<std::pair<std::string, int>> Daemons::registries() const {
+    std::vector<std::pair<std::string, int>> out;
     appcom::Endpoint e;
     std::string err;
-    if (appcom::parse_endpoint(address_, e, err)) {
-        std::error_code ec;
-        auto c = appcom::Connection::connect(e.host, e.port, std::chrono::seconds(5), ec);
-        appcom::Frame f;
-        f.flags = appcom::kString;
-        f.payload = "ASND-list";
-        appcom::Frame reply;
-        if (c && !c->request(f, reply, std::chrono::seconds(5)) && !reply.has(appcom::kError)) {
-            Tcl_Interp* interp = Tcl_CreateInterp();
-            Tcl_Obj* list = Tcl_NewStringObj(reply.payload.c_str(), -1);
-            Tcl_IncrRefCount(list);
-            int n = 0;
-            Tcl_Obj** items = nullptr;
-            if (Tcl_ListObjGetElements(interp, list, &n, &items) == TCL_OK) {
-                for (int i = 0; i < n; ++i) {
-                    Tcl_Obj* pid = nullptr;
-                    int p = 0;
-                    if (Tcl_ListObjIndex(interp, items[i], 3, &pid) == TCL_OK && pid != nullptr &&
-                        Tcl_GetIntFromObj(interp, pid, &p) == TCL_OK && p > 0) {
-                        kill(p, SIGTERM);
-                    }
-                }
+    if (!appcom::parse_endpoint(address_, e, err)) return out;
+    std::error_code ec;
+    auto c = appcom::Connection::connect(e.host, e.port, std::chrono::seconds(5), ec);
+    appcom::Frame f;
+    f.flags = appcom::kString;
+    f.payload = "ASND-list";
+    appcom::Frame reply;
+    if (!c || c->request(f, reply, std::chrono::seconds(5)) || reply.has(appcom::kError)) return out;
+    Tcl_Interp* interp = Tcl_CreateInterp();
+    Tcl_Obj* list = Tcl_NewStringObj(reply.payload.c_str(), -1);
+    Tcl_IncrRefCount(list);
+    int n = 0;
+    Tcl_Obj** items = nullptr;
+    if (Tcl_ListObjGetElements(interp, list, &n, &items) == TCL_OK) {
+        for (int i = 0; i < n; ++i) {
+            Tcl_Obj* name = nullptr;
+            Tcl_Obj* pid = nullptr;
+            int p = 0;
+            if (Tcl_ListObjIndex(interp, items[i], 0, &name) == TCL_OK && name != nullptr &&
+                Tcl_ListObjIndex(interp, items[i], 3, &pid) == TCL_OK && pid != nullptr &&
+                Tcl_GetIntFromObj(interp, pid, &p) == TCL_OK && p > 0) {
+                out.emplace_back(Tcl_GetString(name), p);
             }
-            Tcl_DecrRefCount(list);
-            Tcl_DeleteInterp(interp);
         }
     }
+    Tcl_DecrRefCount(list);
+    Tcl_DeleteInterp(interp);
+    return out;
+}
+
+// Stops the registries this daemon started (they outlive it), then the daemon.
+Daemons::~Daemons() {
+    for (const auto& [name, pid] : registries()) kill(pid, SIGTERM);
     if (pid_ > 0) kill(pid_, SIGTERM);
     std::error_code ignored;
     std::filesystem::remove_all(dir_, ignored);

@@ -22,6 +22,9 @@ public:
     // Runs ASN_BIN_DIR/asna with args (in the temporary folder), ASN_DAEMON set to this daemon.
     Run asna(const std::vector<std::string>& args) const;
 
+    // {name, pid} of every live registry of this daemon (ASND-list).
+    std::vector<std::pair<std::string, int>> registries() const;
+
     // The text of a registry's file in the log folder, e.g. "dude-take1.jsonl".
     std::string log(const std::string& file) const;
 

@@ -43,7 +43,8 @@ void run_program(const std::vector<std::string>& argv) {
 
 TempDir::TempDir() {
   const char* tmp = std::getenv("TMPDIR");
-  std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/asn-log.XXXXXX";
+  std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/asn-log." +
+                        std::string(6, 'X');  // mkdtemp's template
   std::vector<char> buf(pattern.begin(), pattern.end());
   buf.push_back('\0');
   if (!mkdtemp(buf.data()))

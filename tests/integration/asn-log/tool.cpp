@@ -18,8 +18,8 @@ extern char** environ;
 namespace asnlog_test {
 
 Scratch::Scratch() {
-  char tmpl[] = "/tmp/asn-log-test.XXXXXX";
-  REQUIRE(mkdtemp(tmpl) != nullptr);
+  std::string tmpl = "/tmp/asn-log-test." + std::string(6, 'X');  // mkdtemp's template
+  REQUIRE(mkdtemp(tmpl.data()) != nullptr);
   path = tmpl;
 }
 

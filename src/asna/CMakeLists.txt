@@ -15,5 +15,7 @@ target_include_directories(asna_shell
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(asna_shell PUBLIC asn::tcl asn::readline Threads::Threads)
 
+add_subdirectory(agents)
+
 add_executable(asna main.cpp)
-target_link_libraries(asna PRIVATE asna_shell asn_version)
+target_link_libraries(asna PRIVATE asna_shell asna_agents asn_version)

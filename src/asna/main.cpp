@@ -8,6 +8,7 @@
 
 #include <asn/version.hpp>
 
+#include "asna/agents.hpp"
 #include "asna/commands.hpp"
 #include "asna/interrupt.hpp"
 #include "console.hpp"
@@ -22,6 +23,7 @@ namespace {
 // installer here (see asna/commands.hpp).
 constexpr asna::CommandInstaller kCommandSets[] = {
     asna::register_shell_commands,
+    asna::register_agent_commands,
 };
 
 constexpr std::size_t kHistoryLimit = 1000;

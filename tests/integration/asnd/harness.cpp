@@ -231,6 +231,14 @@ bool eventually(const std::function<bool()>& cond) {
 
 bool process_exists(pid_t pid) { return kill(pid, 0) == 0 || errno != ESRCH; }
 
+bool running(pid_t pid) {
+  if (!process_exists(pid)) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), {});
+  auto paren = text.rfind(')');
+  return paren == std::string::npos || paren + 2 >= text.size() || text[paren + 2] != 'Z';
+}
+
 std::string bin(const std::string& program) { return std::string(ASN_BIN_DIR) + "/" + program; }
 
 Asnd::Asnd(const std::vector<std::string>& extra_args, bool use_stand_in) : stand_in(use_stand_in), extra(extra_args) {
@@ -252,7 +260,34 @@ void Asnd::start(const std::vector<std::string>& more, const std::string& listen
   REQUIRE(address.rfind("127.0.0.1:", 0) == 0);
 }
 
+// The pids of the registries asnd lists; empty if it does not answer. Never fails the test.
+static std::vector<pid_t> listed_pids(const std::string& address) {
+  std::vector<pid_t> pids;
+  appcom::Endpoint ep;
+  std::string err;
+  std::error_code ec;
+  if (!appcom::parse_endpoint(address, ep, err)) return pids;
+  auto c = appcom::Connection::connect(ep.host, ep.port, 5s, ec);
+  if (!c) return pids;
+  appcom::Frame req, reply;
+  req.flags = appcom::kString;
+  req.payload = "ASND-list";
+  if (c->request(req, reply, 10s) || reply.has(appcom::kError)) return pids;
+  for (const std::string& row : split(reply.payload)) {
+    auto w = split(row);
+    if (w.size() == 4) pids.push_back(static_cast<pid_t>(std::stol(w[3])));
+  }
+  return pids;
+}
+
 Asnd::~Asnd() {
+  // Registries outlive asnd by design: stop the ones this test reached.
+  if (proc) {
+    for (pid_t pid : listed_pids(address)) {
+      kill(pid, SIGTERM);
+      eventually([pid] { return !running(pid); });
+    }
+  }
   if (proc) {
     proc->signal(SIGTERM);
     int status = proc->wait();
@@ -260,7 +295,6 @@ Asnd::~Asnd() {
     INFO(dir.read("asnd.stderr"));
     CHECK(status == 0);
   }
-  // Registries outlive asnd by design: stop the ones this test started.
   std::error_code ec;
   for (auto& entry : fs::directory_iterator(logs, ec)) {
     if (entry.path().extension() != ".spawns") continue;

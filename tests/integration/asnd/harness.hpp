@@ -63,12 +63,13 @@ std::vector<std::string> split(const std::string& tcl_list);
 // Polls cond every 50 ms for up to 30 s; returns its last value.
 bool eventually(const std::function<bool()>& cond);
 bool process_exists(pid_t pid);  // alive or a zombie
+bool running(pid_t pid);         // alive and not a zombie
 
 std::string bin(const std::string& program);  // ASN_BIN_DIR/program
 
-// asnd in the foreground at 127.0.0.1:0, with the stand-in registry as its
-// asnr, its log and the registries' ASN_LOG_DIR in a temp dir. Kills every
-// registry it spawned when it goes.
+// asnd in the foreground at 127.0.0.1:0, with the stand-in registry (or the
+// real asnr) as its asnr, its log and the registries' ASN_LOG_DIR in a temp
+// dir. Stops every registry it lists, then itself, when it goes.
 struct Asnd {
   TempDir dir;
   std::string logs;  // the registries' ASN_LOG_DIR

@@ -1,15 +1,19 @@
 # asna's agent commands against real daemons, in-process (a Tcl interpreter with the commands)
 # and through the real asna binary.
-if(NOT TARGET asna_agents)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/src/asna/agents ${CMAKE_BINARY_DIR}/asna-agents-lib)
-endif()
 asn_add_test(asna-agents
   agent_commands_test.cpp
   registry_failures_test.cpp
   ../scenarios/daemons.cpp
   LIBS asna_agents)
-foreach(program asnd asnr)
+# The console, in a pseudo-terminal, with the console tests' pty driver.
+asn_add_test(asna-agents-console
+  completion_test.cpp
+  ../asna-console/pty_session.cpp
+  ../scenarios/daemons.cpp
+  LIBS appcom asn::tcl util)
+foreach(program asna asnd asnr)
   if(TARGET ${program})
     add_dependencies(asna-agents ${program})
+    add_dependencies(asna-agents-console ${program})
   endif()
 endforeach()

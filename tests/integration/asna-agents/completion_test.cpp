@@ -1,0 +1,37 @@
+// Tab completion of agent handles and propositions in the real console, in a pseudo-terminal.
+// The pty driver is the console tests' own (tests/integration/asna-console), compiled in here.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <string>
+
+#include "../asna-console/pty_session.hpp"
+#include "../asna-console/temp_dir.hpp"
+#include "../scenarios/daemons.hpp"
+
+TEST_CASE("The console completes agent handles and propositions") {
+    Daemons d;
+    TempDir home;
+    home.write("inputrc", "set enable-bracketed-paste off\n");
+    PtySession asna({}, {{"ASN_DAEMON", d.address()}, {"TERM", "xterm"}, {"HOME", home.path},
+                         {"INPUTRC", home.path + "/inputrc"}, {"ASNA_HISTORY", home.path + "/history"}});
+    asna.expect("asna> ");
+    asna.send("set s [ASNA-become-sensor $::asna::daemon_host $::asna::daemon_port tabs window-is-ajar F]\r");
+    asna.expect("agent1\r\n");
+    asna.expect("asna> ");
+    // "agen" + Tab completes to the only handle.
+    asna.send("ASNA-set-sensor agen\t");
+    asna.expect("agent1");
+    asna.send(" T\r");
+    asna.expect("asna> ");
+    // A proposition completes too.
+    asna.send("puts window-is-a\t");
+    asna.expect("window-is-ajar");
+    asna.send("\r");
+    asna.expect("window-is-ajar\r\n");
+    asna.expect("asna> ");
+    asna.send("lindex [ASNA-agents -long] 0 3\r");
+    asna.expect("window-is-ajar T\r\n");
+    asna.send("exit\r");
+    CHECK(asna.wait_exit() == 0);
+}

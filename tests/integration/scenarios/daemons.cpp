@@ -65,7 +65,7 @@ Run run(const std::vector<std::string>& argv, const std::vector<std::string>& en
 std::string script(const std::string& name) { return std::string(ASN_SOURCE_DIR) + "/scripts/" + name; }
 
 Daemons::Daemons() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "asn-scenario-XXXXXX").string();
+    std::string pattern = (std::filesystem::temp_directory_path() / ("asn-scenario-" + std::string(6, 'X'))).string();
     if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
     dir_ = pattern;
     const Run started = run({ASN_BIN_DIR "/asnd", "--listen", "127.0.0.1:0", "--log-dir", dir_,

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 TempDir::TempDir() {
-  std::string pattern = (fs::temp_directory_path() / "asnd-test-XXXXXX").string();
+  std::string pattern = (fs::temp_directory_path() / ("asnd-test-" + std::string(6, 'X'))).string();
   REQUIRE(mkdtemp(pattern.data()) != nullptr);
   path = pattern;
 }

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +18,41 @@ namespace {
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
+}
+
+// The whitespace-separated words of a line.
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+// The first line of `text` whose words start with `first`, or "".
+std::string line_starting(const std::string& text, const std::string& first) {
+  for (const auto& l : lines(text)) {
+    auto w = words(l);
+    if (!w.empty() && w[0] == first) return l;
+  }
+  return {};
+}
+
+// The line of the DOT text that declares node `id` (quoted as written).
+std::string node_line(const std::string& dot, const std::string& id) {
+  for (const auto& l : lines(dot))
+    if (l.rfind("  " + id + " [", 0) == 0) return l;
+  return {};
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// A number in an XML attribute `name="..."` inside `tag`, or -1.
+double attribute(const std::string& tag, const std::string& name) {
+  auto at = tag.find(" " + name + "=\"");
+  if (at == std::string::npos) return -1;
+  return std::stod(tag.substr(at + name.size() + 3));
 }
 
 std::string f6(double v) {
@@ -99,10 +134,11 @@ std::string svg_text(const std::string& svg) {
 
 // An SVG document: the root element with a width and a height, closed.
 void check_svg(const std::string& svg) {
-  std::smatch m;
-  REQUIRE(std::regex_search(svg, m, std::regex(R"(<svg[^>]*\swidth="([0-9.]+)[a-z]*"[^>]*\sheight="([0-9.]+)[a-z]*")")));
-  CHECK(std::stod(m[1]) > 100);
-  CHECK(std::stod(m[2]) > 100);
+  auto open = svg.find("<svg");
+  REQUIRE(open != std::string::npos);
+  std::string tag = svg.substr(open, svg.find('>', open) - open);
+  CHECK(attribute(tag, "width") > 100);
+  CHECK(attribute(tag, "height") > 100);
   CHECK(contains(svg, "</svg>"));
 }
 
@@ -118,10 +154,10 @@ TEST_CASE("summary lists the thesis' logged selections in order, at their steps"
     REQUIRE(r.status == 0);
     // Every "step N  selected S" line, in output order.
     std::vector<std::pair<int, std::string>> told;
-    std::regex sel(R"(^\s+step (\d+)\s+selected (\S+) \(activation)");
     for (const auto& l : lines(r.out)) {
-      std::smatch m;
-      if (std::regex_search(l, m, sel)) told.push_back({std::stoi(m[1]), m[2]});
+      auto w = words(l);
+      if (w.size() >= 5 && w[0] == "step" && w[2] == "selected" && w[4] == "(activation")
+        told.push_back({std::stoi(w[1]), w[3]});
     }
     // The thesis' logged selections are a subsequence of them, in step order.
     const auto& logged = thesis_logs()["examples"][name]["logged_selections"];
@@ -153,8 +189,14 @@ TEST_CASE("summary tells completions, sensors, goals, disabling and amputation")
   CHECK(contains(r3.out, "disabled walk-to-door"));
   CHECK(contains(r3.out, "amputated skill walk-to-door"));
   CHECK(contains(r3.out, "registered skill crawl-to-door"));
-  std::regex row(R"(\n\s+walk-to-door\s+1\s+10\s+10\s+0\s+\S+\s+\d+\s+\(amputated\))");
-  CHECK(std::regex_search(r3.out, row));
+  // The per-skill row: selected once, at step 10, never completed, amputated.
+  auto row = words(line_starting(r3.out.substr(r3.out.find("completions")), "walk-to-door"));
+  REQUIRE(row.size() == 8);
+  CHECK(row[1] == "1");
+  CHECK(row[2] == "10");
+  CHECK(row[3] == "10");
+  CHECK(row[4] == "0");
+  CHECK(row[7] == "(amputated)");
 }
 
 TEST_CASE("flows at Take 2 step 22: walk-to-door feeds itself forward, stand-up inhibits pick-up-glass") {
@@ -176,25 +218,26 @@ TEST_CASE("flows at Take 2 step 22: walk-to-door feeds itself forward, stand-up 
   REQUIRE(r.status == 0);
   auto forward = section(r.out, "forward");
   auto conflicters = section(r.out, "conflicters");
-  std::regex fwd("^\\s+walk-to-door -> walk-to-door\\s+\\+" + f6(self_forward) +
-                 "\\s+via dude-is-at-door$");
-  std::regex inh("^\\s+stand-up -\\| pick-up-glass\\s+-" + f6(inhibition) +
-                 "\\s+via a-hand-is-free$");
-  CHECK(std::any_of(forward.begin(), forward.end(), [&](auto& l) { return std::regex_search(l, fwd); }));
-  CHECK(std::any_of(conflicters.begin(), conflicters.end(),
-                    [&](auto& l) { return std::regex_search(l, inh); }));
+  auto is = [](const std::string& l, std::vector<std::string> want) { return words(l) == want; };
+  CHECK(std::any_of(forward.begin(), forward.end(), [&](auto& l) {
+    return is(l, {"walk-to-door", "->", "walk-to-door", "+" + f6(self_forward), "via", "dude-is-at-door"});
+  }));
+  CHECK(std::any_of(conflicters.begin(), conflicters.end(), [&](auto& l) {
+    return is(l, {"stand-up", "-|", "pick-up-glass", "-" + f6(inhibition), "via", "a-hand-is-free"});
+  }));
   // Every flow of the step is listed once.
   std::size_t listed = 0;
-  for (const auto& l : lines(r.out)) listed += std::regex_search(l, std::regex(" (->|-\\|) .* [-+][0-9]"));
+  for (const auto& l : lines(r.out)) listed += contains(l, " -> ") || contains(l, " -| ");
   CHECK(listed == step["flows"].size());
   // The ranking says why: close-window was selected, open-door could not be.
-  CHECK(std::regex_search(r.out, std::regex(R"(\n\s+close-window .* SELECTED\n)")));
-  CHECK(std::regex_search(r.out, std::regex(R"(\n\s+open-door .* not executable: wants dude-is-at-door T\n)")));
+  std::string ranking = r.out.substr(r.out.find("activation (ranked"));
+  CHECK(ends_with(line_starting(ranking, "close-window"), "  SELECTED"));
+  CHECK(ends_with(line_starting(ranking, "open-door"), "  not executable: wants dude-is-at-door T"));
 
   Outcome only = run("asn-log", {"flows", trace, "--step", "22", "--to", "pick-up-glass"});
   REQUIRE(only.status == 0);
   for (const auto& l : lines(only.out))
-    if (std::regex_search(l, std::regex(" (->|-\\|) "))) CHECK((contains(l, "> pick-up-glass") || contains(l, "| pick-up-glass")));
+    if (contains(l, " -> ") || contains(l, " -| ")) CHECK(words(l).at(2) == "pick-up-glass");
   CHECK(contains(only.out, "stand-up -| pick-up-glass"));
 
   CHECK(run("asn-log", {"flows", trace, "--step", "99"}).status == 1);
@@ -269,8 +312,8 @@ TEST_CASE("graph writes DOT with every node, and valid PNG and SVG") {
   for (const auto& g : ex["goals"])
     CHECK(contains(text, "\"goal:" + g[0].get<std::string>() + "=" + g[1].get<std::string>() + "\" ["));
   // Excitatory links solid, inhibitory dashed.
-  CHECK(std::regex_search(text, std::regex(R"("skill:walk-to-door" -> "skill:open-door" \[label="dude-is-at-door", color)")));
-  CHECK(std::regex_search(text, std::regex(R"("skill:stand-up" -> "skill:pick-up-glass" \[label="a-hand-is-free", style=dashed, arrowhead=tee)")));
+  CHECK(contains(text, R"("skill:walk-to-door" -> "skill:open-door" [label="dude-is-at-door", color)"));
+  CHECK(contains(text, R"("skill:stand-up" -> "skill:pick-up-glass" [label="a-hand-is-free", style=dashed, arrowhead=tee)"));
 
   Outcome p = run("asn-log", {"graph", trace, "-o", png, "--step", "22"});
   INFO(p.err);
@@ -286,7 +329,8 @@ TEST_CASE("graph writes DOT with every node, and valid PNG and SVG") {
 
   // At step 22 close-window is the selected one, outlined thick.
   REQUIRE(run("asn-log", {"graph", trace, "-o", dot, "--step", "22"}).status == 0);
-  CHECK(std::regex_search(read_file(dot), std::regex(R"("skill:close-window" \[[^\n]*penwidth=3)")));
+  CHECK(contains(node_line(read_file(dot), "\"skill:close-window\""), "penwidth=3"));
+  CHECK(!contains(node_line(read_file(dot), "\"skill:open-door\""), "penwidth=3"));
   CHECK(run("asn-log", {"graph", trace, "-o", dot, "--step", "500"}).status == 1);
 }
 
@@ -296,7 +340,7 @@ TEST_CASE("graph rebuilds the network from registrations and amputations (Take 3
   std::string dot = dir.file("net.dot");
   REQUIRE(run("asn-log", {"graph", trace, "-o", dot, "--step", "13"}).status == 0);
   std::string before = read_file(dot);
-  CHECK(std::regex_search(before, std::regex(R"("skill:walk-to-door" \[[^\n]*\(disabled\))")));
+  CHECK(contains(node_line(before, "\"skill:walk-to-door\""), "(disabled)"));
   CHECK(contains(before, "\"skill:crawl-to-door\" ["));
   REQUIRE(run("asn-log", {"graph", trace, "-o", dot}).status == 0);
   std::string after = read_file(dot);
@@ -390,7 +434,11 @@ TEST_CASE("usage errors exit 2, --help and --version answer") {
   CHECK(contains(none.err, "usage: asn-log"));
   Outcome v = run("asn-log", {"--version"});
   CHECK(v.status == 0);
-  CHECK(std::regex_match(v.out, std::regex("asn-log [0-9]+\\.[0-9]+\\.[0-9]+\n")));
+  REQUIRE(v.out.rfind("asn-log ", 0) == 0);
+  CHECK(ends_with(v.out, "\n"));
+  std::string version = v.out.substr(8, v.out.size() - 9);
+  CHECK(!version.empty());
+  CHECK(version.find_first_not_of("0123456789.") == std::string::npos);
   for (std::string sub : {"summary", "steps", "flows", "plot", "graph", "diff"}) {
     Outcome h = run("asn-log", {sub, "--help"});
     CHECK(h.status == 0);

@@ -8,6 +8,7 @@ add_library(appcom STATIC
   listener.cpp
   event_loop.cpp
   socket.cpp
-  log.cpp)
+  log.cpp
+  limits.cpp)
 target_include_directories(appcom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(appcom PUBLIC Threads::Threads)

@@ -113,8 +113,12 @@ std::error_code Connection::on_readable(std::vector<Frame>& out) {
     ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
     if (n > 0) {
       total += static_cast<std::size_t>(n);
+      std::size_t before = out.size();
       if (auto ec = parser_.feed(buf, static_cast<std::size_t>(n), out))
         return fail(ec, parser_.error_detail());
+      // A completed frame restarts the clock for whatever follows it.
+      if (parser_.buffered() == 0) partial_since_.reset();
+      else if (out.size() != before || !partial_since_) partial_since_ = std::chrono::steady_clock::now();
       continue;
     }
     if (n == 0) {

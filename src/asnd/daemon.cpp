@@ -13,6 +13,7 @@
 #include "appcom/endpoint.hpp"
 #include "appcom/errors.hpp"
 #include "appcom/frame.hpp"
+#include "appcom/limits.hpp"
 #include "asnd/names.hpp"
 #include "asnd/request.hpp"
 #include "asnd/spawn.hpp"
@@ -50,10 +51,15 @@ bool wildcard_host(const std::string& host) {
 Daemon::Daemon(EventLoop& loop, appcom::Listener& listener, appcom::Log& log, Settings settings)
     : loop_(loop), listener_(listener), log_(log), settings_(std::move(settings)) {
   loop_.watch(listener_.fd(), EventLoop::kReadable, [this](int, int) { on_accept(); });
+  std::string note;
+  settings_.max_connections = appcom::connection_budget(settings_.max_connections, &note);
+  if (!note.empty()) log_.warn(note);
+  stall_timer_ = loop_.every(std::chrono::milliseconds{250}, [this] { drop_stalled(); });
 }
 
 Daemon::~Daemon() {
   loop_.unwatch(listener_.fd());
+  loop_.cancel(stall_timer_);
   for (auto& [id, c] : clients_) loop_.unwatch(c.fd);
   for (auto& [name, r] : registries_) {
     loop_.cancel(r.timer);
@@ -77,6 +83,10 @@ void Daemon::on_accept() {
       return;
     }
     if (!conn) return;
+    if (clients_.size() >= settings_.max_connections) {
+      refuse(*conn);
+      continue;
+    }
     conn->set_max_payload(kMaxRequest);
     conn->set_output_limit(std::size_t{1} << 20);
     ConnId id = next_id_++;
@@ -85,6 +95,35 @@ void Daemon::on_accept() {
     clients_[id] = Client{std::move(conn), fd, {}};
     loop_.watch(fd, EventLoop::kReadable, [this, id](int, int mask) { on_io(id, mask); });
   }
+}
+
+// Over the limit: closed at once (the unique_ptr goes out of scope in the
+// caller), so idle connections cannot use up the descriptors. One log line
+// a second at most, with the count.
+void Daemon::refuse(appcom::Connection& conn) {
+  ++refused_;
+  auto now = std::chrono::steady_clock::now();
+  if (now - refused_logged_ < std::chrono::seconds{1}) return;
+  log_.warn("refused " + std::to_string(refused_) + " connection(s), the last from " + conn.peer() + ": " +
+            std::to_string(settings_.max_connections) + " connections open, the limit (--max-connections)");
+  refused_ = 0;
+  refused_logged_ = now;
+}
+
+// A peer that began a frame and has not finished it within the frame
+// timeout is a slow-loris: dropped, with a line naming it. Idle peers
+// between frames are left alone.
+void Daemon::drop_stalled() {
+  auto now = std::chrono::steady_clock::now();
+  std::vector<ConnId> stalled;
+  for (auto& [id, c] : clients_) {
+    auto since = c.conn->mid_frame_since();
+    if (since && now - *since >= settings_.frame_timeout) stalled.push_back(id);
+  }
+  for (ConnId id : stalled)
+    drop(id, "no complete frame within the frame timeout of " + seconds(settings_.frame_timeout) +
+                 " (--frame-timeout)",
+         true);
 }
 
 void Daemon::on_io(ConnId id, int mask) {

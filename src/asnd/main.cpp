@@ -91,6 +91,8 @@ int main(int argc, char** argv) {
   settings.asnr = opt.asnr.empty() ? default_asnr() : absolute(opt.asnr);
   settings.spawn_timeout = std::chrono::milliseconds{static_cast<long>(opt.spawn_timeout * 1000)};
   settings.info_timeout = std::chrono::milliseconds{static_cast<long>(opt.info_timeout * 1000)};
+  settings.frame_timeout = std::chrono::milliseconds{static_cast<long>(opt.frame_timeout * 1000)};
+  settings.max_connections = opt.max_connections;
 
   if (!opt.log_dir.empty()) {
     std::string dir = absolute(opt.log_dir);

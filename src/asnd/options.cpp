@@ -49,7 +49,7 @@ Options parse_options(int argc, char** argv) {
     }
     static const std::vector<std::string> with_value = {
         "--listen", "--log", "--log-level", "--pidfile", "--config", "--asnr", "--log-dir",
-        "--spawn-timeout", "--info-timeout"};
+        "--spawn-timeout", "--info-timeout", "--frame-timeout", "--max-connections"};
     bool known = false;
     for (const std::string& k : with_value) known = known || a == k;
     if (!known) return bad("unknown option '" + a + "'");
@@ -65,8 +65,16 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--config") o.config = value;
     else if (a == "--asnr") o.asnr = value;
     else if (a == "--log-dir") o.log_dir = value;
-    else if (a == "--spawn-timeout" || a == "--info-timeout") {
-      double& slot = a == "--spawn-timeout" ? o.spawn_timeout : o.info_timeout;
+    else if (a == "--max-connections") {
+      char* end = nullptr;
+      unsigned long long n = std::strtoull(value.c_str(), &end, 10);
+      if (value[0] == '-' || *end != '\0' || n < 1 || n > 1000000)
+        return bad("option --max-connections expects a whole number from 1 to 1000000, not '" + value + "'");
+      o.max_connections = static_cast<std::size_t>(n);
+    } else if (a == "--spawn-timeout" || a == "--info-timeout" || a == "--frame-timeout") {
+      double& slot = a == "--spawn-timeout" ? o.spawn_timeout
+                     : a == "--info-timeout" ? o.info_timeout
+                                             : o.frame_timeout;
       if (!parse_seconds(value, slot))
         return bad("option " + a + " expects a number of seconds above 0, not '" + value + "'");
     }
@@ -94,6 +102,10 @@ const char* usage() {
          "  --log-dir DIR          sets ASN_LOG_DIR, where spawned registries write logs\n"
          "  --spawn-timeout SECS   how long a spawned registry has to call back (default 10)\n"
          "  --info-timeout SECS    how long a registry has to give its address (default 5)\n"
+         "  --frame-timeout SECS   a peer that starts a frame and does not finish it within\n"
+         "                         SECS is dropped (default 10)\n"
+         "  --max-connections N    connections held at once, more are closed at once\n"
+         "                         (default 1024, lowered to fit the descriptor limit)\n"
          "  --help                 show this text\n"
          "  --version              show the version\n"
          "\n"

@@ -1,4 +1,5 @@
 // asnr: one registry/dispatcher, holding one dude's skill network.
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <string>
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "asnr: %s\n", err.c_str());
     return 1;
   }
+  server.set_limits(opt.max_connections, std::chrono::milliseconds(static_cast<long>(opt.frame_timeout * 1000)));
   if (opt.daemon) server.use_daemon(*opt.daemon);
   std::string where = server.info();
   where[where.find(' ')] = ':';

@@ -74,6 +74,13 @@ std::uint16_t ChildProcess::wait_for_port() {
                            std::to_string(wait()) + ")");
 }
 
+std::string ChildProcess::read_line() {
+  std::string line;
+  char c;
+  while (read(out_, &c, 1) == 1 && c != '\n') line += c;
+  return line;
+}
+
 int ChildProcess::wait() {
   if (status_ >= 0) return status_;
   int st = 0;

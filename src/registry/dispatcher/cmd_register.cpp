@@ -20,7 +20,9 @@ int RegisterSensorCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* cons
     Tcl_WrongNumArgs(interp, 1, objv, "proposition value");
     return TCL_ERROR;
   }
-  std::string p = Tcl_GetString(objv[1]), v = Tcl_GetString(objv[2]);
+  std::string p = Tcl_GetString(objv[1]), v = Tcl_GetString(objv[2]), err;
+  if (!check_name(p, "proposition", err) || !check_name(v, "value", err))
+    return cmd_error(interp, objv[0], err);
   if (!reg.script_mode() && reg.agent_named(Role::sensor, p)) {
     return cmd_error(interp, objv[0], "a sensor agent for <" + p + "> is already registered");
   }
@@ -36,7 +38,9 @@ int RegisterGoalCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const 
     Tcl_WrongNumArgs(interp, 1, objv, "proposition value");
     return TCL_ERROR;
   }
-  std::string p = Tcl_GetString(objv[1]), v = Tcl_GetString(objv[2]);
+  std::string p = Tcl_GetString(objv[1]), v = Tcl_GetString(objv[2]), err;
+  if (!check_name(p, "proposition", err) || !check_name(v, "value", err))
+    return cmd_error(interp, objv[0], err);
   auto st = reg.net().register_goal(p, v);
   if (!st.ok()) return cmd_error(interp, objv[0], st.error);
   reg.add_agent(reg.caller(), Role::goal, p, v);
@@ -61,11 +65,15 @@ int RegisterSkillCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const
   asn::net::SkillSpec spec;
   spec.name = Tcl_GetString(objv[1]);
   std::string err;
-  if (!parse_pv_list(interp, objv[2], "condition list", spec.condition, err) ||
+  if (!check_name(spec.name, "skill name", err) ||
+      !parse_pv_list(interp, objv[2], "condition list", spec.condition, err) ||
       !parse_pv_list(interp, objv[3], "add list", spec.add, err) ||
       (lists == 5 && !parse_pv_list(interp, objv[4], "delete list", spec.del, err))) {
     return cmd_error(interp, objv[0], err);
   }
+  if (!check_names(spec.condition, "condition list", err) || !check_names(spec.add, "add list", err) ||
+      !check_names(spec.del, "delete list", err))
+    return cmd_error(interp, objv[0], err);
   for (int i = lists; i < objc; i += 2) {
     const char* opt = Tcl_GetString(objv[i]);
     if (std::strcmp(opt, "-max-invocations") != 0) {

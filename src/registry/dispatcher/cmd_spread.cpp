@@ -7,6 +7,8 @@ namespace {
 
 Registry& reg_of(ClientData cd) { return *static_cast<Registry*>(cd); }
 
+constexpr Tcl_WideInt kMaxScriptSteps = 10000000;
+
 }  // namespace
 
 int SpreadForCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
@@ -20,6 +22,11 @@ int SpreadForCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
     return cmd_error(interp, objv[0],
                      std::string("steps must be a whole number >= 0, not \"") +
                          Tcl_GetString(objv[1]) + "\"");
+  }
+  if (reg.script_mode() && n > kMaxScriptSteps) {
+    // They run inside this one command, where no time limit can reach.
+    return cmd_error(interp, objv[0],
+                     "a script runs at most 10000000 steps per command, not " + std::to_string(n));
   }
   if (reg.script_mode()) {
     // No clock and no agents to wait for: the steps run now.

@@ -7,6 +7,7 @@ namespace asn::reg {
 
 const char kUsage[] =
     "usage: asnr --name NAME [--listen HOST:PORT] [--daemon HOST:PORT] [--log-dir DIR] [--log FILE]\n"
+    "            [--max-connections N] [--frame-timeout SECS]\n"
     "       asnr --script FILE [--name NAME] [--keep-going] [--log-dir DIR] [--log FILE]\n"
     "       asnr --help | --version\n";
 
@@ -49,6 +50,26 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
       if (!value(out.script)) return false;
     } else if (a == "--listen") {
       if (!endpoint(out.listen)) return false;
+    } else if (a == "--max-connections") {
+      std::string text;
+      if (!value(text)) return false;
+      char* end = nullptr;
+      unsigned long long n = std::strtoull(text.c_str(), &end, 10);
+      if (text.empty() || text[0] == '-' || *end != '\0' || n < 1 || n > 1000000) {
+        err = "--max-connections expects a whole number from 1 to 1000000, not \"" + text + "\"";
+        return false;
+      }
+      out.max_connections = static_cast<std::size_t>(n);
+    } else if (a == "--frame-timeout") {
+      std::string text;
+      if (!value(text)) return false;
+      char* end = nullptr;
+      double v = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !(v > 0) || v > 86400) {
+        err = "--frame-timeout expects seconds above 0 and at most 86400, not \"" + text + "\"";
+        return false;
+      }
+      out.frame_timeout = v;
     } else if (a == "--daemon") {
       appcom::Endpoint d;
       if (!endpoint(d)) return false;

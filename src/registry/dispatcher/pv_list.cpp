@@ -2,6 +2,9 @@
 
 #include <tcl.h>
 
+#include <cstdio>
+#include <cstring>
+
 namespace asn::reg {
 
 namespace {
@@ -19,7 +22,47 @@ bool is_pair(Tcl_Interp* interp, Tcl_Obj* obj, asn::net::PvPair* out) {
   return true;
 }
 
+// The word as it can be shown in an error: control bytes escaped, cut short.
+std::string shown(std::string_view w) {
+  std::string out;
+  for (unsigned char c : w.substr(0, 40)) {
+    if (c < 0x20 || c == 0x7f) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", c);
+      out += b;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (w.size() > 40) out += "... (" + std::to_string(w.size()) + " bytes)";
+  return out;
+}
+
 }  // namespace
+
+bool check_name(std::string_view word, std::string_view what, std::string& err) {
+  const char* why = nullptr;
+  if (word.empty()) why = "is empty";
+  else if (word.size() > kMaxNameLength) why = "is longer than 256 bytes";
+  for (unsigned char c : word) {
+    if (why) break;
+    if (c <= 0x20 || c == 0x7f) why = "contains a space or a control character";
+    else if (std::strchr("{}[]\"\\", c)) why = "contains a brace, bracket, quote or backslash";
+  }
+  if (!why) return true;
+  err = std::string(what) + " \"" + shown(word) + "\" " + why +
+        ": names are single words of printable characters";
+  return false;
+}
+
+bool check_names(const asn::net::PvList& list, std::string_view what, std::string& err) {
+  for (const auto& p : list) {
+    if (!check_name(p.proposition, "proposition in the " + std::string(what), err) ||
+        !check_name(p.value, "value in the " + std::string(what), err))
+      return false;
+  }
+  return true;
+}
 
 bool parse_pv_pair(Tcl_Interp* interp, Tcl_Obj* pair, asn::net::PvPair& out, std::string& err) {
   if (is_pair(interp, pair, &out)) return true;

@@ -3,8 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "appcom/errors.hpp"
+#include "appcom/limits.hpp"
 
 namespace asn::reg {
 
@@ -43,6 +45,13 @@ std::string Server::info() const {
   return host + " " + std::to_string(port());
 }
 
+void Server::set_limits(std::size_t max_connections, std::chrono::milliseconds frame_timeout) {
+  std::string note;
+  max_connections_ = appcom::connection_budget(max_connections, &note);
+  if (!note.empty()) plog_.warn(note);
+  frame_timeout_ = frame_timeout;
+}
+
 std::uint64_t Server::add_peer(std::unique_ptr<appcom::Connection> conn, bool daemon) {
   std::uint64_t id = next_peer_++;
   int fd = conn->fd();
@@ -64,8 +73,43 @@ void Server::accept_all() {
       return;
     }
     if (!conn) return;
+    std::size_t agents = peers_.size() - (daemon_peer_ != 0 ? 1 : 0);
+    if (agents >= max_connections_) {
+      refuse(std::move(conn));
+      continue;
+    }
     plog_.debug("connection from " + conn->peer());
     add_peer(std::move(conn), false);
+  }
+}
+
+// Over the limit: closed at once, so idle connections cannot eat the
+// descriptors. One log line a second at most, with the count.
+void Server::refuse(std::unique_ptr<appcom::Connection> conn) {
+  ++refused_;
+  auto now = Clock::now();
+  if (now - refused_logged_ < std::chrono::seconds(1)) return;
+  plog_.warn("refused " + std::to_string(refused_) + " connection(s), the last from " + conn->peer() +
+             ": " + std::to_string(max_connections_) + " connections open, the limit (--max-connections)");
+  refused_ = 0;
+  refused_logged_ = now;
+}
+
+// A peer that began a frame and has not finished it within the frame
+// timeout holds a buffer and a slot for nothing: a slow-loris. Idle peers
+// between frames are left alone.
+void Server::drop_stalled(Clock::time_point now) {
+  if (now < next_stall_check_) return;
+  next_stall_check_ = now + std::chrono::milliseconds(250);
+  for (auto& [id, p] : peers_) {
+    if (p.broken || p.conn->closed()) continue;
+    auto since = p.conn->mid_frame_since();
+    if (!since || now - *since < frame_timeout_) continue;
+    p.broken = true;
+    char secs[32];
+    std::snprintf(secs, sizeof secs, "%g", static_cast<double>(frame_timeout_.count()) / 1000.0);
+    p.why = "no complete frame from " + p.conn->peer() + " within the frame timeout of " + secs +
+            " s (--frame-timeout)";
   }
 }
 
@@ -129,6 +173,12 @@ void Server::handle(const Inbound& in) {
       return;
     }
     registry_.answered(agent, f.seq, f.has(appcom::kError), f.payload);
+    return;
+  }
+  if (f.destination != 0) {
+    // Tag 0 is this process; the registry hosts no agents a peer could address.
+    reply(in.peer, f, "frames to the registry go to tag 0 (the registry itself), not tag " +
+                          std::to_string(f.destination), true);
     return;
   }
   Caller c;
@@ -297,6 +347,7 @@ void Server::run(const volatile bool& stop_requested) {
     loop_.run_once(wait_time(now));
     // 1. the daemon's, the control agents' and the other agents' messages
     service();
+    drop_stalled(Clock::now());
     reap();
     answer_deferred(false);
     // 2. one step, if spreading is on and it is due

@@ -23,6 +23,17 @@ bool positive(std::string_view name, std::string_view text, bool allow_zero, dou
   return true;
 }
 
+// Seconds become clock durations and timer deadlines: past a day they would
+// overflow the clock's arithmetic, and nobody means them.
+constexpr double kMaxSeconds = 86400;
+
+bool seconds(std::string_view name, std::string_view text, double& out, std::string& err) {
+  if (!positive(name, text, false, out, err)) return false;
+  if (out <= kMaxSeconds) return true;
+  err = std::string(name) + " must be at most 86400 seconds (a day), not \"" + std::string(text) + "\"";
+  return false;
+}
+
 }  // namespace
 
 const char* const* tunable_names() { return kNames; }
@@ -30,7 +41,12 @@ const char* const* tunable_names() { return kNames; }
 bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std::string& err) {
   double d = 0;
   if (name == "rate") {
-    if (positive(name, value, true, d, err)) t.rate = d;
+    if (positive(name, value, true, d, err)) {
+      if (d > 0 && 1 / d > kMaxSeconds)
+        err = "rate must be 0 or at least one step a day (1/86400), not \"" + std::string(value) + "\"";
+      else
+        t.rate = d;
+    }
   } else if (name == "lockstep") {
     if (value == "on" || value == "1" || value == "true") {
       t.lockstep = true;
@@ -50,11 +66,11 @@ bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std
       err = "logging must be all, jsonl or off, not \"" + std::string(value) + "\"";
     }
   } else if (name == "ping-interval") {
-    if (positive(name, value, false, d, err)) t.ping_interval = d;
+    if (seconds(name, value, d, err)) t.ping_interval = d;
   } else if (name == "ping-timeout") {
-    if (positive(name, value, false, d, err)) t.ping_timeout = d;
+    if (seconds(name, value, d, err)) t.ping_timeout = d;
   } else if (name == "eval-time-limit") {
-    if (positive(name, value, false, d, err)) t.eval_time_limit = d;
+    if (seconds(name, value, d, err)) t.eval_time_limit = d;
   } else if (name == "ping-misses") {
     if (positive(name, value, false, d, err)) {
       if (d != std::floor(d) || d > 1000000) {

@@ -6,6 +6,7 @@
 #include "appcom/errors.hpp"
 #include "appcom/event_loop.hpp"
 #include "appcom/frame.hpp"
+#include "appcom/limits.hpp"
 #include "appcom/listener.hpp"
 #include "appcom/log.hpp"
 #include "appcom/parser.hpp"

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -92,6 +93,11 @@ class Connection {
   void close();
   bool closed() const { return fd_ < 0; }
 
+  // When the frame now half-read began to arrive; nullopt between frames.
+  // A peer that stays mid-frame for long (a slow-loris) can be told apart
+  // from one that is merely idle, which is allowed.
+  std::optional<std::chrono::steady_clock::time_point> mid_frame_since() const { return partial_since_; }
+
  private:
   std::error_code fail(std::error_code ec, std::string detail);
   std::error_code wait_io(std::chrono::steady_clock::time_point deadline, std::error_code on_timeout);
@@ -106,6 +112,7 @@ class Connection {
   std::deque<Frame> pending_;
   std::vector<Frame> scratch_;
   std::string detail_;
+  std::optional<std::chrono::steady_clock::time_point> partial_since_;
 };
 
 }  // namespace appcom

@@ -31,6 +31,8 @@ struct Settings {
   std::string log_dir;         // for {log-dir}
   std::chrono::milliseconds spawn_timeout{10000};
   std::chrono::milliseconds info_timeout{5000};
+  std::chrono::milliseconds frame_timeout{10000};  // a peer mid-frame longer is dropped
+  std::size_t max_connections = 1024;              // more are closed at once
   sigset_t child_mask{};       // the signal mask spawned registries start with
 };
 
@@ -77,6 +79,8 @@ class Daemon {
   };
 
   void on_accept();
+  void refuse(appcom::Connection& conn);
+  void drop_stalled();
   void on_io(ConnId id, int mask);
   void on_frame(ConnId id, appcom::Frame f);
   void on_reply(ConnId id, const appcom::Frame& f);
@@ -107,6 +111,9 @@ class Daemon {
   std::map<std::string, Registry> registries_;
   std::map<pid_t, std::string> children_;  // pid -> the registry it was started for
   ConnId next_id_ = 1;
+  std::size_t refused_ = 0;  // connections refused since the last log line
+  std::chrono::steady_clock::time_point refused_logged_{};
+  appcom::EventLoop::TimerId stall_timer_ = 0;
 };
 
 }  // namespace asnd

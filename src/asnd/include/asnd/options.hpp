@@ -1,6 +1,7 @@
 // asnd's command line.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace asnd {
@@ -20,6 +21,8 @@ struct Options {
   std::string log_dir;        // empty: leave ASN_LOG_DIR as inherited
   double spawn_timeout = 10;  // seconds
   double info_timeout = 5;
+  double frame_timeout = 10;         // seconds a peer may stay mid-frame
+  std::size_t max_connections = 1024;
 };
 
 // Options may be given as "--opt VALUE" or "--opt=VALUE".

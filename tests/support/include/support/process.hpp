@@ -21,6 +21,8 @@ class ChildProcess {
   // Reads stdout until a line containing "listening on HOST:PORT" and
   // returns PORT; throws std::runtime_error if the child exits first.
   std::uint16_t wait_for_port();
+  // The next line of stdout without its newline; "" at end of stream.
+  std::string read_line();
   pid_t pid() const { return pid_; }
   // Waits for the child to exit; returns its exit status (128+signal if killed).
   int wait();

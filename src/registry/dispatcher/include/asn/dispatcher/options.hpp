@@ -1,6 +1,7 @@
 // asnr's command line.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -16,6 +17,8 @@ struct Options {
   std::string log_file;  // process log; empty = stderr
   std::string script;
   bool keep_going = false;
+  std::size_t max_connections = 1024;  // agents' connections at once
+  double frame_timeout = 10;           // seconds a peer may stay mid-frame
   bool help = false;
   bool version = false;
 };

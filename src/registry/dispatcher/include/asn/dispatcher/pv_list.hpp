@@ -2,6 +2,7 @@
 // {{p v} {p v}} and the extra-wrapped {{{p v} {p v}}}.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -19,5 +20,15 @@ bool parse_pv_list(Tcl_Interp* interp, Tcl_Obj* list, std::string_view what, asn
 
 // One {proposition value} pair given as one word or as two words.
 bool parse_pv_pair(Tcl_Interp* interp, Tcl_Obj* pair, asn::net::PvPair& out, std::string& err);
+
+// Names that enter the network (skill names, propositions, values) are
+// single printable words of at most kMaxNameLength bytes: they appear in
+// Tcl lists, log lines and <angle brackets>, and a space, brace, bracket,
+// quote, backslash or control character would break every one of those.
+// On failure err names `what` (e.g. "skill name") and shows the word.
+inline constexpr std::size_t kMaxNameLength = 256;
+bool check_name(std::string_view word, std::string_view what, std::string& err);
+// check_name() for every proposition and value in a parsed list.
+bool check_names(const asn::net::PvList& list, std::string_view what, std::string& err);
 
 }  // namespace asn::reg

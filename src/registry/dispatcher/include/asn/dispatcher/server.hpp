@@ -31,6 +31,9 @@ class Server : public Outbox {
   void use_daemon(const appcom::Endpoint& daemon) { daemon_ = daemon; }
   std::uint16_t port() const { return listener_ ? listener_->port() : 0; }
   Registry& registry() { return registry_; }
+  // At most max agents' connections at once (lowered to fit the descriptor
+  // limit); a peer mid-frame for longer than frame_timeout is dropped.
+  void set_limits(std::size_t max_connections, std::chrono::milliseconds frame_timeout);
 
   // The inner loop, until ASNR-shutdown or stop_requested() turns true.
   void run(const volatile bool& stop_requested);
@@ -62,6 +65,8 @@ class Server : public Outbox {
   };
 
   void accept_all();
+  void refuse(std::unique_ptr<appcom::Connection> conn);
+  void drop_stalled(Clock::time_point now);
   void on_io(std::uint64_t peer, int mask);
   void service();
   void handle(const Inbound& in);
@@ -89,6 +94,12 @@ class Server : public Outbox {
   Clock::time_point daemon_retry_{};
   bool daemon_failure_logged_ = false;
   std::uint32_t daemon_register_seq_ = 0;
+
+  std::size_t max_connections_ = 1024;
+  std::chrono::milliseconds frame_timeout_{10000};
+  std::size_t refused_ = 0;          // connections refused since the last log line
+  Clock::time_point refused_logged_{};
+  Clock::time_point next_stall_check_{};
 
   Clock::time_point next_step_{};
   Clock::time_point next_check_{};

@@ -281,7 +281,9 @@ void Server::reap() {
       daemon_retry_ = Clock::now() + std::chrono::seconds(1);
       plog_.warn("lost the asnd channel: " + why + "; retrying every second");
     } else {
-      registry_.peer_lost(id, "connection broke: " + why);
+      // The reason goes into the JSONL trace, which must not depend on ports or
+      // timing (lockstep runs are byte-identical); the detail is in the process log.
+      registry_.peer_lost(id, "connection broke");
     }
     peers_.erase(id);
   }

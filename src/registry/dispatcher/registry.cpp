@@ -52,8 +52,24 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
   text_ = std::make_unique<asn::logs::TextLog>(text_file_);
   jsonl_ = std::make_unique<asn::logs::JsonlLog>(jsonl_file_);
   jsonl_sink_ = std::make_unique<asn::logs::Sink>(jsonl_file_);
+  if (!script_mode()) {
+    // The server flushes before every message it sends, after every step
+    // and at every check for disabled agents (flush_logs), so whoever hears
+    // from the registry can read everything logged before it, at one
+    // write(2) per flush instead of one per line.
+    text_->flush_each_line(false);
+    jsonl_->flush_each_line(false);
+    jsonl_sink_->flush_each_line(false);
+    std::setvbuf(text_file_, nullptr, _IOFBF, 1 << 16);
+    std::setvbuf(jsonl_file_, nullptr, _IOFBF, 1 << 16);
+  }
   set_logging(tunables_.logging);
   return true;
+}
+
+void Registry::flush_logs() {
+  if (text_file_) std::fflush(text_file_);
+  if (jsonl_file_) std::fflush(jsonl_file_);
 }
 
 void Registry::set_logging(Logging l) {

@@ -204,6 +204,7 @@ void Server::reply(std::uint64_t id, const Frame& request, const std::string& te
   if (!request.has(appcom::kReplyExpected)) return;
   auto it = peers_.find(id);
   if (it == peers_.end() || it->second.broken) return;
+  registry_.flush_logs();  // the log holds everything before the answer
   Frame r = appcom::make_reply(request, text, error);
   r.flags |= appcom::kString;
   if (r.payload.size() > it->second.conn->max_payload()) {
@@ -234,6 +235,7 @@ std::uint32_t Server::send(const Agent& agent, const std::string& payload, bool 
   auto it = peers_.find(agent.peer);
   if (it == peers_.end() || it->second.broken) return 0;
   Peer& p = it->second;
+  registry_.flush_logs();
   Frame f;
   f.flags = appcom::kString | (expect_reply ? appcom::kReplyExpected : appcom::kNonBlocking);
   f.destination = agent.tag;
@@ -356,6 +358,7 @@ void Server::run(const volatile bool& stop_requested) {
     now = Clock::now();
     if (registry_.wants_step() && now >= next_step_) {
       registry_.step();
+      registry_.flush_logs();  // one write per step, never one per line
       double rate = registry_.tunables().rate;
       next_step_ = rate > 0 ? now + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(1.0 / rate))
@@ -366,6 +369,7 @@ void Server::run(const volatile bool& stop_requested) {
     // 3. the disabled agents, when due
     if (now >= next_check_) {
       registry_.check_disabled(now);
+      registry_.flush_logs();  // what happened while idle reaches the disk too
       next_check_ = now + std::chrono::duration_cast<Clock::duration>(
                               std::chrono::duration<double>(registry_.tunables().ping_interval));
     }

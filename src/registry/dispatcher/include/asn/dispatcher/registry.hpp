@@ -61,6 +61,10 @@ class Registry {
   // Creates dir if missing and opens NAME.log and NAME.jsonl there
   // (truncated: one run per file).
   bool open_logs(const std::string& dir, std::string& err);
+  // Writes out what the logs hold in their buffers (the server calls it
+  // before every message it sends, after every step and at every check
+  // for disabled agents).
+  void flush_logs();
 
   // Evaluates one message in the caller's role interpreter and logs it.
   Outcome evaluate(const Caller& caller, std::string_view script);

@@ -24,6 +24,8 @@ class JsonlLog : public asn::net::Observer {
  public:
   explicit JsonlLog(std::FILE* file, JsonlOptions opt = {}) : sink_(file), opt_(opt) {}
   explicit JsonlLog(std::ostream& out, JsonlOptions opt = {}) : sink_(out), opt_(opt) {}
+  // Off: lines stay in the stream's buffer until its owner flushes it.
+  void flush_each_line(bool on) { sink_.flush_each_line(on); }
 
   // {"type":"command","step":N,"command":text} for the dispatcher.
   void command(const asn::net::Network& net, std::string_view text);

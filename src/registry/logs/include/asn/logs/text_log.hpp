@@ -22,6 +22,8 @@ class TextLog : public asn::net::Observer {
  public:
   explicit TextLog(std::FILE* file) : sink_(file) {}
   explicit TextLog(std::ostream& out) : sink_(out) {}
+  // Off: lines stay in the stream's buffer until its owner flushes it.
+  void flush_each_line(bool on) { sink_.flush_each_line(on); }
 
   // Lines the dispatcher writes itself.
   void command(std::string_view text);  // "Evaluating command: <text>"

@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstring>
 #include <random>
 
@@ -97,6 +98,10 @@ TEST_CASE("lockstep: the same networked run twice gives byte-identical JSONL") {
       drive_cat(c, true);
       REQUIRE(c.request(1, "ASNR-get step").text == "46");
     }
+    // Read the trace only once the registry has stopped, so it holds the
+    // amputations that follow the client's departure in both runs alike.
+    reg.proc->signal(SIGTERM);
+    reg.proc->wait();
     std::ifstream in(reg.jsonl());
     std::string text((std::istreambuf_iterator<char>(in)), {});
     REQUIRE(text.size() > 1000);

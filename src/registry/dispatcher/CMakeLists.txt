@@ -9,6 +9,7 @@ add_library(asn_dispatcher STATIC
   cmd_spread.cpp
   cmd_state.cpp
   commands.cpp
+  log_watch.cpp
   options.cpp
   pv_list.cpp
   registry.cpp

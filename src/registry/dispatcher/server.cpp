@@ -31,6 +31,14 @@ bool Server::listen(const appcom::Endpoint& at, std::string& err) {
   return true;
 }
 
+bool Server::open_logs(const std::string& dir, std::string& err) {
+  if (!registry_.open_logs(dir, err)) return false;
+  std::string base = dir + "/" + registry_.name();
+  log_watch_.add(base + ".log", registry_.text_file());
+  log_watch_.add(base + ".jsonl", registry_.jsonl_file());
+  return true;
+}
+
 std::string Server::info() const {
   std::string host = host_;
   if (host.empty() || host == "*" || host == "0.0.0.0" || host == "::") {
@@ -369,6 +377,7 @@ void Server::run(const volatile bool& stop_requested) {
     // 3. the disabled agents, when due
     if (now >= next_check_) {
       registry_.check_disabled(now);
+      for (const std::string& fault : log_watch_.check(registry_.steps())) plog_.error(fault);
       registry_.flush_logs();  // what happened while idle reaches the disk too
       next_check_ = now + std::chrono::duration_cast<Clock::duration>(
                               std::chrono::duration<double>(registry_.tunables().ping_interval));

@@ -66,6 +66,10 @@ class Registry {
   // for disabled agents).
   void flush_logs();
 
+  // The open log files (null before open_logs), for watching them.
+  std::FILE* text_file() const { return text_file_; }
+  std::FILE* jsonl_file() const { return jsonl_file_; }
+
   // Evaluates one message in the caller's role interpreter and logs it.
   Outcome evaluate(const Caller& caller, std::string_view script);
 

@@ -16,6 +16,7 @@
 #include "appcom/event_loop.hpp"
 #include "appcom/listener.hpp"
 #include "appcom/log.hpp"
+#include "asn/dispatcher/log_watch.hpp"
 #include "asn/dispatcher/registry.hpp"
 
 namespace asn::reg {
@@ -26,7 +27,7 @@ class Server : public Outbox {
   ~Server() override;
 
   bool listen(const appcom::Endpoint& at, std::string& err);
-  bool open_logs(const std::string& dir, std::string& err) { return registry_.open_logs(dir, err); }
+  bool open_logs(const std::string& dir, std::string& err);
   // Registers with asnd at `daemon` and keeps the channel up from then on.
   void use_daemon(const appcom::Endpoint& daemon) { daemon_ = daemon; }
   std::uint16_t port() const { return listener_ ? listener_->port() : 0; }
@@ -80,6 +81,7 @@ class Server : public Outbox {
 
   appcom::Log& plog_;
   Registry registry_;
+  LogWatch log_watch_;
   appcom::EventLoop loop_;
   std::unique_ptr<appcom::Listener> listener_;
   std::string host_;

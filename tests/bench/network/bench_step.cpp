@@ -100,7 +100,7 @@ double reference_run(const NetworkSpec& spec, double budget, int runs) {
     for (const auto& s : spec.sensors) ref.register_sensor(s.proposition, s.value);
     for (const auto& g : spec.goals) ref.register_goal(g.proposition, g.value);
     for (const auto& k : spec.skills) ref.register_skill(k);
-    sps.push_back(run<ReferenceNetwork>(ref, budget, no_visits, 1).steps_per_s);
+    sps.push_back(run<ReferenceNetwork>(ref, budget, no_visits, 0).steps_per_s);
   }
   return median(sps);
 }

@@ -11,7 +11,8 @@ endif()
 
 option(ASN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ASN_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-option(ASN_BUILD_TESTS "Build the test suite and the benchmarks" ON)
+option(ASN_BUILD_TESTS "Build the test suite" ON)
+option(ASN_BUILD_BENCH "Build the benchmark programs (with the tests)" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
 if(ASN_SANITIZE)

@@ -24,7 +24,11 @@ endfunction()
 add_subdirectory(support)
 
 # Each component's tests live in their own folder with their own CMakeLists.txt.
-foreach(kind unit integration bench fuzz)
+set(kinds unit integration fuzz)
+if(ASN_BUILD_BENCH)
+  list(APPEND kinds bench)
+endif()
+foreach(kind ${kinds})
   file(GLOB parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${kind}
        ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*)
   list(SORT parts)

@@ -9,6 +9,13 @@ add_library(appcom STATIC
   event_loop.cpp
   socket.cpp
   log.cpp
-  limits.cpp)
+  limits.cpp
+  secret.cpp)
 target_include_directories(appcom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(appcom PUBLIC Threads::Threads)
+# The shared-secret handshake's HMAC-SHA256 and random challenges.
+find_package(OpenSSL COMPONENTS Crypto)
+if(NOT OpenSSL_FOUND)
+  message(FATAL_ERROR "appcom needs OpenSSL's libcrypto for the shared-secret handshake: "
+                      "install the Debian package libssl-dev (scripts/setup does)")
+endif()
+target_link_libraries(appcom PUBLIC Threads::Threads PRIVATE OpenSSL::Crypto)

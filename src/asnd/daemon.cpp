@@ -14,6 +14,7 @@
 #include "appcom/errors.hpp"
 #include "appcom/frame.hpp"
 #include "appcom/limits.hpp"
+#include "appcom/secret.hpp"
 #include "asnd/names.hpp"
 #include "asnd/request.hpp"
 #include "asnd/spawn.hpp"
@@ -92,8 +93,16 @@ void Daemon::on_accept() {
     ConnId id = next_id_++;
     int fd = conn->fd();
     log_.debug("connection from " + conn->peer());
-    clients_[id] = Client{std::move(conn), fd, {}};
+    Client& c = clients_[id];
+    c.conn = std::move(conn);
+    c.fd = fd;
+    c.since = std::chrono::steady_clock::now();
     loop_.watch(fd, EventLoop::kReadable, [this, id](int, int mask) { on_io(id, mask); });
+    if (!settings_.secret.empty()) {
+      c.authenticated = false;
+      c.challenge = appcom::make_challenge();
+      send(id, appcom::challenge_frame(c.challenge));
+    }
   }
 }
 
@@ -116,10 +125,13 @@ void Daemon::refuse(appcom::Connection& conn) {
 void Daemon::drop_stalled() {
   auto now = std::chrono::steady_clock::now();
   std::vector<ConnId> stalled;
+  std::vector<ConnId> silent;
   for (auto& [id, c] : clients_) {
     auto since = c.conn->mid_frame_since();
     if (since && now - *since >= settings_.frame_timeout) stalled.push_back(id);
+    else if (!c.authenticated && now - c.since >= settings_.frame_timeout) silent.push_back(id);
   }
+  for (ConnId id : silent) drop(id, "refused: no answer to the secret's challenge within the frame timeout", true);
   for (ConnId id : stalled)
     drop(id, "no complete frame within the frame timeout of " + seconds(settings_.frame_timeout) +
                  " (--frame-timeout)",
@@ -193,6 +205,18 @@ void Daemon::answer(const Waiter& w, const std::string& text, bool error) {
 // ---- requests --------------------------------------------------------------
 
 void Daemon::on_frame(ConnId id, Frame f) {
+  Client& client = clients_.at(id);
+  if (!client.authenticated) {
+    // The handshake's answer comes first; nothing else is even looked at.
+    if (!appcom::response_ok(f, settings_.secret, client.challenge)) {
+      drop(id, "refused: it did not prove it holds the secret", true);
+      return;
+    }
+    client.authenticated = true;
+    client.challenge.clear();
+    send(id, appcom::accepted_frame());
+    return;
+  }
   if (f.has(appcom::kReply)) {
     on_reply(id, f);
     return;
@@ -450,6 +474,10 @@ void Daemon::spawn(const std::string& name, std::vector<Waiter> waiters) {
   std::vector<std::string> argv;
   if (tmpl.empty()) {
     argv = {settings_.asnr, "--name", name, "--daemon", settings_.daemon_address, "--listen", "127.0.0.1:0"};
+    if (!settings_.secret_file.empty()) {
+      argv.push_back("--secret-file");
+      argv.push_back(settings_.secret_file);
+    }
   } else {
     appcom::Endpoint local;
     std::string err;

@@ -17,6 +17,7 @@
 #include "appcom/endpoint.hpp"
 #include "appcom/event_loop.hpp"
 #include "appcom/listener.hpp"
+#include "appcom/secret.hpp"
 #include "appcom/log.hpp"
 #include "asnd/config.hpp"
 #include "asnd/daemon.hpp"
@@ -93,6 +94,14 @@ int main(int argc, char** argv) {
   settings.info_timeout = std::chrono::milliseconds{static_cast<long>(opt.info_timeout * 1000)};
   settings.frame_timeout = std::chrono::milliseconds{static_cast<long>(opt.frame_timeout * 1000)};
   settings.max_connections = opt.max_connections;
+  if (!opt.secret_file.empty()) {
+    settings.secret_file = absolute(opt.secret_file);
+    if (!appcom::load_secret(settings.secret_file, settings.secret, err)) return fail(2, err);
+  } else if (!appcom::is_loopback_host(at.host)) {
+    return fail(2, "listening on " + appcom::format_endpoint(at.host, at.port) +
+                       ", beyond loopback, needs --secret-file FILE: every connection must then prove it "
+                       "holds the secret");
+  }
 
   if (!opt.log_dir.empty()) {
     std::string dir = absolute(opt.log_dir);

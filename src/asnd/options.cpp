@@ -49,7 +49,7 @@ Options parse_options(int argc, char** argv) {
     }
     static const std::vector<std::string> with_value = {
         "--listen", "--log", "--log-level", "--pidfile", "--config", "--asnr", "--log-dir",
-        "--spawn-timeout", "--info-timeout", "--frame-timeout", "--max-connections"};
+        "--spawn-timeout", "--info-timeout", "--frame-timeout", "--max-connections", "--secret-file"};
     bool known = false;
     for (const std::string& k : with_value) known = known || a == k;
     if (!known) return bad("unknown option '" + a + "'");
@@ -65,6 +65,7 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--config") o.config = value;
     else if (a == "--asnr") o.asnr = value;
     else if (a == "--log-dir") o.log_dir = value;
+    else if (a == "--secret-file") o.secret_file = value;
     else if (a == "--max-connections") {
       char* end = nullptr;
       unsigned long long n = std::strtoull(value.c_str(), &end, 10);
@@ -104,6 +105,9 @@ const char* usage() {
          "  --info-timeout SECS    how long a registry has to give its address (default 5)\n"
          "  --frame-timeout SECS   a peer that starts a frame and does not finish it within\n"
          "                         SECS is dropped (default 10)\n"
+         "  --secret-file FILE     a shared secret (mode 0600) every connection must prove it\n"
+         "                         holds; required to listen beyond loopback, and handed\n"
+         "                         to the registries asnd starts\n"
          "  --max-connections N    connections held at once, more are closed at once\n"
          "                         (default 1024, lowered to fit the descriptor limit)\n"
          "  --help                 show this text\n"

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "appcom/log.hpp"
+#include "appcom/secret.hpp"
 #include "asn/dispatcher/options.hpp"
 #include "asn/dispatcher/script.hpp"
 #include "asn/dispatcher/server.hpp"
@@ -43,6 +44,11 @@ int main(int argc, char** argv) {
     return asn::reg::run_script(so, plog, stderr);
   }
 
+  std::string secret;
+  if (!opt.secret_file.empty() && !appcom::load_secret(opt.secret_file, secret, err)) {
+    std::fprintf(stderr, "asnr: %s\n", err.c_str());
+    return 2;
+  }
   std::signal(SIGPIPE, SIG_IGN);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -53,6 +59,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   server.set_limits(opt.max_connections, std::chrono::milliseconds(static_cast<long>(opt.frame_timeout * 1000)));
+  if (!secret.empty()) server.set_secret(secret);
   if (opt.daemon) server.use_daemon(*opt.daemon);
   std::string where = server.info();
   where[where.find(' ')] = ':';

@@ -3,11 +3,13 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "appcom/secret.hpp"
+
 namespace asn::reg {
 
 const char kUsage[] =
     "usage: asnr --name NAME [--listen HOST:PORT] [--daemon HOST:PORT] [--log-dir DIR] [--log FILE]\n"
-    "            [--max-connections N] [--frame-timeout SECS]\n"
+    "            [--max-connections N] [--frame-timeout SECS] [--secret-file FILE]\n"
     "       asnr --script FILE [--name NAME] [--keep-going] [--log-dir DIR] [--log FILE]\n"
     "       asnr --help | --version\n";
 
@@ -46,6 +48,8 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
       if (!value(out.log_dir)) return false;
     } else if (a == "--log") {
       if (!value(out.log_file)) return false;
+    } else if (a == "--secret-file") {
+      if (!value(out.secret_file)) return false;
     } else if (a == "--script") {
       if (!value(out.script)) return false;
     } else if (a == "--listen") {
@@ -86,6 +90,11 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
   }
   if (!out.script.empty() && (out.daemon || out.listen.port != 0)) {
     err = "--script runs with no network: --daemon and --listen do not apply";
+    return false;
+  }
+  if (out.script.empty() && out.secret_file.empty() && !appcom::is_loopback_host(out.listen.host)) {
+    err = "listening on " + appcom::format_endpoint(out.listen.host, out.listen.port) +
+          ", beyond loopback, needs --secret-file FILE: every connection must then prove it holds the secret";
     return false;
   }
   if (out.script.empty() && out.keep_going) {

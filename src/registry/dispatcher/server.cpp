@@ -7,6 +7,7 @@
 
 #include "appcom/errors.hpp"
 #include "appcom/limits.hpp"
+#include "appcom/secret.hpp"
 
 namespace asn::reg {
 
@@ -87,7 +88,17 @@ void Server::accept_all() {
       continue;
     }
     plog_.debug("connection from " + conn->peer());
-    add_peer(std::move(conn), false);
+    std::uint64_t id = add_peer(std::move(conn), false);
+    Peer& p = peers_[id];
+    p.since = Clock::now();
+    if (!secret_.empty()) {
+      p.authenticated = false;
+      p.challenge = appcom::make_challenge();
+      if (auto e = p.conn->send(appcom::challenge_frame(p.challenge))) {
+        p.broken = true;
+        p.why = p.conn->describe(e);
+      }
+    }
   }
 }
 
@@ -111,6 +122,11 @@ void Server::drop_stalled(Clock::time_point now) {
   next_stall_check_ = now + std::chrono::milliseconds(250);
   for (auto& [id, p] : peers_) {
     if (p.broken || p.conn->closed()) continue;
+    if (!p.authenticated && now - p.since >= frame_timeout_) {
+      p.broken = true;
+      p.why = "refused: " + p.conn->peer() + " did not answer the secret's challenge within the frame timeout";
+      continue;
+    }
     auto since = p.conn->mid_frame_since();
     if (!since || now - *since < frame_timeout_) continue;
     p.broken = true;
@@ -167,6 +183,21 @@ void Server::handle(const Inbound& in) {
   if (it == peers_.end() || it->second.broken) return;
   Peer& p = it->second;
   const Frame& f = in.frame;
+  if (!p.authenticated) {
+    // The handshake's answer comes first; nothing else is even looked at.
+    if (!appcom::response_ok(f, secret_, p.challenge)) {
+      p.broken = true;
+      p.why = "refused: " + p.conn->peer() + " did not prove it holds the secret";
+      return;
+    }
+    p.authenticated = true;
+    p.challenge.clear();
+    if (auto e = p.conn->send(appcom::accepted_frame())) {
+      p.broken = true;
+      p.why = p.conn->describe(e);
+    }
+    return;
+  }
   if (f.has(appcom::kReply)) {
     auto r = p.replies.find(f.seq);
     if (r == p.replies.end()) return;
@@ -315,6 +346,11 @@ void Server::keep_daemon_channel(Clock::time_point now) {
   auto conn = appcom::Connection::connect(daemon_->host, daemon_->port,
                                           std::chrono::milliseconds(1000), ec, &why);
   if (!conn) {
+    if (!daemon_failure_logged_) plog_.warn("cannot reach asnd: " + why + "; retrying every second");
+    daemon_failure_logged_ = true;
+    return;
+  }
+  if (!secret_.empty() && appcom::authenticate(*conn, secret_, std::chrono::milliseconds(1000), &why)) {
     if (!daemon_failure_logged_) plog_.warn("cannot reach asnd: " + why + "; retrying every second");
     daemon_failure_logged_ = true;
     return;

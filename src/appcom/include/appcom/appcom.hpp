@@ -10,3 +10,4 @@
 #include "appcom/listener.hpp"
 #include "appcom/log.hpp"
 #include "appcom/parser.hpp"
+#include "appcom/secret.hpp"

@@ -33,6 +33,8 @@ struct Settings {
   std::chrono::milliseconds info_timeout{5000};
   std::chrono::milliseconds frame_timeout{10000};  // a peer mid-frame longer is dropped
   std::size_t max_connections = 1024;              // more are closed at once
+  std::string secret;       // non-empty: every connection passes the handshake first
+  std::string secret_file;  // handed to local registries (--secret-file)
   sigset_t child_mask{};       // the signal mask spawned registries start with
 };
 
@@ -52,6 +54,9 @@ class Daemon {
     std::unique_ptr<appcom::Connection> conn;
     int fd = -1;           // kept: the connection forgets it when it closes
     std::string registry;  // set when this connection is a registry's channel
+    bool authenticated = true;  // false until the handshake, when there is a secret
+    std::string challenge;
+    std::chrono::steady_clock::time_point since{};
   };
   // A request that waits for a registry's address.
   struct Waiter {

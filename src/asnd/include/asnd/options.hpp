@@ -23,6 +23,7 @@ struct Options {
   double info_timeout = 5;
   double frame_timeout = 10;         // seconds a peer may stay mid-frame
   std::size_t max_connections = 1024;
+  std::string secret_file;           // required to listen beyond loopback
 };
 
 // Options may be given as "--opt VALUE" or "--opt=VALUE".

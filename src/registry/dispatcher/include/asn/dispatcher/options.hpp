@@ -16,6 +16,7 @@ struct Options {
   std::string log_dir;   // default: $ASN_LOG_DIR, else ./asn-logs
   std::string log_file;  // process log; empty = stderr
   std::string script;
+  std::string secret_file;  // required to listen beyond loopback
   bool keep_going = false;
   std::size_t max_connections = 1024;  // agents' connections at once
   double frame_timeout = 10;           // seconds a peer may stay mid-frame

@@ -35,6 +35,9 @@ class Server : public Outbox {
   // At most max agents' connections at once (lowered to fit the descriptor
   // limit); a peer mid-frame for longer than frame_timeout is dropped.
   void set_limits(std::size_t max_connections, std::chrono::milliseconds frame_timeout);
+  // From now on every connection must pass the shared-secret handshake
+  // before anything it sends is evaluated; the asnd channel passes it too.
+  void set_secret(std::string secret) { secret_ = std::move(secret); }
 
   // The inner loop, until ASNR-shutdown or stop_requested() turns true.
   void run(const volatile bool& stop_requested);
@@ -54,6 +57,9 @@ class Server : public Outbox {
     bool broken = false;
     std::string why;                                  // why it broke
     std::map<std::uint32_t, std::uint64_t> replies;   // seq we sent -> agent
+    bool authenticated = true;  // false until the handshake, when there is a secret
+    std::string challenge;
+    Clock::time_point since{};  // accepted at
   };
   struct Inbound {
     std::uint64_t peer;
@@ -97,6 +103,7 @@ class Server : public Outbox {
   bool daemon_failure_logged_ = false;
   std::uint32_t daemon_register_seq_ = 0;
 
+  std::string secret_;
   std::size_t max_connections_ = 1024;
   std::chrono::milliseconds frame_timeout_{10000};
   std::size_t refused_ = 0;          // connections refused since the last log line

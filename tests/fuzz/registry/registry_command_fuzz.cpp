@@ -62,10 +62,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   must(reg, c, "ASNR-register-unregistered-agent");
   c.role = Role::control;
   c.agent = reg.agent_at(1, 1)->id;
-  must(reg, c, "ASNR-set eval-time-limit 0.01");  // runaway loops end fast
   must(reg, {Role::newcomer, 0, 1, 2}, "ASNR-register-sensor a F");
   must(reg, {Role::newcomer, 0, 1, 3}, "ASNR-register-goal g T");
   must(reg, {Role::newcomer, 0, 1, 4}, "ASNR-register-skill s {{a T}} {{g T}}");
+  // Runaway loops in the input end fast. Set last: a busy machine must not
+  // make the set-up itself run out of time.
+  must(reg, c, "ASNR-set eval-time-limit 0.01");
 
   appcom::Parser parser(4096);
   std::vector<appcom::Frame> frames;

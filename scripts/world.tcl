@@ -83,7 +83,8 @@ proc world::connect {host port name} {
 }
 
 # The end of a run: the registry stops logging, so its log holds the experiment and not the
-# agents' departures (which name this run's ports), and two runs give identical logs.
+# agents' departures (their order and timing depend on how the processes exit), and two runs
+# give identical logs.
 proc world::end-log {} {
     ASNA-send $world::control {ASNR-set logging off}
 }

@@ -35,3 +35,32 @@ TEST_CASE("The console completes agent handles and propositions") {
     asna.send("exit\r");
     CHECK(asna.wait_exit() == 0);
 }
+
+TEST_CASE("Ctrl-C during a long ASNA-send returns to the prompt with asna and its agents alive") {
+    Daemons d;
+    TempDir home;
+    home.write("inputrc", "set enable-bracketed-paste off\n");
+    PtySession asna({}, {{"ASN_DAEMON", d.address()}, {"TERM", "xterm"}, {"HOME", home.path},
+                         {"INPUTRC", home.path + "/inputrc"}, {"ASNA_HISTORY", home.path + "/history"}});
+    asna.expect("asna> ");
+    asna.send("set u [ASNA-become-unregistered-agent $::asna::daemon_host $::asna::daemon_port slow]\r");
+    asna.expect("agent1\r\n");
+    asna.expect("asna> ");
+    // Two steps a second: a spread of 10,000 steps would take well over an hour.
+    asna.send("ASNA-send $u {ASNR-set rate 2}\r");
+    asna.expect("asna> ");
+    asna.send("ASNA-send $u {ASNR-spread-for 10000}\r");
+    asna.expect("ASNA-send $u {ASNR-spread-for 10000}\r\n");
+    asna.send("\x03");
+    asna.expect("interrupted");
+    asna.expect("asna> ");
+    asna.send("expr {1+1}\r");
+    asna.expect("2\r\n");
+    asna.expect("asna> ");
+    // The agent still talks to its registry, which is still spreading.
+    asna.send("ASNA-send $u {ASNR-stop-spreading}; ASNA-send $u {ASNR-get rate}\r");
+    asna.expect("2\r\n");
+    asna.expect("asna> ");
+    asna.send("exit\r");
+    CHECK(asna.wait_exit() == 0);
+}

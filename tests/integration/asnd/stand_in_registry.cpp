@@ -53,6 +53,13 @@ struct StandIn {
       std::exit(3);
     }
     channel = std::move(c);
+    // asnd may ask ASNR-info the moment it has the registration, so that
+    // question can arrive with the reply and wait in pending(): answer it.
+    while (!channel->pending().empty()) {
+      appcom::Frame f = std::move(channel->pending().front());
+      channel->pending().pop_front();
+      on_channel_frame(f);
+    }
     return true;
   }
 

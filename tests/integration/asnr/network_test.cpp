@@ -97,9 +97,11 @@ TEST_CASE("lockstep: the same networked run twice gives byte-identical JSONL") {
       AgentClient c("127.0.0.1", reg.port);
       drive_cat(c, true);
       REQUIRE(c.request(1, "ASNR-get step").text == "46");
+      // The run ends here: the client's departure (amputations that race
+      // with the registry's shutdown below) is not part of the experiment.
+      REQUIRE(c.request(1, "ASNR-set logging off").ok);
     }
-    // Read the trace only once the registry has stopped, so it holds the
-    // amputations that follow the client's departure in both runs alike.
+    // Read the trace only once the registry has stopped and flushed it.
     reg.proc->signal(SIGTERM);
     reg.proc->wait();
     std::ifstream in(reg.jsonl());

@@ -66,8 +66,7 @@ void pv_array(std::string& l, const char* key, const asn::net::PvList& pvs) {
 void JsonlLog::command(const asn::net::Network& net, std::string_view text) {
   open(line_, "command", net);
   field(line_, "command", text);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_step_begin(const asn::net::Network&, std::uint64_t) { flows_.clear(); }
@@ -123,24 +122,21 @@ void JsonlLog::on_register_sensor(const asn::net::Network& net, std::string_view
   field(line_, "agent", "sensor");
   field(line_, "proposition", p);
   field(line_, "value", v);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_sensor(const asn::net::Network& net, std::string_view p, std::string_view v) {
   open(line_, "sensor", net);
   field(line_, "proposition", p);
   field(line_, "value", v);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_amputate_sensor(const asn::net::Network& net, std::string_view p) {
   open(line_, "amputated", net);
   field(line_, "agent", "sensor");
   field(line_, "name", p);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_register_goal(const asn::net::Network& net, std::string_view p,
@@ -149,8 +145,7 @@ void JsonlLog::on_register_goal(const asn::net::Network& net, std::string_view p
   field(line_, "agent", "goal");
   field(line_, "proposition", p);
   field(line_, "value", v);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_remove_goal(const asn::net::Network& net, std::string_view p,
@@ -159,8 +154,7 @@ void JsonlLog::on_remove_goal(const asn::net::Network& net, std::string_view p,
   field(line_, "change", "removed");
   field(line_, "proposition", p);
   field(line_, "value", v);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_register_skill(const asn::net::Network& net, std::string_view name) {
@@ -172,8 +166,7 @@ void JsonlLog::on_register_skill(const asn::net::Network& net, std::string_view 
   pv_array(line_, "add", s->add);
   pv_array(line_, "delete", s->del);
   number(line_, "max_invocations", s->max_invocations);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_completed(const asn::net::Network& net, std::string_view name, double before,
@@ -186,30 +179,26 @@ void JsonlLog::on_completed(const asn::net::Network& net, std::string_view name,
   number(line_, "max", max);
   number(line_, "true", true_count);
   number(line_, "made", made);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_disabled(const asn::net::Network& net, std::string_view name) {
   open(line_, "disabled", net);
   field(line_, "skill", name);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_enabled(const asn::net::Network& net, std::string_view name) {
   open(line_, "enabled", net);
   field(line_, "skill", name);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_amputated(const asn::net::Network& net, std::string_view name) {
   open(line_, "amputated", net);
   field(line_, "agent", "skill");
   field(line_, "name", name);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_param(const asn::net::Network& net, std::string_view name,
@@ -219,8 +208,7 @@ void JsonlLog::on_param(const asn::net::Network& net, std::string_view name,
   auto num = asn::net::parse_number(value);
   if (num.ok()) number(line_, "value", *num.value);
   else field(line_, "value", value);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_follower(const asn::net::Network& net, std::string_view from,
@@ -229,8 +217,7 @@ void JsonlLog::on_follower(const asn::net::Network& net, std::string_view from,
   field(line_, "from", from);
   field(line_, "to", to);
   number(line_, "weight", w);
-  line_ += '}';
-  sink_.line(line_);
+  finish();
 }
 
 void JsonlLog::on_weight(const asn::net::Network& net, std::string_view kind,
@@ -239,6 +226,11 @@ void JsonlLog::on_weight(const asn::net::Network& net, std::string_view kind,
   field(line_, "kind", kind);
   field(line_, "name", name);
   number(line_, "weight", w);
+  finish();
+}
+
+// Closes the record being built in line_ and writes it as one line.
+void JsonlLog::finish() {
   line_ += '}';
   sink_.line(line_);
 }

@@ -57,6 +57,8 @@ class JsonlLog : public asn::net::Observer {
                  double weight) override;
 
  private:
+  void finish();  // closes line_'s record and writes it
+
   Sink sink_;
   JsonlOptions opt_;
   std::string flows_;  // the current step's flow array, built as flows arrive

@@ -60,9 +60,12 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
     text_->flush_each_line(false);
     jsonl_->flush_each_line(false);
     jsonl_sink_->flush_each_line(false);
-    std::setvbuf(text_file_, nullptr, _IOFBF, 1 << 16);
-    std::setvbuf(jsonl_file_, nullptr, _IOFBF, 1 << 16);
+    text_buf_.resize(1 << 16);
+    jsonl_buf_.resize(1 << 16);
+    std::setvbuf(text_file_, text_buf_.data(), _IOFBF, text_buf_.size());
+    std::setvbuf(jsonl_file_, jsonl_buf_.data(), _IOFBF, jsonl_buf_.size());
   }
+  set_flow_limit(tunables_.log_flow_limit);
   set_logging(tunables_.logging);
   return true;
 }
@@ -82,6 +85,11 @@ void Registry::set_logging(Logging l) {
   attached_ = !jsonl_now ? Logging::off : text_now ? Logging::all : Logging::jsonl;
 }
 
+void Registry::set_flow_limit(std::uint64_t limit) {
+  if (text_) text_->set_flow_limit(limit);
+  if (jsonl_) jsonl_->set_flow_limit(limit);
+}
+
 void Registry::note(const std::string& text) {
   if (attached_ == Logging::all) text_->note(text);
   if (plog_) plog_->info(name_ + ": " + text);
@@ -93,10 +101,14 @@ void Registry::show(const std::string& text) {
 
 void Registry::record(std::string_view type, const std::string& fields) {
   if (attached_ == Logging::off) return;
-  std::string line = "{\"type\":";
+  std::string& line = record_;
+  line = "{\"type\":";
   asn::logs::append_json_string(line, type);
-  line += ",\"step\":" + std::to_string(net_.steps()) + fields + "}";
-  jsonl_sink_->line(line);
+  line += ",\"step\":";
+  asn::logs::append_uint(line, net_.steps());
+  line += fields;
+  line += "}\n";
+  jsonl_sink_->lines(line);
 }
 
 Tcl_Interp* Registry::role_interp(Role r) {

@@ -8,8 +8,9 @@ namespace asn::reg {
 
 namespace {
 
-const char* const kNames[] = {"rate", "lockstep", "logging", "ping-interval", "ping-timeout",
-                              "ping-misses", "eval-time-limit", nullptr};
+const char* const kNames[] = {"rate",         "lockstep",    "logging",         "log-flow-limit",
+                              "ping-interval", "ping-timeout", "ping-misses", "eval-time-limit",
+                              nullptr};
 
 bool positive(std::string_view name, std::string_view text, bool allow_zero, double& out,
               std::string& err) {
@@ -65,6 +66,16 @@ bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std
     } else {
       err = "logging must be all, jsonl or off, not \"" + std::string(value) + "\"";
     }
+  } else if (name == "log-flow-limit") {
+    // Whole numbers up to a billion: more flows than that in one step would
+    // not fit in memory anyway.
+    if (!positive(name, value, true, d, err)) {
+    } else if (d != std::floor(d) || d > 1e9) {
+      err = "log-flow-limit must be a whole number from 0 (no limit) to 1000000000, not \"" +
+            std::string(value) + "\"";
+    } else {
+      t.log_flow_limit = static_cast<std::uint64_t>(d);
+    }
   } else if (name == "ping-interval") {
     if (seconds(name, value, d, err)) t.ping_interval = d;
   } else if (name == "ping-timeout") {
@@ -93,6 +104,8 @@ bool get_tunable(const Tunables& t, std::string_view name, std::string& out) {
     out = t.lockstep ? "on" : "off";
   } else if (name == "logging") {
     out = t.logging == Logging::all ? "all" : t.logging == Logging::jsonl ? "jsonl" : "off";
+  } else if (name == "log-flow-limit") {
+    out = std::to_string(t.log_flow_limit);
   } else if (name == "ping-interval") {
     out = format_number(t.ping_interval);
   } else if (name == "ping-timeout") {

@@ -1,4 +1,5 @@
-// The JSONL trace: one object per line, flushed per line (docs/logs.md).
+// The JSONL trace: one object per line (docs/logs.md). Each record is built
+// in one reused buffer and handed to the sink whole; no temporaries.
 #include "asn/logs/jsonl_log.hpp"
 
 #include "asn/logs/json.hpp"
@@ -16,40 +17,28 @@ void open(std::string& l, const char* type, const asn::net::Network& net) {
   l += "{\"type\":\"";
   l += type;
   l += "\",\"step\":";
-  l += std::to_string(net.steps());
+  append_uint(l, net.steps());
 }
 
-void field(std::string& l, const char* key, std::string_view s) {
+void key(std::string& l, const char* k) {
   l += ",\"";
-  l += key;
+  l += k;
   l += "\":";
+}
+
+void field(std::string& l, const char* k, std::string_view s) {
+  key(l, k);
   append_json_string(l, s);
 }
 
-void number(std::string& l, const char* key, double v) {
-  l += ",\"";
-  l += key;
-  l += "\":";
+void number(std::string& l, const char* k, double v) {
+  key(l, k);
   append_json_number(l, v);
 }
 
-void levels(std::string& l, std::span<const asn::net::SkillLevel> ls) {
-  l += '{';
-  bool first = true;
-  for (const auto& s : ls) {
-    if (!first) l += ',';
-    first = false;
-    append_json_string(l, s.name);
-    l += ':';
-    append_json_number(l, s.activation);
-  }
-  l += '}';
-}
-
-void pv_array(std::string& l, const char* key, const asn::net::PvList& pvs) {
-  l += ",\"";
-  l += key;
-  l += "\":[";
+void pv_array(std::string& l, const char* k, const asn::net::PvList& pvs) {
+  key(l, k);
+  l += '[';
   for (std::size_t i = 0; i < pvs.size(); ++i) {
     if (i) l += ',';
     l += '[';
@@ -61,7 +50,36 @@ void pv_array(std::string& l, const char* key, const asn::net::PvList& pvs) {
   l += ']';
 }
 
+// What follows a flow's "to" name, up to its amount, by kind.
+std::string_view kind_and_amount(FlowKind k) {
+  switch (k) {
+    case FlowKind::state: return ",\"kind\":\"state\",\"amount\":";
+    case FlowKind::goal: return ",\"kind\":\"goal\",\"amount\":";
+    case FlowKind::protected_goal: return ",\"kind\":\"protected-goal\",\"amount\":";
+    case FlowKind::backward: return ",\"kind\":\"backward\",\"amount\":";
+    case FlowKind::forward: return ",\"kind\":\"forward\",\"amount\":";
+    case FlowKind::follower: return ",\"kind\":\"follower\",\"amount\":";
+    case FlowKind::conflicter: return ",\"kind\":\"conflicter\",\"amount\":";
+  }
+  return ",\"kind\":\"?\",\"amount\":";
+}
+
 }  // namespace
+
+void JsonlLog::levels(std::span<const asn::net::SkillLevel> ls) {
+  line_ += '{';
+  for (std::size_t i = 0; i < ls.size(); ++i) {
+    if (i) line_ += ',';
+    keys_.append(line_, i, ls[i].name);
+    append_json_number(line_, ls[i].activation);
+    // A large network's record goes out in pieces: the buffer stays small.
+    if (line_.size() >= kSpill) {
+      sink_.put(line_);
+      line_.clear();
+    }
+  }
+  line_ += '}';
+}
 
 void JsonlLog::command(const asn::net::Network& net, std::string_view text) {
   open(line_, "command", net);
@@ -69,51 +87,72 @@ void JsonlLog::command(const asn::net::Network& net, std::string_view text) {
   finish();
 }
 
-void JsonlLog::on_step_begin(const asn::net::Network&, std::uint64_t) { flows_.clear(); }
+void JsonlLog::on_step_begin(const asn::net::Network&, std::uint64_t) {
+  reset_buffer(flows_);
+  flow_count_ = 0;
+}
 
 void JsonlLog::on_flow(const asn::net::Network&, const asn::net::Flow& f) {
   if (!opt_.flows) return;
-  if (!flows_.empty()) flows_ += ',';
-  flows_ += "{\"from\":";
-  append_json_string(flows_, f.from);
-  flows_ += ",\"to\":";
-  append_json_string(flows_, f.to);
-  flows_ += ",\"kind\":\"";
-  flows_ += asn::net::to_string(f.kind);
-  flows_ += "\",\"amount\":";
-  append_json_number(flows_, f.amount);
-  flows_ += ",\"via\":";
-  if (f.kind == FlowKind::follower) flows_ += "null";
-  else append_json_string(flows_, f.via);
-  if (f.kind == FlowKind::goal || f.kind == FlowKind::protected_goal) {
-    flows_ += ",\"value\":";
-    append_json_string(flows_, f.value);
+  ++flow_count_;
+  if (opt_.flow_limit != 0 && flow_count_ > opt_.flow_limit) {
+    // Over the limit: none of this step's flows is listed, only counted.
+    if (flow_count_ == opt_.flow_limit + 1) reset_buffer(flows_);
+    return;
   }
-  flows_ += '}';
+  std::string& l = flows_;
+  l += flow_count_ == 1 ? "{\"from\":" : ",{\"from\":";
+  append_json_string(l, f.from);
+  l += ",\"to\":";
+  append_json_string(l, f.to);
+  l += kind_and_amount(f.kind);
+  append_json_number(l, f.amount);
+  l += ",\"via\":";
+  if (f.kind == FlowKind::follower) l += "null";
+  else append_json_string(l, f.via);
+  if (f.kind == FlowKind::goal || f.kind == FlowKind::protected_goal) {
+    l += ",\"value\":";
+    append_json_string(l, f.value);
+  }
+  l += '}';
 }
 
 void JsonlLog::on_step_end(const asn::net::Network&, const asn::net::StepReport& r) {
   std::string& l = line_;
   l.clear();
   l += "{\"type\":\"step\",\"step\":";
-  l += std::to_string(r.step);
+  append_uint(l, r.step);
   l += ",\"before\":";
-  levels(l, r.before);
+  levels(r.before);
   l += ",\"after\":";
-  if (r.decayed) levels(l, r.after);
+  if (r.decayed) levels(r.after);
   else l += "null";
   l += ",\"selected\":";
   if (r.selected.empty()) l += "null";
   else append_json_string(l, r.selected);
   number(l, "threshold", r.threshold);
-  if (opt_.flows) {
+  if (!opt_.flows) {
+    l += "}\n";
+    sink_.lines(l);
+  } else if (opt_.flow_limit != 0 && flow_count_ > opt_.flow_limit) {
+    l += ",\"flows_omitted\":";
+    append_uint(l, flow_count_);
+    l += ",\"flow_limit\":";
+    append_uint(l, opt_.flow_limit);
+    l += "}\n";
+    sink_.lines(l);
+  } else {
+    // The flow array was built as the flows came; it is written after the
+    // head rather than copied into it.
     l += ",\"flows\":[";
-    l += flows_;
-    l += ']';
+    sink_.put(l);
+    sink_.put(flows_);
+    sink_.put("]}\n");
+    sink_.end();
   }
-  l += '}';
-  sink_.line(l);
-  flows_.clear();
+  reset_buffer(line_);
+  reset_buffer(flows_);
+  flow_count_ = 0;
 }
 
 void JsonlLog::on_register_sensor(const asn::net::Network& net, std::string_view p,
@@ -231,8 +270,8 @@ void JsonlLog::on_weight(const asn::net::Network& net, std::string_view kind,
 
 // Closes the record being built in line_ and writes it as one line.
 void JsonlLog::finish() {
-  line_ += '}';
-  sink_.line(line_);
+  line_ += "}\n";
+  sink_.lines(line_);
 }
 
 }  // namespace asn::logs

@@ -162,6 +162,12 @@ int cmd_flows(const Words& words) {
               << (last ? " (its last step is " + std::to_string(last) + ")" : "") << '\n';
     return kFailure;
   }
+  if (s.flows_omitted > 0) {
+    std::cerr << "asn-log: " << reader.path() << ':' << s.line << ": step " << wanted << " had "
+              << s.flows_omitted << " flows, more than the registry's log-flow-limit of " << s.flow_limit
+              << ", so its flows were not listed; to see them, run again after ASNR-set log-flow-limit 0\n";
+    return kFailure;
+  }
   if (!s.has_flows) {
     std::cerr << "asn-log: " << reader.path() << ':' << s.line << ": step " << wanted
               << " has no flows: the registry wrote this trace without them\n";

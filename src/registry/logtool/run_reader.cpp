@@ -127,6 +127,13 @@ std::string parse_step(const Json& j, StepRecord& out) {
   if (threshold == j.end() || !threshold->is_number()) return "\"threshold\" is not a number";
   out.threshold = threshold->get<double>();
   out.flows.clear();
+  out.flows_omitted = out.flow_limit = 0;
+  for (auto [key, dst] : {std::pair{"flows_omitted", &out.flows_omitted}, {"flow_limit", &out.flow_limit}}) {
+    auto it = j.find(key);
+    if (it == j.end()) continue;
+    if (!it->is_number_unsigned()) return std::string("\"") + key + "\" is not a whole number";
+    *dst = it->get<std::uint64_t>();
+  }
   auto flows = j.find("flows");
   out.has_flows = flows != j.end();
   if (!out.has_flows) return {};

@@ -82,6 +82,10 @@ struct StepRecord {
   double threshold = 0;
   bool has_flows = false;
   std::vector<FlowRecord> flows;
+  // A step with more flows than the registry's log-flow-limit lists none:
+  // how many it had, and the limit (both 0 when the flows are listed).
+  std::uint64_t flows_omitted = 0;
+  std::uint64_t flow_limit = 0;
 };
 
 // Checks a "step" record's fields; an empty string means it is well formed.

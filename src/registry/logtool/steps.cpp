@@ -72,6 +72,7 @@ class StepPrinter {
     if (s.step < from_ || s.step > to_) return;
     const auto& net = mirror_.net();
     text_.on_step_begin(net, s.step);
+    if (s.flows_omitted > 0) text_.flows_omitted(s.flows_omitted, s.flow_limit);
     for (const auto& f : s.flows) {
       auto kind = parse_kind(f.kind);
       if (!kind) {

@@ -457,3 +457,31 @@ TEST_CASE("usage errors exit 2, --help and --version answer") {
   CHECK(missing.status == 1);
   CHECK(contains(missing.err, "no-such-run.jsonl"));
 }
+
+TEST_CASE("a step over the registry's log-flow-limit: flows says so, steps prints the line, the rest works") {
+  Scratch dir;
+  write_file(dir.file("limit.tcl"),
+             "ASNR-register-sensor a T\n"
+             "ASNR-register-goal b T\n"
+             "ASNR-register-skill s {{a T}} {{b T}}\n"
+             "ASNR-set log-flow-limit 1\n"
+             "ASNR-spread-for 2\n"
+             "ASNR-set log-flow-limit 0\n"
+             "ASNR-spread-for 1\n");
+  REQUIRE(run("asnr", {"--script", dir.file("limit.tcl"), "--log-dir", dir.path}).status == 0);
+  const std::string trace = dir.file("limit.jsonl");
+  Outcome omitted = run("asn-log", {"flows", trace, "--step", "2"});
+  CHECK(omitted.status == 1);
+  CHECK(contains(omitted.err, "step 2 had 2 flows, more than the registry's log-flow-limit of 1"));
+  CHECK(contains(omitted.err, "ASNR-set log-flow-limit 0"));
+  Outcome listed = run("asn-log", {"flows", trace, "--step", "3"});
+  CHECK(listed.status == 0);
+  CHECK(contains(listed.out, "a -> s"));
+  Outcome steps = run("asn-log", {"steps", trace, "--from", "1", "--to", "1"});
+  CHECK(steps.status == 0);
+  CHECK(contains(steps.out, "**** Time Step [1]:\n2 flows in this step, more than log-flow-limit 1: not listed"));
+  CHECK(contains(read_file(dir.file("limit.log")), line_starting(steps.out, "2") + "\nSkills'"));
+  CHECK(run("asn-log", {"summary", trace}).status == 0);
+  CHECK(run("asn-log", {"graph", trace, "--step", "1", "-o", dir.file("g.dot")}).status == 0);
+  CHECK(run("asn-log", {"plot", trace, "-o", dir.file("p.svg")}).status == 0);
+}

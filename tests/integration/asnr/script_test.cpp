@@ -75,3 +75,40 @@ TEST_CASE("usage errors exit with status 2") {
   CHECK(asn::test::run_to_completion({asnr_bin(), "--frob"}) == 2);
   CHECK(asn::test::run_to_completion({asnr_bin(), "--help"}) == 0);
 }
+
+TEST_CASE("log-flow-limit: a step over it lists no flow in either log, and says how many") {
+  TempDir dir;
+  std::string script = dir.file("limit.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-goal b T\n"
+                                "ASNR-register-skill s {{a T}} {{b T}}\n"
+                                "ASNR-set log-flow-limit 1\n"
+                                "if {[ASNR-get log-flow-limit] != 1} { error \"get: [ASNR-get log-flow-limit]\" }\n"
+                                "ASNR-spread-for 2\n"
+                                "ASNR-set log-flow-limit 0\n"
+                                "ASNR-spread-for 1\n");
+  std::string err;
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 0);
+  auto steps = step_records(dir / "logs/limit.jsonl");
+  REQUIRE(steps.size() == 3);
+  for (int s : {1, 2}) {
+    CHECK_FALSE(steps[s].contains("flows"));
+    CHECK(steps[s]["flows_omitted"] == 2);  // the sensor's and the goal's
+    CHECK(steps[s]["flow_limit"] == 1);
+    CHECK(steps[s]["before"]["s"].is_number());
+  }
+  CHECK(steps[3]["flows"].size() == 2);
+  CHECK_FALSE(steps[3].contains("flows_omitted"));
+  std::string text = dir.slurp("logs/limit.log");
+  const std::string line =
+      "**** Time Step [1]:\n2 flows in this step, more than log-flow-limit 1: not listed "
+      "(ASNR-set log-flow-limit 0 lists them all).\nSkills' activation level before decay:\n";
+  CHECK(text.find(line) != std::string::npos);
+  CHECK(text.find("**** Time Step [3]:\nsending [") != std::string::npos);
+
+  for (const char* bad : {"-1", "2.5", "lots"}) {
+    std::string s = dir.file("bad.tcl", std::string("ASNR-set log-flow-limit ") + bad + "\n");
+    CHECK(asn::test::run_to_completion({asnr_bin(), "--script", s, "--log-dir", dir / "logs"}, &err) == 1);
+    CHECK(err.find("bad.tcl:1: ASNR-set: log-flow-limit must be") != std::string::npos);
+  }
+}

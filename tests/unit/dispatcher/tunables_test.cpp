@@ -24,3 +24,25 @@ TEST_CASE("tunables have sane defaults and refuse bad values") {
   CHECK(err.find("rate must be a number >= 0") != std::string::npos);
   CHECK_FALSE(set_tunable(t, "gamma", "1", err));
 }
+
+TEST_CASE("log-flow-limit: 10,000 by default, whole numbers from 0, refused otherwise") {
+  Tunables t;
+  std::string v, err;
+  REQUIRE(get_tunable(t, "log-flow-limit", v));
+  CHECK(v == "10000");
+  CHECK(set_tunable(t, "log-flow-limit", "0", err));
+  CHECK(err.empty());
+  CHECK(t.log_flow_limit == 0);
+  CHECK(set_tunable(t, "log-flow-limit", "250", err));
+  REQUIRE(get_tunable(t, "log-flow-limit", v));
+  CHECK(v == "250");
+  for (const char* bad : {"-1", "2.5", "many", "1e10", ""}) {
+    err.clear();
+    CHECK(set_tunable(t, "log-flow-limit", bad, err));  // a tunable, but the value is refused
+    CHECK(err.find("log-flow-limit must be") != std::string::npos);
+    CHECK(t.log_flow_limit == 250);
+  }
+  bool listed = false;
+  for (const char* const* n = tunable_names(); *n; ++n) listed = listed || std::string(*n) == "log-flow-limit";
+  CHECK(listed);
+}

@@ -115,6 +115,8 @@ class Registry {
   void stop_spreading();
   bool script_mode() const { return outbox_ == nullptr; }
   void set_logging(Logging l);
+  // Both logs list a step's flows only up to this many (0: all).
+  void set_flow_limit(std::uint64_t limit);
 
   // Log lines the commands write themselves.
   void note(const std::string& text);           // text log + process log
@@ -154,6 +156,10 @@ class Registry {
   std::unique_ptr<asn::logs::TextLog> text_;
   std::unique_ptr<asn::logs::JsonlLog> jsonl_;
   std::unique_ptr<asn::logs::Sink> jsonl_sink_;  // the dispatcher's own records
+  // The log files' stdio buffers: glibc ignores setvbuf's size unless it is
+  // given the buffer (it would use 4 KiB, a write(2) per 4 KiB of log).
+  std::vector<char> text_buf_, jsonl_buf_;
+  std::string record_;  // reused for the dispatcher's own records
   Logging attached_ = Logging::off;
 };
 

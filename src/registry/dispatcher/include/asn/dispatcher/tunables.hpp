@@ -3,6 +3,7 @@
 // ASNR-get reach them by name; docs/asnr.md lists names and defaults.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -14,6 +15,9 @@ struct Tunables {
   double rate = 0.0;             // steps per second while spreading; 0 = as fast as possible
   bool lockstep = false;         // a step waits for every answer the previous one asked for
   Logging logging = Logging::all;
+  // A step with more flows than this lists none of them in either log (one
+  // line and a "flows_omitted" count instead); 0 = every flow is listed.
+  std::uint64_t log_flow_limit = 10000;
   double ping_interval = 2.0;    // seconds between checks for disabled agents
   double ping_timeout = 10.0;    // seconds an agent has to answer a message
   int ping_misses = 3;           // unanswered messages before an agent is amputated

@@ -1,7 +1,8 @@
-// The two JSON primitives the trace needs, exposed so tools and tests can
+// The JSON primitives the trace needs, exposed so tools and tests can
 // produce exactly the same text.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -15,5 +16,8 @@ void append_json_string(std::string& out, std::string_view s);
 // Appends a finite double in shortest round-trip form (std::to_chars);
 // a non-finite value, which the network never produces, becomes null.
 void append_json_number(std::string& out, double v);
+
+// Appends a whole number in decimal.
+void append_uint(std::string& out, std::uint64_t v);
 
 }  // namespace asn::logs

@@ -1,16 +1,19 @@
 // The machine-readable trace: one JSON object per line (docs/logs.md).
 //   {"type":"step","step":N,"before":{...},"after":{...}|null,
 //    "selected":"skill"|null,"threshold":x,"flows":[...]}
-// plus event records, each with "step" = the last completed step.
+// (or "flows_omitted":N,"flow_limit":L when a step had more flows than the
+// limit) plus event records, each with "step" = the last completed step.
 #pragma once
 
 #include <cstdint>
 #include <cstdio>
 #include <ostream>
+#include <span>
 #include <string>
 #include <string_view>
 
 #include "asn/logs/sink.hpp"
+#include "asn/logs/skill_keys.hpp"
 #include "asn/network/observer.hpp"
 
 namespace asn::logs {
@@ -18,6 +21,9 @@ namespace asn::logs {
 struct JsonlOptions {
   // Each step record carries "flows":[{"from","to","kind","amount","via"}...]
   bool flows = true;
+  // A step with more flows than this lists none of them: its record carries
+  // "flows_omitted":N,"flow_limit":L instead of "flows". 0 = no limit.
+  std::uint64_t flow_limit = 0;
 };
 
 class JsonlLog : public asn::net::Observer {
@@ -26,6 +32,8 @@ class JsonlLog : public asn::net::Observer {
   explicit JsonlLog(std::ostream& out, JsonlOptions opt = {}) : sink_(out), opt_(opt) {}
   // Off: lines stay in the stream's buffer until its owner flushes it.
   void flush_each_line(bool on) { sink_.flush_each_line(on); }
+  // From the next step on.
+  void set_flow_limit(std::uint64_t limit) { opt_.flow_limit = limit; }
 
   // {"type":"command","step":N,"command":text} for the dispatcher.
   void command(const asn::net::Network& net, std::string_view text);
@@ -58,11 +66,14 @@ class JsonlLog : public asn::net::Observer {
 
  private:
   void finish();  // closes line_'s record and writes it
+  void levels(std::span<const asn::net::SkillLevel> ls);
 
   Sink sink_;
   JsonlOptions opt_;
-  std::string flows_;  // the current step's flow array, built as flows arrive
-  std::string line_;   // reused buffer
+  std::string flows_;          // the current step's flow array, built as flows arrive
+  std::uint64_t flow_count_ = 0;  // the current step's flows, listed or not
+  std::string line_;           // reused buffer
+  SkillKeys keys_;
 };
 
 }  // namespace asn::logs

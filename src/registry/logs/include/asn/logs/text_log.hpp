@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <ostream>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -24,10 +25,17 @@ class TextLog : public asn::net::Observer {
   explicit TextLog(std::ostream& out) : sink_(out) {}
   // Off: lines stay in the stream's buffer until its owner flushes it.
   void flush_each_line(bool on) { sink_.flush_each_line(on); }
+  // A step with more flows than `limit` lists none of them; one line says
+  // how many there were instead (flows_omitted_line). 0 = no limit. From
+  // the next step on.
+  void set_flow_limit(std::uint64_t limit) { flow_limit_ = limit; }
 
   // Lines the dispatcher writes itself.
   void command(std::string_view text);  // "Evaluating command: <text>"
   void note(std::string_view text);     // any other line, as given
+  // In place of a step's flow lines when it had `count` flows, more than
+  // `limit` (what asn-log writes for a trace's "flows_omitted").
+  void flows_omitted(std::uint64_t count, std::uint64_t limit);
 
   void on_step_begin(const asn::net::Network& net, std::uint64_t step) override;
   void on_flow(const asn::net::Network& net, const asn::net::Flow& flow) override;
@@ -56,11 +64,24 @@ class TextLog : public asn::net::Observer {
                  double weight) override;
 
  private:
-  void text(const std::string& block);  // one or more lines
+  void text(std::string_view block);  // one or more lines
+  std::string& start();               // buf_, emptied, for one event's lines
+  void write();                       // buf_ plus a newline
+  void levels(std::span<const asn::net::SkillLevel> ls);  // "skill <s> = %f" lines
+
   Sink sink_;
+  std::string buf_;   // reused for every event
+  std::string step_;  // the current step's lines, written at its end
+  std::size_t flows_at_ = 0;       // where the flow lines begin in step_
+  std::uint64_t flow_count_ = 0;   // the current step's flows, listed or not
+  std::uint64_t flow_limit_ = 0;
 };
 
 // The thesis' "%f" (six decimals).
 std::string format_f(double v);
+// The same, appended (std::to_chars' fixed form, which is printf's).
+void append_f(std::string& out, double v);
+// The line that stands for a step's flows when there were more than the limit.
+std::string flows_omitted_line(std::uint64_t count, std::uint64_t limit);
 
 }  // namespace asn::logs

@@ -1,0 +1,4 @@
+# bench-logs: what the two log writers add to a step (not a ctest test:
+# it prints its figures; scripts/bench runs it).
+add_executable(bench-logs bench_logs.cpp)
+target_link_libraries(bench-logs PRIVATE asn_network asn_logs asn_bench_reference)

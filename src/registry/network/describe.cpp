@@ -3,6 +3,7 @@
 // its sk_c / sk_a / sk_d lists (every entry of every skill naming the
 // proposition, whatever its value).
 #include <algorithm>
+#include <utility>
 
 #include "impl.hpp"
 
@@ -25,15 +26,24 @@ void sensor_block(const Network::Impl& m, Id p, std::string& out) {
     out += "    proposition = " + pr.name + " has no sensor\n";
   static const char* tag[3] = {"sk_c", "sk_a", "sk_d"};
   for (int k = 0; k < 3; ++k) {
-    std::vector<Ref> l = m.lists[k][p];
-    if (l.empty()) {
+    const auto refs = m.lists[k].at(p);
+    if (refs.empty()) {
       out += std::string("  ") + tag[k] + " list is empty.\n";
       continue;
     }
-    std::sort(l.begin(), l.end(), [&](const Ref& a, const Ref& b) {
-      return m.skills[a.slot].id < m.skills[b.slot].id ||
-             (a.slot == b.slot && a.entry < b.entry);
-    });
+    // In registration order: by skill, then by the entry's place in its list.
+    std::vector<std::pair<std::uint64_t, std::size_t>> key(refs.size());
+    std::vector<Ref> l(refs.begin(), refs.end());
+    for (Id pos = 0; pos < refs.size(); ++pos) {
+      const auto entries = m.list(refs[pos].slot, k);
+      std::size_t i = 0;
+      while (entries[i].prop != p || entries[i].pos != pos) ++i;
+      key[pos] = {m.skills[refs[pos].slot].id, i};
+    }
+    std::vector<Id> by(refs.size());
+    for (Id i = 0; i < by.size(); ++i) by[i] = i;
+    std::sort(by.begin(), by.end(), [&](Id a, Id b) { return key[a] < key[b]; });
+    for (Id i = 0; i < by.size(); ++i) l[i] = refs[by[i]];
     out += std::string("  ") + tag[k] + " list:\n";
     for (const Ref& r : l) {
       out += std::string("    ") + tag[k] + " member: skill name = " + m.skills[r.slot].name + "\n";
@@ -90,7 +100,7 @@ std::string Network::describe() const {
   bool header = false;
   for (Id p = 0; p < m.props.size(); ++p) {
     const Prop& pr = m.props[p];
-    if (pr.has_sensor || (m.lists[kCond][p].empty() && m.lists[kAdd][p].empty() && m.lists[kDel][p].empty()))
+    if (pr.has_sensor || (m.lists[kCond].size(p) == 0 && m.lists[kAdd].size(p) == 0 && m.lists[kDel].size(p) == 0))
       continue;
     if (!header) out += "propositions no sensor measures:\n";
     header = true;

@@ -1,9 +1,11 @@
 // The network's private layout, chosen for the step's inner loops:
-// interned proposition / value / pv ids, one array of (skill, entry)
-// references per proposition and list kind, and the hot per-skill numbers
-// in contiguous arrays indexed by a dense slot. Amputation swap-removes
-// (the last skill moves into the hole); the registration order survives
-// as each skill's `order` key, used for tie-breaks and for printing.
+// interned proposition / value / pv ids; per list kind, every proposition's
+// list of skill references packed into one store and every skill's entries
+// packed into another (segments.hpp), so the step walks memory in order; and
+// the hot per-skill numbers in contiguous arrays indexed by a dense slot.
+// Amputation swap-removes (the last skill moves into the hole); the
+// registration order survives as each skill's `order` key, used for
+// tie-breaks and for printing.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "asn/network/network.hpp"
+#include "segments.hpp"
 
 namespace asn::net {
 
@@ -32,12 +35,13 @@ struct SvEq {
 template <class V>
 using NameMap = std::unordered_map<std::string, V, SvHash, SvEq>;
 
-// One entry of a proposition's list: which skill, which of its entries, and
-// that entry's value (copied here so the inner loop needs no indirection).
+// One entry of a proposition's list: which skill, that entry's value, and
+// the length of the skill's list it belongs to (#c_x, #a_x, #d_x or #e_x),
+// both copied here so the inner loop reads nothing else about the skill.
 struct Ref {
   Id slot;
-  Id entry;
   Id value;
+  std::uint32_t n;
 };
 
 // One pv entry of a skill's condition / add / delete / effect list; `pos`
@@ -50,6 +54,13 @@ struct Entry {
 };
 
 enum ListKind { kCond = 0, kAdd = 1, kDel = 2, kEff = 3 };
+
+// Per-slot scratch of the conflicter pass, together so one miss fetches all.
+struct Owed {
+  std::uint32_t stamp = 0;
+  Id via = kNone;
+  double amount = 0.0;
+};
 
 struct Prop {
   std::string name;
@@ -78,11 +89,10 @@ struct Goal {
   double weight = 1.0;
 };
 
-// The cold part of a skill; the hot numbers live in Impl's arrays.
+// The cold part of a skill; its entries and hot numbers live in Impl's arrays.
 struct Skill {
   std::string name;
   std::uint64_t id = 0;  // stable, increasing: the registration order
-  std::vector<Entry> list[4];
   int max_invocations = 3;
   int cur = 0;                // fixed when selected (completion formula)
   std::vector<std::pair<std::uint64_t, double>> followers;  // to (id), weight
@@ -106,10 +116,14 @@ struct Network::Impl {
   NameMap<Id> prop_ids;
   NameMap<Id> value_ids;
   std::vector<Prop> props;
-  // C(p), A(p), D(p), E(p) (effects: distinct per skill), by proposition; kept
-  // apart from Prop so the step's random look-ups touch small headers only.
-  std::vector<std::vector<Ref>> lists[4];
+  // C(p), A(p), D(p), E(p) (effects: distinct per skill), by proposition.
+  Segments<Ref> lists[4] = {Segments<Ref>(true), Segments<Ref>(true), Segments<Ref>(true),
+                            Segments<Ref>(true)};
   std::vector<Id> sval;  // props[p].sensor_value, contiguous for the step's truth tests
+  // The thesis step's backward / forward shares sent through each
+  // proposition, summed while the skills are walked; zero between steps.
+  std::vector<double> share_back, share_fwd;
+  std::vector<std::uint32_t> prop_stamp;
   std::vector<std::string> values;
   std::unordered_map<std::uint64_t, Id> pv_ids;
   std::vector<PvCounts> pvs;
@@ -121,18 +135,18 @@ struct Network::Impl {
   NameMap<std::uint64_t> skill_ids;
   std::unordered_map<std::uint64_t, Id> slot_of;
   std::vector<Skill> skills;
+  // Each skill's condition / add / delete / effect entries, by slot.
+  Segments<Entry> entries[4] = {Segments<Entry>(false), Segments<Entry>(false),
+                                Segments<Entry>(false), Segments<Entry>(false)};
   std::vector<double> act;       // a(t)
   std::vector<double> inc;       // this step's sum of flows
   std::vector<double> weight;
-  std::vector<double> n_list[4]; // #c_x, #a_x, #d_x, #e_x as doubles
   std::vector<std::uint8_t> executable, executing, disabled;
 
   // Scratch for the conflicter pass (per slot).
-  std::vector<double> owed;
-  std::vector<std::uint32_t> stamp, stamp2;
-  std::vector<Id> via;
+  std::vector<Owed> owed;
+  std::vector<std::uint32_t> stamp2;
   std::vector<Id> touched;
-  std::vector<std::uint32_t> prop_stamp;
   std::uint32_t stamp_no = 0;
 
   // Slots in registration order, rebuilt lazily after an amputation.
@@ -148,6 +162,8 @@ struct Network::Impl {
   Id find_pv(Id prop, Id value) const;
   Id find_slot(std::string_view name) const;
   bool is_true(const Entry& e) const { return sval[e.prop] == e.value; }
+  std::span<Entry> list(Id slot, int k) { return entries[k].at(slot); }
+  std::span<const Entry> list(Id slot, int k) const { return entries[k].at(slot); }
   const std::vector<Id>& slots_in_order() const;
   std::uint32_t next_stamp();
   void reset_stamps_if_needed();

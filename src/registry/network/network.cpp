@@ -34,9 +34,11 @@ Id Network::Impl::intern_prop(std::string_view name) {
   props.emplace_back();
   props.back().name = std::string(name);
   prop_ids.emplace(std::string(name), id);
-  prop_stamp.push_back(0);
+  for (auto& l : lists) l.add({});
   sval.push_back(kNone);
-  for (auto& l : lists) l.emplace_back();
+  share_back.push_back(0.0);
+  share_fwd.push_back(0.0);
+  prop_stamp.push_back(0);
   return id;
 }
 
@@ -101,7 +103,7 @@ std::uint32_t Network::Impl::next_stamp() { return ++stamp_no; }
 void Network::Impl::reset_stamps_if_needed() {
   // Called between steps, so no stamp in use can be cleared.
   if (stamp_no < 0x7fffffffu) return;
-  std::fill(stamp.begin(), stamp.end(), 0);
+  for (Owed& o : owed) o.stamp = 0;
   std::fill(stamp2.begin(), stamp2.end(), 0);
   std::fill(prop_stamp.begin(), prop_stamp.end(), 0);
   stamp_no = 0;

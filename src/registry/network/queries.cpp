@@ -5,7 +5,7 @@ namespace asn::net {
 
 namespace {
 
-PvList to_pvs(const Network::Impl& m, const std::vector<Entry>& l) {
+PvList to_pvs(const Network::Impl& m, std::span<const Entry> l) {
   PvList out;
   out.reserve(l.size());
   for (const Entry& e : l) out.push_back({m.props[e.prop].name, m.values[e.value]});
@@ -16,9 +16,9 @@ SkillInfo info(const Network::Impl& m, Id x) {
   const Skill& s = m.skills[x];
   SkillInfo i;
   i.name = s.name;
-  i.condition = to_pvs(m, s.list[kCond]);
-  i.add = to_pvs(m, s.list[kAdd]);
-  i.del = to_pvs(m, s.list[kDel]);
+  i.condition = to_pvs(m, m.list(x, kCond));
+  i.add = to_pvs(m, m.list(x, kAdd));
+  i.del = to_pvs(m, m.list(x, kDel));
   i.activation = m.act[x];
   i.executable = m.executable[x];
   i.executing = m.executing[x];

@@ -49,32 +49,31 @@ Status Network::register_skill(const SkillSpec& spec) {
   sk.id = m.next_id++;
   sk.max_invocations = max_inv;
   // The three lists, a repeated pv dropped (first kept).
+  std::vector<Entry> list[4];
   for (int k = 0; k < 3; ++k)
     for (const PvPair& e : *lists[k]) {
       Id p = m.intern_prop(e.proposition), v = m.intern_value(e.value);
-      auto& l = sk.list[k];
+      auto& l = list[k];
       if (std::any_of(l.begin(), l.end(), [&](const Entry& x) { return x.prop == p && x.value == v; }))
         continue;
       l.push_back(Entry{p, v, m.intern_pv(p, v), 0});
     }
   // Effects: add and delete entries together, distinct.
   for (int k = kAdd; k <= kDel; ++k)
-    for (const Entry& e : sk.list[k]) {
-      auto& l = sk.list[kEff];
+    for (const Entry& e : list[k]) {
+      auto& l = list[kEff];
       if (std::none_of(l.begin(), l.end(), [&](const Entry& x) { return x.pv == e.pv; }))
         l.push_back(Entry{e.prop, e.value, e.pv, 0});
     }
   // Hook every entry onto its proposition's list and count it.
   for (int k = 0; k < 4; ++k)
-    for (Id i = 0; i < sk.list[k].size(); ++i) {
-      Entry& e = sk.list[k][i];
-      auto& pl = m.lists[k][e.prop];
-      e.pos = static_cast<Id>(pl.size());
-      pl.push_back(Ref{slot, i, e.value});
+    for (Entry& e : list[k]) {
+      e.pos = static_cast<Id>(m.lists[k].size(e.prop));
+      m.lists[k].push(e.prop, Ref{slot, e.value, static_cast<std::uint32_t>(list[k].size())});
       ++counter(m.pvs[e.pv], k);
     }
   // Per proposition: does this skill have effects on it, and only one?
-  const auto& eff = sk.list[kEff];
+  const auto& eff = list[kEff];
   for (Id i = 0; i < eff.size(); ++i) {
     bool first = std::none_of(eff.begin(), eff.begin() + i,
                               [&](const Entry& x) { return x.prop == eff[i].prop; });
@@ -85,20 +84,18 @@ Status Network::register_skill(const SkillSpec& spec) {
     if (same == 1) ++m.pvs[eff[i].pv].single;
   }
 
-  for (int k = 0; k < 4; ++k) m.n_list[k].push_back(static_cast<double>(sk.list[k].size()));
   m.skill_ids.emplace(sk.name, sk.id);
   m.slot_of.emplace(sk.id, slot);
   m.skills.push_back(std::move(sk));
+  for (int k = 0; k < 4; ++k) m.entries[k].add(list[k]);
   m.act.push_back(0.0);
   m.inc.push_back(0.0);
   m.weight.push_back(1.0);
   m.executable.push_back(0);
   m.executing.push_back(0);
   m.disabled.push_back(0);
-  m.owed.push_back(0.0);
-  m.stamp.push_back(0);
+  m.owed.emplace_back();
   m.stamp2.push_back(0);
-  m.via.push_back(kNone);
   if (!m.order_dirty) m.order.push_back(slot);
   for (Observer* o : m.observers) o->on_register_skill(*this, spec.name);
   return Status::success();
@@ -112,7 +109,7 @@ Status Network::amputate(std::string_view name) {
   std::string gone = sk.name;
 
   // Uncount and unhook its entries (swap-remove inside each prop list).
-  const auto& eff = sk.list[kEff];
+  const auto eff = m.list(slot, kEff);
   for (Id i = 0; i < eff.size(); ++i) {
     bool first = std::none_of(eff.begin(), eff.begin() + i,
                               [&](const Entry& x) { return x.prop == eff[i].prop; });
@@ -123,13 +120,18 @@ Status Network::amputate(std::string_view name) {
     if (same == 1) --m.pvs[eff[i].pv].single;
   }
   for (int k = 0; k < 4; ++k)
-    for (const Entry& e : sk.list[k]) {
+    for (const Entry& e : m.list(slot, k)) {
       --counter(m.pvs[e.pv], k);
-      auto& pl = m.lists[k][e.prop];
-      Ref last = pl.back();
-      pl[e.pos] = last;
-      m.skills[last.slot].list[k][last.entry].pos = e.pos;
-      pl.pop_back();
+      const auto pl = m.lists[k].at(e.prop);
+      const Id end = static_cast<Id>(pl.size() - 1);
+      if (e.pos != end) {
+        // The last reference fills the hole; its entry learns where it went.
+        const Ref last = pl[end];
+        for (Entry& moved : m.list(last.slot, k))
+          if (moved.prop == e.prop && moved.pos == end) moved.pos = e.pos;
+        pl[e.pos] = last;
+      }
+      m.lists[k].pop(e.prop);
     }
   // Follower links at either end.
   for (auto& [to, w] : sk.followers) {
@@ -154,7 +156,7 @@ Status Network::amputate(std::string_view name) {
     m.skills[slot] = std::move(m.skills[last]);
     Skill& moved = m.skills[slot];
     for (int k = 0; k < 4; ++k)
-      for (const Entry& e : moved.list[k]) m.lists[k][e.prop][e.pos].slot = slot;
+      for (const Entry& e : m.list(last, k)) m.lists[k].at(e.prop)[e.pos].slot = slot;
     m.slot_of[moved.id] = slot;
     auto move_one = [&](auto& v) { v[slot] = v[last]; };
     move_one(m.act);
@@ -162,8 +164,8 @@ Status Network::amputate(std::string_view name) {
     move_one(m.executable);
     move_one(m.executing);
     move_one(m.disabled);
-    for (int k = 0; k < 4; ++k) move_one(m.n_list[k]);
   }
+  for (int k = 0; k < 4; ++k) m.entries[k].remove(slot);
   auto pop = [](auto& v) { v.pop_back(); };
   m.skills.pop_back();
   pop(m.act);
@@ -173,10 +175,7 @@ Status Network::amputate(std::string_view name) {
   pop(m.executing);
   pop(m.disabled);
   pop(m.owed);
-  pop(m.stamp);
   pop(m.stamp2);
-  pop(m.via);
-  for (int k = 0; k < 4; ++k) pop(m.n_list[k]);
   m.order_dirty = true;
   for (Observer* o : m.observers) o->on_amputated(*this, gone);
   return Status::success();
@@ -205,10 +204,10 @@ Result<double> Network::complete(std::string_view name) {
   if (!m.executing[slot])
     return Result<double>::fail("skill " + quoted(name) + " is not executing");
   const Skill& sk = m.skills[slot];
-  int made = static_cast<int>(sk.list[kAdd].size() + sk.list[kDel].size());
+  int made = static_cast<int>(m.list(slot, kAdd).size() + m.list(slot, kDel).size());
   int truth = 0;
   for (int k = kAdd; k <= kDel; ++k)
-    for (const Entry& e : sk.list[k]) truth += m.is_true(e) ? 1 : 0;
+    for (const Entry& e : m.list(slot, k)) truth += m.is_true(e) ? 1 : 0;
   double before = m.act[slot];
   double a = 0.0;
   // Appendix A: the more of its predictions came true, the less activation

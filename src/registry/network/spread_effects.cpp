@@ -11,8 +11,6 @@ void Network::Impl::spread_effects(bool report) {
   const Params& P = params;
   const double* a = act.data();
   double* in = inc.data();
-  const double* nc = n_list[kCond].data();
-  const double* ne = n_list[kEff].data();
   const std::uint8_t* off = disabled.data();
   const Id n = static_cast<Id>(skills.size());
   // Skills with an effect that undoes (p, v): any other value of p.
@@ -25,26 +23,26 @@ void Network::Impl::spread_effects(bool report) {
     const Prop& pr = props[p];
     if (pr.sensor_pv == kNone || pvs[pr.sensor_pv].cond == 0) continue;
     const double base = pr.sensor_weight * P.phi / pvs[pr.sensor_pv].cond;
-    for (const Ref& r : lists[kCond][p]) {
+    for (const Ref& r : lists[kCond].at(p)) {
       if (r.value != pr.sensor_value || off[r.slot]) continue;
-      const double amt = base / nc[r.slot];
+      const double amt = base / r.n;
       in[r.slot] += amt;
       if (report) emit(FlowKind::state, pr.name, r.slot, amt, pr.name, values[r.value]);
     }
-    last_visits += lists[kCond][p].size();
+    last_visits += lists[kCond].at(p).size();
   }
 
   // Goals not yet achieved feed their achievers; achieved ones take from
   // every skill with an effect that would undo them (once per skill).
   for (const Goal& g : goals) {
     const Prop& pr = props[g.prop];
-    const auto& E = lists[kEff][g.prop];
+    const auto E = lists[kEff].at(g.prop);
     if (pr.sensor_value != g.value) {
       if (pvs[g.pv].effect == 0) continue;
       const double base = g.weight * P.gamma / pvs[g.pv].effect;
       for (const Ref& r : E) {
         if (r.value != g.value || off[r.slot]) continue;
-        const double amt = base / ne[r.slot];
+        const double amt = base / r.n;
         in[r.slot] += amt;
         if (report) emit(FlowKind::goal, pr.name, r.slot, amt, pr.name, values[g.value]);
       }
@@ -54,9 +52,9 @@ void Network::Impl::spread_effects(bool report) {
       const double base = g.weight * P.delta / u;
       const std::uint32_t st = next_stamp();
       for (const Ref& r : E) {
-        if (r.value == g.value || off[r.slot] || stamp[r.slot] == st) continue;
-        stamp[r.slot] = st;
-        const double amt = base / ne[r.slot];
+        if (r.value == g.value || off[r.slot] || owed[r.slot].stamp == st) continue;
+        owed[r.slot].stamp = st;
+        const double amt = base / r.n;
         in[r.slot] -= amt;
         if (report) emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
       }
@@ -73,13 +71,13 @@ void Network::Impl::spread_effects(bool report) {
     if (ax > 0.0) {
       if (!executable[x]) {
         // Backward: to every other skill with the false condition as an effect.
-        for (const Entry& e : sx.list[kCond]) {
+        for (const Entry& e : list(x, kCond)) {
           if (is_true(e) || pvs[e.pv].effect == 0) continue;
-          const auto& E = lists[kEff][e.prop];
+          const auto E = lists[kEff].at(e.prop);
           const double base = ax / pvs[e.pv].effect;
           for (const Ref& r : E) {
             if (r.value != e.value || r.slot == x || off[r.slot]) continue;
-            const double amt = base / ne[r.slot];
+            const double amt = base / r.n;
             in[r.slot] += amt;
             if (report)
               emit(FlowKind::backward, sx.name, r.slot, amt, props[e.prop].name, values[e.value]);
@@ -88,13 +86,13 @@ void Network::Impl::spread_effects(bool report) {
         }
       } else {
         // Forward: to every other skill with the not-yet-true effect as a condition.
-        for (const Entry& e : sx.list[kEff]) {
+        for (const Entry& e : list(x, kEff)) {
           if (is_true(e) || pvs[e.pv].cond == 0) continue;
-          const auto& C = lists[kCond][e.prop];
+          const auto C = lists[kCond].at(e.prop);
           const double base = ax * fwd / pvs[e.pv].cond;
           for (const Ref& r : C) {
             if (r.value != e.value || r.slot == x || off[r.slot]) continue;
-            const double amt = base / nc[r.slot];
+            const double amt = base / r.n;
             in[r.slot] += amt;
             if (report)
               emit(FlowKind::forward, sx.name, r.slot, amt, props[e.prop].name, values[e.value]);
@@ -120,24 +118,23 @@ void Network::Impl::spread_effects(bool report) {
     // with an effect undoing j (once per j and skill); clamped per pair.
     const std::uint32_t st = next_stamp();
     touched.clear();
-    for (const Entry& e : sx.list[kCond]) {
+    for (const Entry& e : list(x, kCond)) {
       if (!is_true(e)) continue;
       const std::uint32_t u = undoers(e.prop, e.pv);
       if (u == 0) continue;
-      const auto& E = lists[kEff][e.prop];
+      const auto E = lists[kEff].at(e.prop);
       const double base = ax * con / u;
       const std::uint32_t st2 = next_stamp();
       for (const Ref& r : E) {
         const Id y = r.slot;
         if (r.value == e.value || y == x || off[y] || stamp2[y] == st2) continue;
         stamp2[y] = st2;
-        if (stamp[y] != st) {
-          stamp[y] = st;
-          owed[y] = 0.0;
-          via[y] = e.prop;
+        Owed& o = owed[y];
+        if (o.stamp != st) {
+          o = Owed{st, e.prop, 0.0};
           touched.push_back(y);
         }
-        owed[y] += base / ne[y];
+        o.amount += base / r.n;
       }
       last_visits += E.size();
     }
@@ -145,8 +142,8 @@ void Network::Impl::spread_effects(bool report) {
       // Maes' exception: a weaker x does not take from a y with a true
       // condition that one of x's effects would undo.
       if (a[x] < a[y]) {
-        const auto& cy = skills[y].list[kCond];
-        const auto& ex = sx.list[kEff];
+        const auto cy = list(y, kCond);
+        const auto ex = list(x, kEff);
         bool guarded = std::any_of(cy.begin(), cy.end(), [&](const Entry& c) {
           return is_true(c) && std::any_of(ex.begin(), ex.end(), [&](const Entry& f) {
                    return f.prop == c.prop && f.value != c.value;
@@ -154,9 +151,9 @@ void Network::Impl::spread_effects(bool report) {
         });
         if (guarded) continue;
       }
-      const double amt = std::min(owed[y], a[y]);
+      const double amt = std::min(owed[y].amount, a[y]);
       in[y] -= amt;
-      if (report) emit(FlowKind::conflicter, sx.name, y, amt, props[via[y]].name, {});
+      if (report) emit(FlowKind::conflicter, sx.name, y, amt, props[owed[y].via].name, {});
     }
   }
 }

@@ -11,20 +11,17 @@ void Network::Impl::spread_thesis(bool report) {
   const Params& P = params;
   const double* a = act.data();
   double* in = inc.data();
-  const double* nc = n_list[kCond].data();
-  const double* na = n_list[kAdd].data();
-  const double* nd = n_list[kDel].data();
   const Id n = static_cast<Id>(skills.size());
 
   // Input from the state: phi / #C(p) / #c_x per true condition.
   for (Id p : sensors) {
     const Prop& pr = props[p];
-    const auto& C = lists[kCond][p];
+    const auto C = lists[kCond].at(p);
     if (C.empty()) continue;
     const double base = pr.sensor_weight * P.phi / static_cast<double>(C.size());
     for (const Ref& r : C) {
       if (r.value != pr.sensor_value) continue;
-      const double amt = base / nc[r.slot];
+      const double amt = base / r.n;
       in[r.slot] += amt;
       if (report) emit(FlowKind::state, pr.name, r.slot, amt, pr.name, values[r.value]);
     }
@@ -38,23 +35,23 @@ void Network::Impl::spread_thesis(bool report) {
     const PvCounts& c = pvs[g.pv];
     if (c.add > 0) {
       const double base = g.weight * P.gamma / c.add;
-      for (const Ref& r : lists[kAdd][g.prop]) {
+      for (const Ref& r : lists[kAdd].at(g.prop)) {
         if (r.value != g.value) continue;
-        const double amt = base / na[r.slot];
+        const double amt = base / r.n;
         in[r.slot] += amt;
         if (report) emit(FlowKind::goal, pr.name, r.slot, amt, pr.name, values[g.value]);
       }
-      last_visits += lists[kAdd][g.prop].size();
+      last_visits += lists[kAdd].at(g.prop).size();
     }
     if (c.del > 0 && pr.sensor_value == g.value) {
       const double base = g.weight * P.delta / c.del;
-      for (const Ref& r : lists[kDel][g.prop]) {
+      for (const Ref& r : lists[kDel].at(g.prop)) {
         if (r.value != g.value) continue;
-        const double amt = std::min(base / nd[r.slot], a[r.slot]);
+        const double amt = std::min(base / r.n, a[r.slot]);
         in[r.slot] -= amt;
         if (report) emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
       }
-      last_visits += lists[kDel][g.prop].size();
+      last_visits += lists[kDel].at(g.prop).size();
     }
   }
 
@@ -64,34 +61,35 @@ void Network::Impl::spread_thesis(bool report) {
     const Skill& sx = skills[x];
     const double ax = a[x] * weight[x];
     if (ax > 0.0) {
+      // Backward and forward: every entry on the proposition's list gets the
+      // same share, divided by its own skill's #a / #c. The shares are summed
+      // per proposition here and handed out in one pass after this loop.
       if (!executable[x]) {
         // Backward: to every add entry on the proposition of a false condition.
-        for (const Entry& e : sx.list[kCond]) {
+        for (const Entry& e : list(x, kCond)) {
           if (is_true(e)) continue;
-          const auto& A = lists[kAdd][e.prop];
+          const auto A = lists[kAdd].at(e.prop);
           if (A.empty()) continue;
           const double base = ax / static_cast<double>(A.size());
-          for (const Ref& r : A) {
-            const double amt = base / na[r.slot];
-            in[r.slot] += amt;
-            if (report)
-              emit(FlowKind::backward, sx.name, r.slot, amt, props[e.prop].name, values[e.value]);
-          }
+          share_back[e.prop] += base;
+          if (report)
+            for (const Ref& r : A)
+              emit(FlowKind::backward, sx.name, r.slot, base / r.n, props[e.prop].name,
+                   values[e.value]);
           last_visits += A.size();
         }
       } else {
         // Forward: to every condition entry on the proposition of a false add entry.
-        for (const Entry& e : sx.list[kAdd]) {
+        for (const Entry& e : list(x, kAdd)) {
           if (is_true(e)) continue;
-          const auto& C = lists[kCond][e.prop];
+          const auto C = lists[kCond].at(e.prop);
           if (C.empty()) continue;
           const double base = ax * fwd / static_cast<double>(C.size());
-          for (const Ref& r : C) {
-            const double amt = base / nc[r.slot];
-            in[r.slot] += amt;
-            if (report)
-              emit(FlowKind::forward, sx.name, r.slot, amt, props[e.prop].name, values[e.value]);
-          }
+          share_fwd[e.prop] += base;
+          if (report)
+            for (const Ref& r : C)
+              emit(FlowKind::forward, sx.name, r.slot, base / r.n, props[e.prop].name,
+                   values[e.value]);
           last_visits += C.size();
         }
       }
@@ -114,20 +112,19 @@ void Network::Impl::spread_thesis(bool report) {
     if (!(ax > 0.0) && !report) continue;
     const std::uint32_t st = next_stamp();
     touched.clear();
-    for (const Entry& e : sx.list[kCond]) {
+    for (const Entry& e : list(x, kCond)) {
       if (!is_true(e)) continue;
-      const auto& D = lists[kDel][e.prop];
+      const auto D = lists[kDel].at(e.prop);
       if (D.empty()) continue;
       const double base = ax * con / static_cast<double>(D.size());
       for (const Ref& r : D) {
         if (r.slot == x) continue;
-        if (stamp[r.slot] != st) {
-          stamp[r.slot] = st;
-          owed[r.slot] = 0.0;
-          via[r.slot] = e.prop;
+        Owed& o = owed[r.slot];
+        if (o.stamp != st) {
+          o = Owed{st, e.prop, 0.0};
           touched.push_back(r.slot);
         }
-        owed[r.slot] += base / nd[r.slot];
+        o.amount += base / r.n;
       }
       last_visits += D.size();
     }
@@ -138,17 +135,30 @@ void Network::Impl::spread_thesis(bool report) {
       // condition sits on a proposition x itself deletes.
       if (a[x] < a[y]) {
         if (!marked) {
-          for (const Entry& e : sx.list[kDel]) prop_stamp[e.prop] = st;
+          for (const Entry& e : list(x, kDel)) prop_stamp[e.prop] = st;
           marked = true;
         }
-        const auto& cy = skills[y].list[kCond];
+        const auto cy = list(y, kCond);
         if (std::any_of(cy.begin(), cy.end(),
                         [&](const Entry& e) { return prop_stamp[e.prop] == st && is_true(e); }))
           continue;
       }
-      const double amt = std::min(owed[y], a[y]);
+      const double amt = std::min(owed[y].amount, a[y]);
       in[y] -= amt;
-      if (report) emit(FlowKind::conflicter, sx.name, y, amt, props[via[y]].name, {});
+      if (report) emit(FlowKind::conflicter, sx.name, y, amt, props[owed[y].via].name, {});
+    }
+  }
+
+  // Hand out the backward and forward shares summed above.
+  const Id props_n = static_cast<Id>(props.size());
+  for (Id p = 0; p < props_n; ++p) {
+    if (share_back[p] != 0.0) {
+      for (const Ref& r : lists[kAdd].at(p)) in[r.slot] += share_back[p] / r.n;
+      share_back[p] = 0.0;
+    }
+    if (share_fwd[p] != 0.0) {
+      for (const Ref& r : lists[kCond].at(p)) in[r.slot] += share_fwd[p] / r.n;
+      share_fwd[p] = 0.0;
     }
   }
 }

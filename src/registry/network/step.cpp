@@ -17,14 +17,14 @@ void Network::Impl::mark_executable() {
   bool effects = params.semantics == Semantics::effects;
   for (Id x = 0; x < skills.size(); ++x) {
     bool ok = true;
-    for (const Entry& e : skills[x].list[kCond])
+    for (const Entry& e : list(x, kCond))
       if (!is_true(e)) {
         ok = false;
         break;
       }
     if (ok && effects) {
       // A skill that can change nothing is not executable.
-      const auto& eff = skills[x].list[kEff];
+      const auto eff = list(x, kEff);
       ok = std::any_of(eff.begin(), eff.end(), [&](const Entry& e) { return !is_true(e); });
     }
     executable[x] = ok;

@@ -3,5 +3,8 @@ asn_add_test(test-network
   effects_test.cpp
   properties_test.cpp
   events_test.cpp
+  segments_test.cpp
   LIBS asn_network nlohmann_json::nlohmann_json)
-target_include_directories(test-network PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# segments_test.cpp tests a private header of the network library.
+target_include_directories(test-network PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/src/registry/network)

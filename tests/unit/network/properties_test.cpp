@@ -146,3 +146,61 @@ TEST_CASE("random networks: a skill registered and amputated leaves no trace") {
     }
   }
 }
+
+TEST_CASE("random networks: heavy churn of strangers leaves the same network") {
+  // Hundreds of skills come and go in random order between the real ones,
+  // so every packed list is moved, holes are left and the stores compacted.
+  for (Semantics sem : {Semantics::thesis, Semantics::effects}) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      INFO("seed " << seed << " semantics " << asn::net::to_string(sem));
+      RandomNet r = random_net(seed, 30, 12);
+      RandomNet extra = random_net(seed + 2000, 400, 12);
+      Network a, b;
+      REQUIRE(a.set_semantics(sem).ok());
+      REQUIRE(b.set_semantics(sem).ok());
+      register_all(a, r);
+      for (auto& [p, v] : r.sensors) b.register_sensor(p, v);
+      for (auto& [p, v] : r.goals) b.register_goal(p, v);
+      std::mt19937 rng(seed);
+      std::vector<std::string> strangers;
+      std::size_t next_extra = 0;
+      auto churn = [&](int count) {
+        for (int i = 0; i < count; ++i) {
+          if (!strangers.empty() && rng() % 3 == 0) {
+            const std::size_t k = rng() % strangers.size();
+            REQUIRE(b.amputate(strangers[k]).ok());
+            strangers[k] = strangers.back();
+            strangers.pop_back();
+          } else if (next_extra < extra.skills.size()) {
+            auto s = extra.skills[next_extra++];
+            s.name = "stranger-" + std::to_string(next_extra);
+            REQUIRE(b.register_skill(s).ok());
+            strangers.push_back(s.name);
+          }
+        }
+      };
+      for (const auto& s : r.skills) {
+        churn(12);
+        REQUIRE(b.register_skill(s).ok());
+      }
+      churn(100);
+      for (const auto& name : strangers) REQUIRE(b.amputate(name).ok());
+      // Every list on every proposition holds the same entries in the same
+      // (registration) order; propositions may be interned in another order.
+      for (int p = 0; p < 12; ++p) {
+        const std::string prop = "p" + std::to_string(p);
+        REQUIRE(a.describe_sensor(prop) == b.describe_sensor(prop));
+      }
+      for (const auto& s : r.skills) REQUIRE(a.describe_agent(s.name).value == b.describe_agent(s.name).value);
+      Script sa(seed), sb(seed);
+      for (int t = 0; t < 60; ++t) {
+        sa.between_steps(a, r);
+        sb.between_steps(b, r);
+        auto ra = a.step(), rb = b.step();
+        REQUIRE(ra.selected == rb.selected);
+        auto la = levels(a), lb = levels(b);
+        for (std::size_t i = 0; i < la.size(); ++i) REQUIRE(rel_close(la[i], lb[i], 1e-9));
+      }
+    }
+  }
+}

@@ -123,6 +123,8 @@ Tcl_Interp* Registry::role_interp(Role r) {
 
 Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
   caller_ = caller;
+  if (caller.agent != 0)
+    if (Agent* a = agent(caller.agent)) a->heard = true;  // alive: no ping at the next check
   reply_step_ = 0;
   std::string text(script);
   if (attached_ == Logging::all) text_->command(text);
@@ -162,43 +164,40 @@ Agent* Registry::agent_at(std::uint64_t peer, std::uint32_t tag) {
 }
 
 Agent* Registry::agent_named(Role role, std::string_view name) {
-  std::string key(name);
   if (role == Role::skill || role == Role::sensor) {
     auto& index = role == Role::skill ? skills_ : sensors_;
-    auto it = index.find(key);
+    auto it = index.find(name);
     return it == index.end() ? nullptr : agent(it->second);
   }
   for (auto& [id, a] : agents_) {
-    if (a.role == role && a.name == key) return &a;
+    if (a.role == role && a.name == name) return &a;
   }
   return nullptr;
 }
 
 std::vector<const Agent*> Registry::agents_in_order() const {
   std::vector<const Agent*> out;
+  out.reserve(agents_.size());
   for (const auto& [id, a] : agents_) out.push_back(&a);
-  std::sort(out.begin(), out.end(), [](const Agent* x, const Agent* y) { return x->id < y->id; });
   return out;
 }
 
-bool Registry::has_agents_on(std::uint64_t peer) const {
-  auto it = by_tag_.lower_bound({peer, 0});
-  return it != by_tag_.end() && it->first.first == peer;
-}
+bool Registry::has_agents_on(std::uint64_t peer) const { return agents_on_peer_.count(peer) != 0; }
 
 void Registry::add_agent(const Caller& caller, Role role, std::string name, std::string value) {
   if (caller.role != Role::newcomer) return;  // a declaration: no channel, no agent
-  Agent a;
-  a.id = next_agent_++;
+  const std::uint64_t id = next_agent_++;
+  Agent& a = agents_[id];
+  a.id = id;
   a.role = role;
   a.name = std::move(name);
   a.value = std::move(value);
   a.peer = caller.peer;
   a.tag = caller.tag;
   by_tag_[{a.peer, a.tag}] = a.id;
+  ++agents_on_peer_[a.peer];
   if (role == Role::skill) skills_[a.name] = a.id;
   if (role == Role::sensor) sensors_[a.name] = a.id;
-  agents_.emplace(a.id, std::move(a));
 }
 
 void Registry::stop_spreading() {

@@ -1,6 +1,7 @@
 // The parts of the Appendix A inner loop that belong to the registry
 // itself: the step with its execute and tick messages, and the checks for
 // disabled and dead agents.
+#include <algorithm>
 #include <cstdio>
 
 #include "asn/dispatcher/registry.hpp"
@@ -19,7 +20,7 @@ void Registry::step() {
 
 void Registry::expect(Agent& a, std::uint32_t seq, bool step_message) {
   if (seq == 0) return;
-  a.waiting[seq] = Clock::now();
+  a.waiting.push_back({seq, Clock::now()});
   if (step_message) step_waiting_.insert({a.id, seq});
 }
 
@@ -36,16 +37,20 @@ void Registry::send_execute(const std::string& skill, std::uint64_t step) {
 
 void Registry::send_ticks(std::uint64_t step) {
   if (!outbox_) return;
-  for (const Agent* c : agents_in_order()) {
-    if (!c->ticks) continue;
-    Agent& a = agents_.at(c->id);
-    expect(a, outbox_->send(a, "ASNA-tick " + std::to_string(step), true), true);
+  const std::string tick = "ASNA-tick " + std::to_string(step);
+  for (auto& [id, a] : agents_) {
+    if (a.ticks) expect(a, outbox_->send(a, tick, true), true);
   }
 }
 
 void Registry::answered(std::uint64_t id, std::uint32_t seq, bool error, const std::string& text) {
   Agent* a = agent(id);
-  if (!a || a->waiting.erase(seq) == 0) return;  // a late answer to a forgotten message
+  if (!a) return;
+  auto w = std::find_if(a->waiting.begin(), a->waiting.end(),
+                        [seq](const Agent::Waiting& x) { return x.seq == seq; });
+  if (w == a->waiting.end()) return;  // a late answer to a forgotten message
+  a->waiting.erase(w);
+  a->heard = true;
   step_waiting_.erase({id, seq});
   a->misses = 0;
   if (error) note(a->label() + " answered with an error: " + text);
@@ -60,16 +65,15 @@ void Registry::answered(std::uint64_t id, std::uint32_t seq, bool error, const s
 void Registry::check_disabled(Clock::time_point now) {
   const auto timeout = std::chrono::duration<double>(tunables_.ping_timeout);
   std::vector<std::uint64_t> dead;
-  for (const Agent* c : agents_in_order()) {
-    if (c->peer == 0) continue;
-    Agent& a = agents_.at(c->id);
+  for (auto& [id, a] : agents_) {
+    if (a.peer == 0) continue;
     for (auto it = a.waiting.begin(); it != a.waiting.end();) {
-      double ago = std::chrono::duration<double>(now - it->second).count();
-      if (now - it->second < timeout) {
+      double ago = std::chrono::duration<double>(now - it->sent).count();
+      if (now - it->sent < timeout) {
         ++it;
         continue;
       }
-      step_waiting_.erase({a.id, it->first});
+      step_waiting_.erase({a.id, it->seq});
       it = a.waiting.erase(it);
       ++a.misses;
       char secs[32];
@@ -89,9 +93,12 @@ void Registry::check_disabled(Clock::time_point now) {
     }
     if (a.misses >= tunables_.ping_misses) {
       dead.push_back(a.id);
-    } else if (a.waiting.empty() && outbox_) {
+    } else if (a.waiting.empty() && (!a.heard || a.disabled) && outbox_) {
+      // One that sent something since the last check is alive; a disabled
+      // one is pinged anyway, since only an answer enables it again.
       expect(a, outbox_->send(a, "ASNA-ping", true), false);
     }
+    a.heard = false;
   }
   for (std::uint64_t id : dead) {
     amputate_agent(id, "did not answer " + std::to_string(tunables_.ping_misses) + " messages");
@@ -100,8 +107,8 @@ void Registry::check_disabled(Clock::time_point now) {
 
 void Registry::peer_lost(std::uint64_t peer, const std::string& reason) {
   std::vector<std::uint64_t> ids;
-  for (const Agent* a : agents_in_order()) {
-    if (a->peer == peer) ids.push_back(a->id);
+  for (const auto& [id, a] : agents_) {
+    if (a.peer == peer) ids.push_back(id);
   }
   for (std::uint64_t id : ids) amputate_agent(id, reason);
 }
@@ -122,8 +129,10 @@ void Registry::amputate_agent(std::uint64_t id, const std::string& reason) {
 }
 
 void Registry::forget_agent(Agent& a) {
-  for (const auto& [seq, when] : a.waiting) step_waiting_.erase({a.id, seq});
+  for (const auto& w : a.waiting) step_waiting_.erase({a.id, w.seq});
   by_tag_.erase({a.peer, a.tag});
+  if (auto n = agents_on_peer_.find(a.peer); n != agents_on_peer_.end() && --n->second == 0)
+    agents_on_peer_.erase(n);
   if (a.role == Role::skill) skills_.erase(a.name);
   if (a.role == Role::sensor) sensors_.erase(a.name);
   Agent copy = std::move(a);

@@ -294,10 +294,13 @@ void Server::forget(const Agent& agent) {
   auto it = peers_.find(agent.peer);
   if (it == peers_.end()) return;
   Peer& p = it->second;
+  // A broken connection is dropped whole with its replies: no walk over them
+  // for each of its agents (which made losing 100,000 agents quadratic).
+  if (p.broken) return;
   for (auto r = p.replies.begin(); r != p.replies.end();) {
     r = r->second == agent.id ? p.replies.erase(r) : std::next(r);
   }
-  if (!p.broken && !registry_.has_agents_on(p.id)) {
+  if (!registry_.has_agents_on(p.id)) {
     // No agent left on it: write what is queued (ASNA-amputated), then close.
     p.conn->flush(std::chrono::milliseconds(1000));
     p.broken = true;

@@ -5,9 +5,9 @@
 
 #include <chrono>
 #include <cstdint>
-#include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace asn::reg {
 
@@ -35,9 +35,15 @@ struct Agent {
   std::uint32_t tag = 0;
   bool disabled = false;   // stopped answering (skills are also disabled in the network)
   bool ticks = false;      // subscribed to ASNA-tick
+  bool heard = false;      // sent or answered something since the last check
   int misses = 0;          // unanswered messages since it last answered
-  // seq -> when it was sent, for every message that expects an answer.
-  std::map<std::uint32_t, Clock::time_point> waiting;
+  // Every message sent to it that expects an answer, oldest first: rarely
+  // more than one, so a vector (no allocation while empty, none per entry).
+  struct Waiting {
+    std::uint32_t seq;
+    Clock::time_point sent;
+  };
+  std::vector<Waiting> waiting;
 
   // "skill <walk-to-door>", "sensor <tap-on-foot>", "goal <door-is-open T>", "control agent 7"
   std::string label() const;

@@ -139,9 +139,17 @@ class Registry {
   Caller caller_;
   std::uint64_t reply_step_ = 0;
 
-  std::unordered_map<std::uint64_t, Agent> agents_;
-  std::map<std::pair<std::uint64_t, std::uint32_t>, std::uint64_t> by_tag_;
-  std::unordered_map<std::string, std::uint64_t> skills_, sensors_;
+  // Ordered by id, which is registration order: no sorting to walk them.
+  // A map's nodes stay put, so the name indexes below can view the names.
+  std::map<std::uint64_t, Agent> agents_;
+  struct TagHash {
+    std::size_t operator()(const std::pair<std::uint64_t, std::uint32_t>& k) const {
+      return std::hash<std::uint64_t>()(k.first * 0x9e3779b97f4a7c15ull ^ k.second);
+    }
+  };
+  std::unordered_map<std::pair<std::uint64_t, std::uint32_t>, std::uint64_t, TagHash> by_tag_;
+  std::unordered_map<std::uint64_t, std::size_t> agents_on_peer_;  // peer -> how many agents
+  std::unordered_map<std::string_view, std::uint64_t> skills_, sensors_;  // views of Agent::name
   std::uint64_t next_agent_ = 1;
   std::set<std::pair<std::uint64_t, std::uint32_t>> step_waiting_;  // lockstep: agent, seq
 

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "appcom/connection.hpp"
@@ -56,7 +57,7 @@ class Server : public Outbox {
     bool daemon = false;
     bool broken = false;
     std::string why;                                  // why it broke
-    std::map<std::uint32_t, std::uint64_t> replies;   // seq we sent -> agent
+    std::unordered_map<std::uint32_t, std::uint64_t> replies;  // seq we sent -> agent
     bool authenticated = true;  // false until the handshake, when there is a secret
     std::string challenge;
     Clock::time_point since{};  // accepted at

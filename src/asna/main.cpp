@@ -1,6 +1,7 @@
 // asna: the agent manager. One Tcl interpreter, its commands, and then a script, the
 // console, or commands from stdin; Tcl's event loop serves all of them.
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <unistd.h>
 
@@ -66,6 +67,10 @@ int main(int argc, char** argv) {
         case asna::Options::Action::run:
             break;
     }
+
+    // Through the environment, so the agent commands, and any asna or asnd this one starts,
+    // use the same secret.
+    if (!o.secret_file.empty()) setenv("ASN_SECRET_FILE", o.secret_file.c_str(), 1);
 
     Tcl_FindExecutable(argv[0]);
     Tcl_Interp* interp = Tcl_CreateInterp();

@@ -25,6 +25,16 @@ Options parse_options(int argc, char** argv) {
             }
             continue;
         }
+        if (a == "--secret-file" || a.rfind("--secret-file=", 0) == 0) {
+            const bool inline_value = a.size() > 13;
+            if (!inline_value && i + 1 >= argc) {
+                o.action = Options::Action::bad;
+                o.error = "option --secret-file needs a FILE";
+                return o;
+            }
+            o.secret_file = inline_value ? a.substr(14) : argv[++i];
+            continue;
+        }
         if (a == "--") {
             ++i;
             break;
@@ -47,7 +57,7 @@ Options parse_options(int argc, char** argv) {
 }
 
 const char* usage() {
-    return "Usage: asna [-i] [FILE [ARG ...]]\n"
+    return "Usage: asna [--secret-file FILE] [-i] [FILE [ARG ...]]\n"
            "       asna --help | --version\n"
            "\n"
            "The Build-a-Dude agent manager: a Tcl 8.6 shell for sensor, goal and skill agents.\n"
@@ -57,6 +67,9 @@ const char* usage() {
            "  FILE ARG...  source FILE with argv0, argv and argc set, then exit: status 0,\n"
            "               1 if the script failed, N if it called exit N\n"
            "  -i FILE ...  source FILE, then stay in the console\n"
+           "  --secret-file FILE\n"
+           "               prove this shared secret (mode 0600, at least 16 bytes) to daemons\n"
+           "               started with --secret-file; the same as ASN_SECRET_FILE=FILE\n"
            "  --help       show this text\n"
            "  --version    show the version\n"
            "\n"
@@ -64,7 +77,9 @@ const char* usage() {
            "'vwait forever'. In the console Ctrl-C stops the running command, Ctrl-D exits.\n"
            "\n"
            "Environment:\n"
-           "  ASNA_HISTORY  the console's history file (default ~/.asna_history; empty: none)\n";
+           "  ASNA_HISTORY     the console's history file (default ~/.asna_history; empty: none)\n"
+           "  ASN_DAEMON       host:port of the daemon (default 127.0.0.1:9500)\n"
+           "  ASN_SECRET_FILE  the shared secret's file, for daemons that ask for one\n";
 }
 
 }  // namespace asna

@@ -11,6 +11,7 @@ struct Options {
     std::string file;               // script to source; empty: none
     std::vector<std::string> args;  // the script's argv
     bool interactive = false;       // -i: the console after the script
+    std::string secret_file;        // --secret-file: becomes ASN_SECRET_FILE
     std::string error;              // what was wrong, for Action::bad
 };
 

@@ -1,11 +1,12 @@
 # asna's agents: the ASNA- commands, one interpreter per agent, registry connections on Tcl's
-# event loop, asnd auto-start.
+# event loop, the shared secret, asnd auto-start.
 add_library(asna_agents STATIC
   agent.cpp
   agent_interp.cpp
   agent_messages.cpp
   agents_command.cpp
   become_commands.cpp
+  client_secret.cpp
   command_support.cpp
   daemon_client.cpp
   daemon_start.cpp

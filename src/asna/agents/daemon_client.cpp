@@ -5,6 +5,7 @@
 
 #include "appcom/endpoint.hpp"
 #include "appcom/frame.hpp"
+#include "client_secret.hpp"
 #include "daemon_client.hpp"
 #include "link.hpp"
 
@@ -19,7 +20,7 @@ std::shared_ptr<Link> open_daemon(Tcl_Interp* interp, const std::string& host, s
     const std::string where = appcom::format_endpoint(host, port);
     std::string why;
     bool refused = false;
-    auto link = Link::open(host, port, kConnectTimeout, why, &refused);
+    auto link = Link::open(host, port, client_secret(), kConnectTimeout, why, &refused);
     if (link) return link;
     if (refused && is_local_address(host)) {
         std::string start_why;
@@ -28,7 +29,7 @@ std::shared_ptr<Link> open_daemon(Tcl_Interp* interp, const std::string& host, s
             Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
             return nullptr;
         }
-        link = Link::open(host, port, kConnectTimeout, why);
+        link = Link::open(host, port, client_secret(), kConnectTimeout, why);
         if (link) return link;
     }
     const std::string m = "cannot reach the daemon at " + where + ": " + why;

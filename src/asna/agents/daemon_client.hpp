@@ -17,8 +17,9 @@ int locate_registry(Tcl_Interp* interp, const std::string& host, std::uint16_t p
 // True when host names an address of this machine (loopback, or one it can bind).
 bool is_local_address(const std::string& host);
 
-// Runs `asnd --listen host:port` (asnd beside the running executable), which returns once it
-// listens. False, with why, if it could not be started.
+// Runs `asnd --listen host:port` (asnd beside the running executable, given asna's secret
+// file if it has one), which returns once it listens. False, with why, if it could not be
+// started.
 bool start_daemon(const std::string& host, std::uint16_t port, std::string& why);
 
 }  // namespace asna

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <fcntl.h>
 #include <netdb.h>
@@ -14,6 +15,7 @@
 #include <tcl.h>
 
 #include "appcom/endpoint.hpp"
+#include "client_secret.hpp"
 #include "daemon_client.hpp"
 
 namespace asna {
@@ -56,6 +58,13 @@ bool start_daemon(const std::string& host, std::uint16_t port, std::string& why)
         return false;
     }
     const std::string listen = appcom::format_endpoint(host, port);
+    // The daemon then asks asna's own secret of every connection, and hands it to its registries.
+    std::vector<const char*> argv = {program.c_str(), "--listen", listen.c_str()};
+    if (!client_secret_file().empty()) {
+        argv.push_back("--secret-file");
+        argv.push_back(client_secret_file().c_str());
+    }
+    argv.push_back(nullptr);
     const pid_t pid = fork();
     if (pid < 0) {
         why = std::string("cannot start the daemon: fork: ") + std::strerror(errno);
@@ -65,7 +74,7 @@ bool start_daemon(const std::string& host, std::uint16_t port, std::string& why)
         // asnd prints the address it listens on; that line is not the script's output.
         const int null = ::open("/dev/null", O_WRONLY);
         if (null >= 0) dup2(null, STDOUT_FILENO);
-        execl(program.c_str(), program.c_str(), "--listen", listen.c_str(), static_cast<char*>(nullptr));
+        execv(program.c_str(), const_cast<char* const*>(argv.data()));
         _exit(127);
     }
     // asnd daemonizes: this process exits once the daemon listens.
@@ -73,7 +82,9 @@ bool start_daemon(const std::string& host, std::uint16_t port, std::string& why)
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        why = "the daemon " + program + " --listen " + listen + " failed to start (exit status " +
+        why = "the daemon " + program + " --listen " + listen +
+              (client_secret_file().empty() ? "" : " --secret-file " + client_secret_file()) +
+              " failed to start (exit status " +
               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) + ")";
         return false;
     }

@@ -1,9 +1,11 @@
-// register_agent_commands: the ASNA- commands and the default daemon address.
+// register_agent_commands: the ASNA- commands, the default daemon address and the shared
+// secret.
 #include <cstdlib>
 #include <string>
 
 #include "appcom/endpoint.hpp"
 #include "asna/agents.hpp"
+#include "client_secret.hpp"
 #include "commands.hpp"
 #include "manager.hpp"
 
@@ -59,7 +61,7 @@ int set_daemon_address(Tcl_Interp* interp) {
 }  // namespace
 
 int register_agent_commands(Tcl_Interp* interp) {
-    if (set_daemon_address(interp) != TCL_OK) return TCL_ERROR;
+    if (set_daemon_address(interp) != TCL_OK || load_client_secret(interp) != TCL_OK) return TCL_ERROR;
     Manager* m = Manager::of(interp);
     if (m == nullptr) m = new Manager(interp);
     for (const Entry& e : kCommands) Tcl_CreateObjCommand(interp, e.name, e.proc, m, nullptr);

@@ -4,24 +4,38 @@
 #include <vector>
 
 #include "appcom/errors.hpp"
+#include "appcom/secret.hpp"
 #include "asna/wait.hpp"
 
 namespace asna {
 
 std::shared_ptr<Link> Link::open(const std::string& host, std::uint16_t port,
-                                 std::chrono::milliseconds timeout, std::string& why,
-                                 bool* refused) {
+                                 const std::string& secret, std::chrono::milliseconds timeout,
+                                 std::string& why, bool* refused) {
     std::error_code ec;
     auto c = appcom::Connection::connect(host, port, timeout, ec, &why);
     if (refused != nullptr) *refused = (ec == appcom::errc::connect_failed);
     if (!c) return nullptr;
-    std::shared_ptr<Link> link(new Link(std::move(c)));
+    // The listener sends its challenge on accepting, so this wait is short for a live server.
+    if (!secret.empty()) {
+        std::string auth;
+        ec = appcom::authenticate(*c, secret, timeout, &auth);
+        if (ec == appcom::errc::receive_timeout && auth.rfind("no challenge", 0) == 0) {
+            auth = c->peer() + " sent no challenge within " + std::to_string(timeout.count()) +
+                   " ms: it may run without --secret-file";
+        }
+        if (ec) {
+            why = "the shared-secret handshake failed: " + auth;
+            return nullptr;
+        }
+    }
+    std::shared_ptr<Link> link(new Link(std::move(c), !secret.empty()));
     link->watch();
     return link;
 }
 
-Link::Link(std::unique_ptr<appcom::Connection> c)
-    : conn_(std::move(c)), fd_(conn_->fd()), peer_(conn_->peer()) {}
+Link::Link(std::unique_ptr<appcom::Connection> c, bool authenticated)
+    : conn_(std::move(c)), fd_(conn_->fd()), peer_(conn_->peer()), authenticated_(authenticated) {}
 
 Link::~Link() {
     if (!closed_) Tcl_DeleteFileHandler(fd_);
@@ -91,6 +105,13 @@ int Link::request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
     return TCL_OK;
 }
 
+// A daemon with a secret challenges every connection first; one that asna opened without a
+// secret can only be told why it will be dropped.
+bool Link::asks_for_secret(const appcom::Frame& f) const {
+    return !authenticated_ && !f.has(appcom::kReply) &&
+           f.payload.rfind(std::string(appcom::kChallengeWord) + " ", 0) == 0;
+}
+
 void Link::on_event(ClientData data, int mask) {
     auto self = static_cast<Link*>(data)->shared_from_this();
     self->serve(mask);
@@ -106,6 +127,11 @@ void Link::serve(int mask) {
         std::vector<appcom::Frame> frames;
         const std::error_code ec = conn_->on_readable(frames);
         for (auto& f : frames) {
+            if (asks_for_secret(f)) {
+                close(peer_ + " asks for a shared secret, and asna has none: set ASN_SECRET_FILE "
+                              "or start asna with --secret-file FILE");
+                return;
+            }
             if (observer_) observer_(f, false);
             if (f.has(appcom::kReply)) {
                 auto it = waiting_.find(f.seq);

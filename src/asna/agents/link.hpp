@@ -3,7 +3,8 @@
 // always and writable only while output is queued, so agents keep being served while the user
 // types or a script vwaits. Replies are matched to waiting requests at once; every other frame
 // is handed to the message handler strictly in arrival order, one at a time, even when a
-// handler waits (and so serves events) before returning.
+// handler waits (and so serves events) before returning. With a secret, the link proves it
+// holds it (the shared-secret handshake) before anything else is sent.
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -25,11 +26,12 @@ public:
     using CloseHandler = std::function<void(const std::string& why)>;
     using Observer = std::function<void(const appcom::Frame&, bool sent)>;
 
-    // Connects within timeout; nullptr and why on failure. refused tells a connection that
-    // nobody accepted (worth starting a daemon for) from other failures.
+    // Connects within timeout and, if secret is not empty, passes the handshake within the
+    // same timeout; nullptr and why on failure. refused tells a connection that nobody
+    // accepted (worth starting a daemon for) from other failures.
     static std::shared_ptr<Link> open(const std::string& host, std::uint16_t port,
-                                      std::chrono::milliseconds timeout, std::string& why,
-                                      bool* refused = nullptr);
+                                      const std::string& secret, std::chrono::milliseconds timeout,
+                                      std::string& why, bool* refused = nullptr);
     ~Link();
     Link(const Link&) = delete;
     Link& operator=(const Link&) = delete;
@@ -53,15 +55,17 @@ public:
     void close(const std::string& why);
 
 private:
-    Link(std::unique_ptr<appcom::Connection> c);
+    Link(std::unique_ptr<appcom::Connection> c, bool authenticated);
     static void on_event(ClientData data, int mask);
     void serve(int mask);
     void watch();
     void dispatch();
+    bool asks_for_secret(const appcom::Frame& f) const;
 
     std::unique_ptr<appcom::Connection> conn_;
     int fd_;  // kept: the connection forgets its fd when it closes, the notifier must not
     std::string peer_;
+    bool authenticated_;  // it passed the handshake: a challenge now is not for us
     bool closed_ = false;
     std::string close_reason_;
     std::map<std::uint32_t, std::optional<appcom::Frame>> waiting_;

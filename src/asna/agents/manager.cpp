@@ -6,6 +6,7 @@
 
 #include "appcom/endpoint.hpp"
 #include "asna/completion.hpp"
+#include "client_secret.hpp"
 #include "daemon_client.hpp"
 
 namespace asna {
@@ -85,7 +86,7 @@ std::shared_ptr<Link> Manager::registry_link(const std::string& host, std::uint1
     std::uint16_t rport = 0;
     if (locate_registry(interp_, host, port, name, rhost, rport) != TCL_OK) return nullptr;
     std::string why;
-    auto link = Link::open(rhost, rport, kRegistryConnectTimeout, why);
+    auto link = Link::open(rhost, rport, client_secret(), kRegistryConnectTimeout, why);
     if (!link) {
         const std::string m = "cannot reach registry " + name + " at " +
                               appcom::format_endpoint(rhost, rport) + ": " + why;

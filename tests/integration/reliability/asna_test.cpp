@@ -1,0 +1,223 @@
+// asna and the shared secret, with real processes: the asna binary running a script, asnd
+// spawning real registries. asna proves the daemons' shared secret, and a wrong or missing
+// one is a clear error naming the daemon.
+#include <catch2/catch.hpp>
+
+#include <dirent.h>
+#include <signal.h>
+#include <sys/stat.h>
+
+#include <cstring>
+#include <sstream>
+
+#include "appcom/secret.hpp"
+#include "rel.hpp"
+#include "support/agent_client.hpp"
+
+using asn::test::AgentClient;
+using asn::test::ChildProcess;
+using asn::test::Reply;
+
+namespace {
+
+const std::string kSecret = "correct horse battery staple";
+
+// Sets (or, with nullptr, unsets) an environment variable while it lives; children inherit it.
+struct EnvVar {
+  std::string name;
+  bool had = false;
+  std::string old;
+  EnvVar(const char* n, const char* value) : name(n) {
+    const char* o = std::getenv(n);
+    had = o != nullptr;
+    if (had) old = o;
+    if (value) setenv(n, value, 1);
+    else unsetenv(n);
+  }
+  ~EnvVar() {
+    if (had) setenv(name.c_str(), old.c_str(), 1);
+    else unsetenv(name.c_str());
+  }
+};
+
+std::string secret_file(const rel::TempDir& dir, const std::string& name, const std::string& text, mode_t mode) {
+  std::string path = dir.write(name, text);
+  chmod(path.c_str(), mode);
+  return path;
+}
+
+std::string daemon_address(std::uint16_t port) { return "127.0.0.1:" + std::to_string(port); }
+
+// The pid of registry `name` as asnd lists it (0 if it does not), asking with the secret if given.
+int registry_pid(std::uint16_t daemon, const std::string& name, const std::string& secret = "") {
+  AgentClient a("127.0.0.1", daemon);
+  if (!secret.empty() && appcom::authenticate(a.connection(), secret, std::chrono::seconds(30))) return 0;
+  Reply r = a.request(0, "ASND-list", std::chrono::seconds(30));
+  // One {NAME HOST PORT PID} element per registry.
+  std::string text = r.text;
+  for (char& c : text) c = c == '{' || c == '}' ? ' ' : c;
+  std::istringstream words(text);
+  std::string n, host, port, pid;
+  while (words >> n >> host >> port >> pid) {
+    if (n == name) return std::stoi(pid);
+  }
+  return 0;
+}
+
+// Runs the asna binary on script (written to dir), its stderr in dir/asna.err.
+std::unique_ptr<ChildProcess> asna(const rel::TempDir& dir, const std::string& script,
+                                   std::vector<std::string> options = {}) {
+  std::vector<std::string> argv{rel::bin("asna")};
+  argv.insert(argv.end(), options.begin(), options.end());
+  argv.push_back(dir.write("script.tcl", script));
+  return std::make_unique<ChildProcess>(argv, dir / "asna.err");
+}
+
+// What every script starts with: the daemon's address, a bounded wait for a condition.
+const std::string kPrelude = R"(
+set at [list $::asna::daemon_host $::asna::daemon_port]
+proc await {condition} {
+    for {set i 0} {$i < 3000} {incr i} {
+        if {[uplevel #0 [list expr $condition]]} return
+        after 20 {set ::tick 1}; vwait ::tick
+    }
+    puts "timed out waiting for $condition"; exit 3
+}
+)";
+
+std::uint16_t free_port() {
+  int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+// The pid of the process whose command line is exactly argv, or 0: for the asnd an asna
+// started, which no test holds a handle to.
+int pid_with_command_line(const std::vector<std::string>& argv) {
+  std::string want;
+  for (const auto& a : argv) want += a + '\0';
+  DIR* d = opendir("/proc");
+  if (d == nullptr) return 0;
+  int found = 0;
+  while (dirent* e = readdir(d)) {
+    if (found != 0 || e->d_name[0] < '0' || e->d_name[0] > '9') continue;
+    std::ifstream in(std::string("/proc/") + e->d_name + "/cmdline", std::ios::binary);
+    std::string line((std::istreambuf_iterator<char>(in)), {});
+    if (line.size() >= want.size() && line.compare(line.size() - want.size(), want.size(), want) == 0) {
+      found = std::atoi(e->d_name);
+    }
+  }
+  closedir(d);
+  return found;
+}
+
+}  // namespace
+
+TEST_CASE("asna with the daemons' secret registers and steps, with a wrong or missing one it gets a clear error") {
+  rel::TempDir keys;
+  const std::string secret = secret_file(keys, "secret", kSecret + "\n", 0600);
+  const std::string wrong = secret_file(keys, "wrong", "not the secret at all, no", 0600);
+  rel::Asnd d({"--secret-file", secret});
+  EnvVar daemon("ASN_DAEMON", daemon_address(d.port).c_str());
+  const std::string script = kPrelude + R"(
+if {[catch {
+    set u [ASNA-become-unregistered-agent {*}$at dude]
+    set v [ASNA-become-sensor {*}$at dude door-is-open F]
+    set k [ASNA-become-skill {*}$at dude open-door {{door-is-open F}} {{door-is-open T}}]
+    puts "steps [ASNA-send $u {ASNR-spread-for 2}] [llength [ASNA-send $u ASNR-list-agents]]"
+} e]} {
+    puts "error: $e"
+}
+)";
+  const std::string at = daemon_address(d.port);
+  {
+    rel::TempDir run;
+    EnvVar s("ASN_SECRET_FILE", secret.c_str());
+    auto p = asna(run, script);
+    CHECK(p->read_line() == "steps 2 3");
+    CHECK(p->wait() == 0);
+  }
+  const int pid = registry_pid(d.port, "dude", kSecret);
+  CHECK(pid > 0);
+  {
+    rel::TempDir run;
+    EnvVar s("ASN_SECRET_FILE", nullptr);
+    auto p = asna(run, script, {"--secret-file", wrong});
+    CHECK(p->read_line() == "error: cannot reach the daemon at " + at +
+                                ": the shared-secret handshake failed: the server at " + at + " refused the secret");
+    CHECK(p->wait() == 0);
+  }
+  {
+    rel::TempDir run;
+    EnvVar s("ASN_SECRET_FILE", nullptr);
+    auto p = asna(run, script);
+    CHECK(p->read_line() == "error: connection to " + at + " lost while waiting for the daemon at " + at +
+                                " to locate registry dude: " + at +
+                                " asks for a shared secret, and asna has none: set ASN_SECRET_FILE or start "
+                                "asna with --secret-file FILE");
+    CHECK(p->wait() == 0);
+  }
+  // The daemons kept running: the same registry serves the next asna, given the option.
+  {
+    rel::TempDir run;
+    EnvVar s("ASN_SECRET_FILE", nullptr);
+    auto p = asna(run, script, {"--secret-file", secret});
+    CHECK(p->read_line() == "steps 4 3");
+    CHECK(p->wait() == 0);
+  }
+  CHECK(registry_pid(d.port, "dude", kSecret) == pid);
+  CHECK(d.log().find("refused: it did not prove it holds the secret") != std::string::npos);
+  if (pid > 0) kill(pid, SIGTERM);
+}
+
+TEST_CASE("asna refuses an unfit secret file at start-up, and hands its secret to an asnd it starts") {
+  rel::TempDir keys;
+  std::string err;
+  const std::string loose = secret_file(keys, "loose", kSecret, 0644);
+  const std::string tiny = secret_file(keys, "tiny", "tiny\n", 0600);
+  const std::string script = keys.write("nothing.tcl", "puts hello\n");
+  {
+    EnvVar s("ASN_SECRET_FILE", loose.c_str());
+    CHECK(asn::test::run_to_completion({rel::bin("asna"), script}, &err) == 1);
+    CHECK_THAT(err, Catch::Contains("asna: ASN_SECRET_FILE (or --secret-file): secret file " + loose +
+                                    " has mode 0644: it must be readable by its owner only (chmod 600 " + loose + ")"));
+  }
+  CHECK(asn::test::run_to_completion({rel::bin("asna"), "--secret-file", tiny, script}, &err) == 1);
+  CHECK_THAT(err, Catch::Contains("holds 4 bytes: a secret needs at least 16"));
+  CHECK(asn::test::run_to_completion({rel::bin("asna"), "--secret-file", keys / "missing", script}, &err) == 1);
+  CHECK_THAT(err, Catch::Contains("cannot read secret file " + keys / "missing"));
+  CHECK(asn::test::run_to_completion({rel::bin("asna"), "--secret-file"}, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("option --secret-file needs a FILE"));
+
+  // Nobody at the address: asna starts asnd there, with its secret.
+  const std::string secret = secret_file(keys, "secret", kSecret, 0600);
+  const std::uint16_t port = free_port();
+  rel::TempDir run;
+  EnvVar daemon("ASN_DAEMON", daemon_address(port).c_str());
+  EnvVar logs("ASN_LOG_DIR", (run / "logs").c_str());
+  EnvVar s("ASN_SECRET_FILE", secret.c_str());
+  auto p = asna(run, kPrelude + R"(
+set u [ASNA-become-unregistered-agent {*}$at dude]
+puts "steps [ASNA-send $u {ASNR-spread-for 1}]"
+)");
+  CHECK(p->read_line() == "steps 1");
+  CHECK(p->wait() == 0);
+  const int daemon_pid = pid_with_command_line({"--listen", daemon_address(port), "--secret-file", secret});
+  CHECK(daemon_pid > 0);
+  {  // It asks for the secret ...
+    AgentClient rude("127.0.0.1", port);
+    rude.send_request(0, "ASND-list");
+    CHECK(rel::eventually([&] { rude.pump(std::chrono::milliseconds(50)); return rude.closed(); }));
+  }
+  // ... and its registry, spawned with it, too (asna's registration went through it).
+  const int reg = registry_pid(port, "dude", kSecret);
+  CHECK(reg > 0);
+  if (reg > 0) kill(reg, SIGTERM);
+  if (daemon_pid > 0) kill(daemon_pid, SIGTERM);
+}

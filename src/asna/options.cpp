@@ -79,7 +79,10 @@ const char* usage() {
            "Environment:\n"
            "  ASNA_HISTORY     the console's history file (default ~/.asna_history; empty: none)\n"
            "  ASN_DAEMON       host:port of the daemon (default 127.0.0.1:9500)\n"
-           "  ASN_SECRET_FILE  the shared secret's file, for daemons that ask for one\n";
+           "  ASN_SECRET_FILE  the shared secret's file, for daemons that ask for one\n"
+           "\n"
+           "When a registry's connection breaks, its agents reconnect through the daemon for\n"
+           "up to ::asna::reconnect_seconds (30) and are registered again.\n";
 }
 
 }  // namespace asna

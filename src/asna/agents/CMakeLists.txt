@@ -1,5 +1,5 @@
 # asna's agents: the ASNA- commands, one interpreter per agent, registry connections on Tcl's
-# event loop, the shared secret, asnd auto-start.
+# event loop, reconnecting to a registry that restarted, the shared secret, asnd auto-start.
 add_library(asna_agents STATIC
   agent.cpp
   agent_interp.cpp
@@ -18,7 +18,11 @@ add_library(asna_agents STATIC
   manager.cpp
   message_history.cpp
   pv_lists.cpp
+  reconnecting.cpp
+  reconnection.cpp
+  registration.cpp
   send_command.cpp
+  sent_commands.cpp
   set_sensor_command.cpp
   skill_completed_command.cpp)
 target_include_directories(asna_agents

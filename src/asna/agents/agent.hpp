@@ -1,6 +1,8 @@
 #pragma once
 // One agent hosted by asna: its role, what it registered, its registry connection and tag, and
-// its own Tcl interpreter (a child of asna's main interpreter, named after the handle).
+// its own Tcl interpreter (a child of asna's main interpreter, named after the handle). What it
+// registered is kept as it is now, so a restarted registry can be given the agent again.
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -22,13 +24,23 @@ struct Agent {
     std::uint32_t tag = 0;
     std::string proposition;  // sensor and goal
     std::string value;        // sensor and goal: the value registered or last set
+    bool withdrawn = false;   // goal: ASNR-withdraw-goal was sent
     std::string skill;        // skill: its name
+    std::string lists[3];     // skill: condition, add and delete lists, as plain lists of pairs
+    int max_invocations = -1; // skill: -max-invocations, or the registry's default
     std::string body;         // skill: run on ASNA-execute
+    bool executing = false;   // skill: told to execute, completion not reported yet
+    bool completion_lost = false;  // skill: the registry that started it died meanwhile
     std::string on_tick;      // unregistered: run on ASNA-tick (subscribes to ticks)
+    bool ticks = false;       // subscribed to ticks
     Tcl_Interp* interp = nullptr;
     bool disabled = false;
     unsigned long ignored = 0;  // registry messages ignored while disabled
     std::string gone;  // why the agent no longer works (killed, amputated, connection lost)
+    // Its registry's connection broke and asna is reaching the registry again; commands on it
+    // wait until then (at the latest until back_by).
+    bool reconnecting = false;
+    std::chrono::steady_clock::time_point back_by;
 
     // "agent3 (sensor door-is-open)", for messages.
     std::string describe() const;

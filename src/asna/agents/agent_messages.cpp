@@ -29,7 +29,10 @@ bool parse_step(Tcl_Obj* word, long& step) {
 void execute(Agent& a, Link& link, const appcom::Frame& f, long step) {
     if (a.role != Role::skill) return refuse(link, f, a.handle + " is not a skill: ASNA-execute");
     std::string error;
+    // Set first: the body may report completion before it returns.
+    a.executing = true;
     if (!a.body.empty() && run_agent_script(a, a.body, step, error) != TCL_OK) {
+        a.executing = false;
         std::fprintf(stderr, "asna: %s: body failed at step %ld: %s\n", a.describe().c_str(), step,
                      error.c_str());
         return answer(link, f, "body of " + a.skill + " failed: " + error, true);

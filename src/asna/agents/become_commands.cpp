@@ -1,6 +1,7 @@
 // ASNA-become-*: find the registry through the daemon, register a new agent on the shared
 // connection under a fresh tag, give it its interpreter, and return its handle.
 #include <chrono>
+#include <functional>
 #include <string>
 
 #include "agent_interp.hpp"
@@ -8,6 +9,7 @@
 #include "commands.hpp"
 #include "manager.hpp"
 #include "pv_lists.hpp"
+#include "registration.hpp"
 
 namespace asna {
 namespace {
@@ -44,18 +46,13 @@ int parse_options(Tcl_Interp* interp, int first, int objc, Tcl_Obj* const objv[]
     return TCL_OK;
 }
 
-Tcl_Obj* words(std::initializer_list<Tcl_Obj*> items) {
-    Tcl_Obj* l = Tcl_NewListObj(0, nullptr);
-    for (Tcl_Obj* o : items) Tcl_ListObjAppendElement(nullptr, l, o);
-    return l;
-}
+// What the command says the agent is: role, proposition and value, or skill and lists.
+using Describe = std::function<void(Agent&)>;
 
-Tcl_Obj* str(const char* s) { return Tcl_NewStringObj(s, -1); }
-
-// The common part: connect, register with `registration`, set up the interpreter.
+// The common part: connect, register, set up the interpreter. The registration is sent as
+// registration_command() builds it, so a restarted registry is sent the same.
 int become(Manager& m, Tcl_Interp* interp, Tcl_Obj* const objv[], Role role,
-           Tcl_Obj* registration, const Options& o, Agent** out) {
-    Tcl_IncrRefCount(registration);
+           const Describe& describe, const Options& o, Agent** out) {
     std::string host;
     std::uint16_t port = 0;
     const std::string registry = Tcl_GetString(objv[3]);
@@ -66,19 +63,15 @@ int become(Manager& m, Tcl_Interp* interp, Tcl_Obj* const objv[], Role role,
         link = m.registry_link(host, port, registry);
         if (!link) code = TCL_ERROR;
     }
-    if (code != TCL_OK) {
-        Tcl_DecrRefCount(registration);
-        return code;
-    }
+    if (code != TCL_OK) return code;
     Agent& a = m.add(role, registry, link);
     a.body = o.body;
     a.on_tick = o.on_tick;
-    if (role == Role::sensor || role == Role::goal) {
-        a.proposition = Tcl_GetString(objv[4]);
-        a.value = Tcl_GetString(objv[5]);
-    }
-    if (role == Role::skill) a.skill = Tcl_GetString(objv[4]);
-    code = agent_request(interp, a, registration, kRegisterTimeout);
+    describe(a);
+    Tcl_Obj* registration = Tcl_NewStringObj(registration_command(a).c_str(), -1);
+    Tcl_IncrRefCount(registration);
+    // Lost in flight, the registration is sent again with the agent's others.
+    code = agent_request(interp, a, registration, kRegisterTimeout, AfterLoss::replayed);
     Tcl_DecrRefCount(registration);
     if (code != TCL_OK) {
         const std::string why = Tcl_GetStringResult(interp);
@@ -97,14 +90,15 @@ int become(Manager& m, Tcl_Interp* interp, Tcl_Obj* const objv[], Role role,
 // After registration: tick subscription and the -init script.
 int finish(Tcl_Interp* interp, Agent& a, const Options& o) {
     if (!a.on_tick.empty()) {
-        Tcl_Obj* sub = str("ASNR-subscribe-ticks");
+        Tcl_Obj* sub = Tcl_NewStringObj("ASNR-subscribe-ticks", -1);
         Tcl_IncrRefCount(sub);
-        const int code = agent_request(interp, a, sub, kRegisterTimeout);
+        const int code = agent_request(interp, a, sub, kRegisterTimeout, AfterLoss::replayed);
         Tcl_DecrRefCount(sub);
         if (code != TCL_OK) {
             return fail(interp, a.handle + " registered, but subscribing to ticks failed: " +
                                     Tcl_GetStringResult(interp), "REGISTRY");
         }
+        a.ticks = true;
     }
     std::string error;
     if (!o.init.empty() && run_agent_script(a, o.init, -1, error) != TCL_OK) {
@@ -114,8 +108,7 @@ int finish(Tcl_Interp* interp, Agent& a, const Options& o) {
     return TCL_OK;
 }
 
-int become_pv(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[], Role role,
-              const char* command) {
+int become_pv(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[], Role role) {
     if (objc < 6 || objc % 2 != 0) {
         Tcl_WrongNumArgs(interp, 1, objv, "host port registry proposition value ?-init script?");
         return TCL_ERROR;
@@ -123,19 +116,24 @@ int become_pv(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
     Options o;
     if (parse_options(interp, 6, objc, objv, "-init", o) != TCL_OK) return TCL_ERROR;
     Agent* a = nullptr;
-    Tcl_Obj* reg = words({str(command), objv[4], objv[5]});
-    if (become(*static_cast<Manager*>(data), interp, objv, role, reg, o, &a) != TCL_OK) return TCL_ERROR;
+    const Describe describe = [objv](Agent& ag) {
+        ag.proposition = Tcl_GetString(objv[4]);
+        ag.value = Tcl_GetString(objv[5]);
+    };
+    if (become(*static_cast<Manager*>(data), interp, objv, role, describe, o, &a) != TCL_OK) {
+        return TCL_ERROR;
+    }
     return finish(interp, *a, o);
 }
 
 }  // namespace
 
 int become_sensor_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
-    return become_pv(data, interp, objc, objv, Role::sensor, "ASNR-register-sensor");
+    return become_pv(data, interp, objc, objv, Role::sensor);
 }
 
 int become_goal_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
-    return become_pv(data, interp, objc, objv, Role::goal, "ASNR-register-goal");
+    return become_pv(data, interp, objc, objv, Role::goal);
 }
 
 int become_skill_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
@@ -152,27 +150,22 @@ int become_skill_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* con
     if (parse_options(interp, first_option, objc, objv, "-body -max-invocations -init", o) != TCL_OK) {
         return TCL_ERROR;
     }
-    Tcl_Obj* lists[3] = {nullptr, nullptr, nullptr};
+    std::string lists[3];
     const char* names[3] = {"condition list", "add list", "delete list"};
-    int code = TCL_OK;
-    for (int i = 0; i < 3 && code == TCL_OK; ++i) {
-        lists[i] = 5 + i < first_option ? normalize_pv_list(interp, objv[5 + i], names[i])
-                                        : Tcl_NewListObj(0, nullptr);
-        if (lists[i] == nullptr) code = TCL_ERROR;
-        else Tcl_IncrRefCount(lists[i]);
-    }
-    Tcl_Obj* reg = nullptr;
-    if (code == TCL_OK) reg = words({str("ASNR-register-skill"), objv[4], lists[0], lists[1], lists[2]});
-    for (Tcl_Obj* l : lists) {
-        if (l != nullptr) Tcl_DecrRefCount(l);
-    }
-    if (code != TCL_OK) return code;
-    if (o.max_invocations > 0) {
-        Tcl_ListObjAppendElement(nullptr, reg, str("-max-invocations"));
-        Tcl_ListObjAppendElement(nullptr, reg, Tcl_NewIntObj(o.max_invocations));
+    for (int i = 0; i < 3 && 5 + i < first_option; ++i) {
+        Tcl_Obj* l = normalize_pv_list(interp, objv[5 + i], names[i]);
+        if (l == nullptr) return TCL_ERROR;
+        Tcl_IncrRefCount(l);
+        lists[i] = Tcl_GetString(l);
+        Tcl_DecrRefCount(l);
     }
     Agent* a = nullptr;
-    if (become(*static_cast<Manager*>(data), interp, objv, Role::skill, reg, o, &a) != TCL_OK) {
+    const Describe describe = [&](Agent& ag) {
+        ag.skill = Tcl_GetString(objv[4]);
+        for (int i = 0; i < 3; ++i) ag.lists[i] = lists[i];
+        ag.max_invocations = o.max_invocations;
+    };
+    if (become(*static_cast<Manager*>(data), interp, objv, Role::skill, describe, o, &a) != TCL_OK) {
         return TCL_ERROR;
     }
     return finish(interp, *a, o);
@@ -186,8 +179,7 @@ int become_unregistered_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_O
     Options o;
     if (parse_options(interp, 4, objc, objv, "-on-tick -init", o) != TCL_OK) return TCL_ERROR;
     Agent* a = nullptr;
-    Tcl_Obj* reg = words({str("ASNR-register-unregistered-agent")});
-    if (become(*static_cast<Manager*>(data), interp, objv, Role::unregistered, reg, o, &a) != TCL_OK) {
+    if (become(*static_cast<Manager*>(data), interp, objv, Role::unregistered, [](Agent&) {}, o, &a) != TCL_OK) {
         return TCL_ERROR;
     }
     return finish(interp, *a, o);

@@ -1,6 +1,9 @@
 #include "command_support.hpp"
 
+#include <algorithm>
+
 #include "appcom/frame.hpp"
+#include "asna/wait.hpp"
 
 namespace asna {
 
@@ -23,15 +26,49 @@ int parse_daemon_address(Tcl_Interp* interp, Tcl_Obj* host, Tcl_Obj* port, std::
     return TCL_OK;
 }
 
+int gone_error(Tcl_Interp* interp, const Agent& a) {
+    const std::string m = "agent " + a.handle + " is gone: " + a.gone;
+    Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
+    Tcl_SetErrorCode(interp, "ASNA", "GONE", a.handle.c_str(), nullptr);
+    return TCL_ERROR;
+}
+
+int await_agent(Tcl_Interp* interp, Agent& a) {
+    if (a.reconnecting && a.gone.empty()) {
+        using namespace std::chrono;
+        const auto left = duration_cast<milliseconds>(a.back_by - steady_clock::now());
+        const int code = wait_until(interp, [&a] { return !a.reconnecting || !a.gone.empty(); },
+                                    std::max(left, milliseconds(0)),
+                                    "registry " + a.registry + " to come back for " + a.handle);
+        if (code != TCL_OK) return code;
+    }
+    return a.gone.empty() ? TCL_OK : gone_error(interp, a);
+}
+
 int agent_request(Tcl_Interp* interp, Agent& a, Tcl_Obj* command,
-                  std::optional<std::chrono::milliseconds> timeout) {
-    appcom::Frame f;
-    f.source = a.tag;
-    f.payload = Tcl_GetString(command);
+                  std::optional<std::chrono::milliseconds> timeout, AfterLoss after) {
     appcom::Frame reply;
-    auto link = a.link;  // the agent may be retired while we wait
-    const std::string what = "registry " + a.registry + " to answer " + a.handle;
-    if (link->request(interp, f, reply, timeout, what) != TCL_OK) return TCL_ERROR;
+    for (bool again = false;; again = true) {
+        if (await_agent(interp, a) != TCL_OK) return TCL_ERROR;
+        if (again && after == AfterLoss::replayed) {
+            Tcl_ResetResult(interp);
+            return TCL_OK;
+        }
+        appcom::Frame f;
+        f.source = a.tag;
+        f.payload = Tcl_GetString(command);
+        auto link = a.link;  // the agent may be retired, or moved to a new link, while we wait
+        const std::string what = "registry " + a.registry + " to answer " + a.handle;
+        if (link->request(interp, f, reply, timeout, what) == TCL_OK) break;
+        // The connection broke under the request, and asna is reaching the registry again.
+        const bool lost = link->closed() && a.reconnecting && a.gone.empty();
+        if (!lost) return TCL_ERROR;
+        if (after == AfterLoss::fail || again) {
+            const std::string m = std::string(Tcl_GetStringResult(interp)) + "; asna is reconnecting to registry " +
+                                  a.registry + " (the command was not sent again)";
+            return fail(interp, m, "CONNECTION");
+        }
+    }
     if (reply.has(appcom::kError)) {
         return fail(interp, "registry " + a.registry + ": " + reply.payload, "REGISTRY");
     }

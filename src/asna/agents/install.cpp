@@ -1,5 +1,5 @@
-// register_agent_commands: the ASNA- commands, the default daemon address and the shared
-// secret.
+// register_agent_commands: the ASNA- commands, the default daemon address, how long to
+// reconnect, and the shared secret.
 #include <cstdlib>
 #include <string>
 
@@ -55,6 +55,7 @@ int set_daemon_address(Tcl_Interp* interp) {
     Tcl_Eval(interp, "namespace eval ::asna {}");
     Tcl_SetVar2Ex(interp, "::asna::daemon_host", nullptr, Tcl_NewStringObj(host.c_str(), -1), 0);
     Tcl_SetVar2Ex(interp, "::asna::daemon_port", nullptr, Tcl_NewIntObj(port), 0);
+    Tcl_SetVar2Ex(interp, "::asna::reconnect_seconds", nullptr, Tcl_NewDoubleObj(kDefaultReconnectSeconds), 0);
     return TCL_OK;
 }
 

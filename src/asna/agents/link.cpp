@@ -51,11 +51,22 @@ void Link::watch() {
 
 void Link::close(const std::string& why) {
     if (closed_) return;
+    auto keep = shared_from_this();  // the handlers may drop the last other reference
     Tcl_DeleteFileHandler(fd_);
     conn_->close();
     closed_ = true;
     close_reason_ = why;
     if (close_) close_(why);
+    auto pending = std::move(handlers_);
+    handlers_.clear();
+    for (auto& [seq, done] : pending) done(nullptr, why);
+}
+
+void Link::detach() {
+    message_ = nullptr;
+    close_ = nullptr;
+    observer_ = nullptr;
+    handlers_.clear();
 }
 
 bool Link::post(appcom::Frame f, std::string& why) {
@@ -105,6 +116,16 @@ int Link::request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
     return TCL_OK;
 }
 
+bool Link::request_async(appcom::Frame f, ReplyHandler done, std::string& why) {
+    if (!closed_) {
+        f.flags |= appcom::kReplyExpected;
+        f.seq = conn_->next_seq();
+    }
+    if (!post(f, why)) return false;
+    handlers_[f.seq] = std::move(done);
+    return true;
+}
+
 // A daemon with a secret challenges every connection first; one that asna opened without a
 // secret can only be told why it will be dropped.
 bool Link::asks_for_secret(const appcom::Frame& f) const {
@@ -126,6 +147,7 @@ void Link::serve(int mask) {
     if (mask & TCL_READABLE) {
         std::vector<appcom::Frame> frames;
         const std::error_code ec = conn_->on_readable(frames);
+        std::vector<std::pair<ReplyHandler, appcom::Frame>> answered;
         for (auto& f : frames) {
             if (asks_for_secret(f)) {
                 close(peer_ + " asks for a shared secret, and asna has none: set ASN_SECRET_FILE "
@@ -135,13 +157,27 @@ void Link::serve(int mask) {
             if (observer_) observer_(f, false);
             if (f.has(appcom::kReply)) {
                 auto it = waiting_.find(f.seq);
-                if (it != waiting_.end()) it->second = std::move(f);
+                auto h = handlers_.find(f.seq);
+                if (it != waiting_.end()) {
+                    it->second = std::move(f);
+                } else if (h != handlers_.end()) {
+                    answered.emplace_back(std::move(h->second), std::move(f));
+                    handlers_.erase(h);
+                }
             } else {
                 inbox_.push_back(std::move(f));
             }
         }
+        // Handlers run after the whole read is sorted, since they may send or close.
+        for (auto& [done, f] : answered) done(&f, "");
         if (ec) {
-            close(ec == appcom::errc::connection_closed ? "closed by " + peer_ : conn_->describe(ec));
+            // What came before the end is handled first (an ASNA-amputated, say); the socket
+            // is already closed, so it must leave the notifier now.
+            const std::string why =
+                ec == appcom::errc::connection_closed ? "closed by " + peer_ : conn_->describe(ec);
+            Tcl_DeleteFileHandler(fd_);
+            dispatch();
+            return close(why);
         }
     }
     watch();
@@ -153,7 +189,8 @@ void Link::serve(int mask) {
 void Link::dispatch() {
     if (dispatching_) return;
     dispatching_ = true;
-    while (!inbox_.empty()) {
+    // Once closed nothing can be answered, and the agents have moved on (reconnecting).
+    while (!inbox_.empty() && !closed_) {
         appcom::Frame f = std::move(inbox_.front());
         inbox_.pop_front();
         if (message_) message_(f);

@@ -25,6 +25,8 @@ public:
     using MessageHandler = std::function<void(const appcom::Frame&)>;
     using CloseHandler = std::function<void(const std::string& why)>;
     using Observer = std::function<void(const appcom::Frame&, bool sent)>;
+    // The reply to an asynchronous request, or nullptr (with the reason) if the link went down.
+    using ReplyHandler = std::function<void(const appcom::Frame* reply, const std::string& why)>;
 
     // Connects within timeout and, if secret is not empty, passes the handshake within the
     // same timeout; nullptr and why on failure. refused tells a connection that nobody
@@ -39,6 +41,8 @@ public:
     void on_message(MessageHandler h) { message_ = std::move(h); }
     void on_close(CloseHandler h) { close_ = std::move(h); }
     void observe(Observer o) { observer_ = std::move(o); }
+    // Drops every handler, pending asynchronous requests' included: for owners going away.
+    void detach();
 
     // Sends a frame that wants no answer. False, with why, if the link is down.
     bool post(appcom::Frame f, std::string& why);
@@ -48,6 +52,11 @@ public:
     // kError); TCL_ERROR with the reason in interp's result. what names the wait in messages.
     int request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
                 std::optional<std::chrono::milliseconds> timeout, const std::string& what);
+
+    // Sends f as a request without waiting: done runs once, from the event loop, with the
+    // reply or with nullptr when the link goes down first. False, with why, if it could not
+    // be sent (done is then never called).
+    bool request_async(appcom::Frame f, ReplyHandler done, std::string& why);
 
     bool closed() const { return closed_; }
     const std::string& close_reason() const { return close_reason_; }
@@ -69,6 +78,7 @@ private:
     bool closed_ = false;
     std::string close_reason_;
     std::map<std::uint32_t, std::optional<appcom::Frame>> waiting_;
+    std::map<std::uint32_t, ReplyHandler> handlers_;
     std::deque<appcom::Frame> inbox_;
     bool dispatching_ = false;
     MessageHandler message_;

@@ -1,12 +1,15 @@
 #include "manager.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <set>
 
 #include "appcom/endpoint.hpp"
 #include "asna/completion.hpp"
+#include "asna/wait.hpp"
 #include "client_secret.hpp"
+#include "command_support.hpp"
 #include "daemon_client.hpp"
 
 namespace asna {
@@ -64,11 +67,11 @@ Manager::Manager(Tcl_Interp* interp) : interp_(interp) {
 Manager::~Manager() {
     managers().erase(this);
     for (auto& [n, a] : agents_) release_interp(*a);
-    for (auto& [key, link] : links_) {
-        link->on_message(nullptr);
-        link->on_close(nullptr);
-        link->observe(nullptr);
-        link->close("asna is exiting");
+    for (auto& [key, r] : registries_) {
+        r.reconnection.reset();
+        if (!r.link) continue;
+        r.link->detach();
+        r.link->close("asna is exiting");
     }
 }
 
@@ -79,8 +82,19 @@ Manager* Manager::of(Tcl_Interp* interp) {
 std::shared_ptr<Link> Manager::registry_link(const std::string& host, std::uint16_t port,
                                              const std::string& name) {
     const std::string key = appcom::format_endpoint(host, port) + "/" + name;
-    auto it = links_.find(key);
-    if (it != links_.end() && !it->second->closed()) return it->second;
+    auto it = registries_.find(key);
+    if (it != registries_.end() && it->second.reconnection) {
+        // A new agent for a registry being reached again waits for it, as its agents do.
+        auto back = [this, &key] { return !registries_.at(key).reconnection; };
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            it->second.back_by - std::chrono::steady_clock::now());
+        if (wait_until(interp_, back, std::max(left, std::chrono::milliseconds(0)),
+                       "registry " + name + " to come back") != TCL_OK) {
+            return nullptr;
+        }
+        it = registries_.find(key);
+    }
+    if (it != registries_.end() && it->second.link && !it->second.link->closed()) return it->second.link;
 
     std::string rhost;
     std::uint16_t rport = 0;
@@ -94,17 +108,20 @@ std::shared_ptr<Link> Manager::registry_link(const std::string& host, std::uint1
         Tcl_SetErrorCode(interp_, "ASNA", "REGISTRY", nullptr);
         return nullptr;
     }
-    attach(link, name);
-    links_[key] = link;
+    Registry& r = registries_[key];
+    r.daemon_host = host;
+    r.daemon_port = port;
+    r.name = name;
+    r.link = link;
+    r.last_tag = 0;
+    attach(link, key);
     return link;
 }
 
-void Manager::attach(const std::shared_ptr<Link>& link, const std::string& registry) {
+void Manager::attach(const std::shared_ptr<Link>& link, const std::string& key) {
     Link* raw = link.get();
     link->on_message([this, raw](const appcom::Frame& f) { on_message(raw, f); });
-    link->on_close([this, raw, registry](const std::string& why) {
-        on_close(raw, "connection to registry " + registry + " lost: " + why);
-    });
+    link->on_close([this, raw, key](const std::string& why) { on_close(raw, key, why); });
     link->observe([this, raw](const appcom::Frame& f, bool sent) { record(raw, f, sent); });
 }
 
@@ -114,7 +131,9 @@ Agent& Manager::add(Role role, const std::string& registry, std::shared_ptr<Link
     a->handle = "agent" + std::to_string(n);
     a->role = role;
     a->registry = registry;
-    a->tag = ++next_tag_[link.get()];
+    for (auto& [key, r] : registries_) {
+        if (r.link == link) a->tag = ++r.last_tag;
+    }
     a->link = std::move(link);
     Agent& ref = *a;
     tags_[{ref.link.get(), ref.tag}] = &ref;
@@ -129,6 +148,7 @@ void Manager::discard(Agent& a) {
 void Manager::retire(Agent& a, const std::string& why) {
     if (!a.gone.empty()) return;
     a.gone = why;
+    a.reconnecting = false;
     tags_.erase({a.link.get(), a.tag});
     // The structure stays (a body may still be running in it); only the interpreter goes.
     release_interp(a);
@@ -139,9 +159,7 @@ Agent* Manager::find(Tcl_Interp* interp, Tcl_Obj* handle) {
     for (auto& [n, a] : agents_) {
         if (a->handle != h) continue;
         if (a->gone.empty()) return a.get();
-        const std::string m = "agent " + h + " is gone: " + a->gone;
-        Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
-        Tcl_SetErrorCode(interp, "ASNA", "GONE", h.c_str(), nullptr);
+        gone_error(interp, *a);
         return nullptr;
     }
     const std::string m = "no agent named \"" + h + "\" (ASNA-agents lists them)";
@@ -158,6 +176,14 @@ std::vector<const Agent*> Manager::live() const {
     return out;
 }
 
+std::vector<Agent*> Manager::on_link(const Link* link) {
+    std::vector<Agent*> out;
+    for (auto& [n, a] : agents_) {
+        if (a->gone.empty() && a->link.get() == link) out.push_back(a.get());
+    }
+    return out;
+}
+
 Agent* Manager::by_tag(Link* link, std::uint32_t tag) {
     auto it = tags_.find({link, tag});
     return it == tags_.end() ? nullptr : it->second;
@@ -165,18 +191,6 @@ Agent* Manager::by_tag(Link* link, std::uint32_t tag) {
 
 void Manager::on_message(Link* link, const appcom::Frame& f) {
     handle_agent_message(*this, by_tag(link, f.destination), *link, f);
-}
-
-// Other agents, on other registries, carry on.
-void Manager::on_close(Link* link, const std::string& why) {
-    int count = 0;
-    for (auto& [n, a] : agents_) {
-        if (a->link.get() == link && a->gone.empty()) {
-            retire(*a, why);
-            ++count;
-        }
-    }
-    if (count > 0) std::fprintf(stderr, "asna: %s (%d agents gone)\n", why.c_str(), count);
 }
 
 void Manager::record(Link* link, const appcom::Frame& f, bool sent) {

@@ -1,7 +1,9 @@
 #pragma once
 // Everything asna knows about its agents, kept with the main interpreter (Tcl assoc data):
 // the agents by handle, one registry connection per registry shared by all its agents through
-// tags, and the message history.
+// tags, and the message history. When a registry's connection breaks, the manager reaches
+// the registry again through the daemon and registers its agents again, as they are now.
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -14,10 +16,13 @@
 #include "agent.hpp"
 #include "link.hpp"
 #include "message_history.hpp"
+#include "reconnection.hpp"
 
 namespace asna {
 
 inline constexpr std::size_t kHistoryLimit = 10000;
+// How long asna tries to reach a lost registry again, unless ::asna::reconnect_seconds says.
+inline constexpr double kDefaultReconnectSeconds = 30;
 
 class Manager {
 public:
@@ -44,6 +49,8 @@ public:
     // The live agent named by handle, or nullptr with a message in interp's result.
     Agent* find(Tcl_Interp* interp, Tcl_Obj* handle);
     std::vector<const Agent*> live() const;
+    // The live agents on link, oldest first.
+    std::vector<Agent*> on_link(const Link* link);
 
     // Marks an agent as unusable, deleting its interpreter.
     void retire(Agent& a, const std::string& why);
@@ -51,17 +58,36 @@ public:
     MessageHistory& history() { return history_; }
 
 private:
-    void attach(const std::shared_ptr<Link>& link, const std::string& registry);
+    // One registry as asna reaches it: through which daemon, its connection, and while that
+    // is lost, the attempt to reach it again.
+    struct Registry {
+        std::string daemon_host;
+        std::uint16_t daemon_port = 0;
+        std::string name;
+        std::shared_ptr<Link> link;
+        std::uint32_t last_tag = 0;
+        std::shared_ptr<Reconnection> reconnection;
+        std::string lost;  // "connection to registry NAME lost: WHY"
+        std::chrono::steady_clock::time_point lost_at;
+        std::chrono::steady_clock::time_point back_by;  // when waiting for it ends
+    };
+    struct Replay;
+
+    void attach(const std::shared_ptr<Link>& link, const std::string& key);
     void on_message(Link* link, const appcom::Frame& f);
-    void on_close(Link* link, const std::string& why);
+    void on_close(Link* link, const std::string& key, const std::string& why);
+    void resume(const std::string& key, std::shared_ptr<Link> link);
+    void replayed(Agent& a, const std::shared_ptr<Replay>& replay, bool registration,
+                  const appcom::Frame* reply);
+    void give_up(const std::string& key, const std::string& why);
+    double reconnect_seconds();
     void record(Link* link, const appcom::Frame& f, bool sent);
     Agent* by_tag(Link* link, std::uint32_t tag);
 
     Tcl_Interp* interp_;
     std::map<unsigned, std::unique_ptr<Agent>> agents_;  // by handle number, oldest first
     std::map<std::pair<Link*, std::uint32_t>, Agent*> tags_;
-    std::map<std::string, std::shared_ptr<Link>> links_;  // "host:port/registry"
-    std::map<Link*, std::uint32_t> next_tag_;
+    std::map<std::string, Registry> registries_;  // by "host:port/registry"
     unsigned next_handle_ = 1;
     MessageHistory history_{kHistoryLimit};
 };

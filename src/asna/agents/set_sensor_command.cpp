@@ -21,7 +21,8 @@ int set_sensor_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const
     Tcl_Obj* words[2] = {Tcl_NewStringObj("ASNR-update-sensor-value", -1), Tcl_NewListObj(2, pv)};
     Tcl_Obj* cmd = Tcl_NewListObj(2, words);
     Tcl_IncrRefCount(cmd);
-    const int code = agent_request(interp, *a, cmd);
+    // Setting a value twice does no harm: lost in flight, it is sent again.
+    const int code = agent_request(interp, *a, cmd, std::nullopt, AfterLoss::resend);
     Tcl_DecrRefCount(cmd);
     if (code != TCL_OK) return code;
     a->value = value;

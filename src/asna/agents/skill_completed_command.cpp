@@ -1,5 +1,7 @@
 // ASNA-skill-completed handle: the skill agent tells the registry it has finished, whatever
 // the world made of it; returns once the registry has it.
+#include <cstdio>
+
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "manager.hpp"
@@ -12,17 +14,30 @@ int skill_completed_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* 
         return TCL_ERROR;
     }
     Agent* a = static_cast<Manager*>(data)->find(interp, objv[1]);
-    if (a == nullptr || require_role(interp, *a, Role::skill, "ASNA-skill-completed") != TCL_OK) {
+    if (a == nullptr || require_role(interp, *a, Role::skill, "ASNA-skill-completed") != TCL_OK ||
+        await_agent(interp, *a) != TCL_OK) {
         return TCL_ERROR;
+    }
+    // The registry that started it died; the one that replaced it never did, and would
+    // refuse the report as "not executing".
+    if (a->completion_lost && !a->executing) {
+        a->completion_lost = false;
+        std::fprintf(stderr, "asna: %s completed after its registry restarted; the new registry did "
+                             "not start it, so there is nothing to report\n", a->describe().c_str());
+        Tcl_ResetResult(interp);
+        return TCL_OK;
     }
     Tcl_Obj* words[2] = {Tcl_NewStringObj("ASNR-mark-skill-as-completed", -1),
                          Tcl_NewStringObj(a->skill.c_str(), -1)};
     Tcl_Obj* cmd = Tcl_NewListObj(2, words);
     Tcl_IncrRefCount(cmd);
-    const int code = agent_request(interp, *a, cmd);
+    const int code = agent_request(interp, *a, cmd, std::nullopt, AfterLoss::replayed);
     Tcl_DecrRefCount(cmd);
-    if (code == TCL_OK) Tcl_ResetResult(interp);
-    return code;
+    if (code != TCL_OK) return code;
+    a->executing = false;
+    a->completion_lost = false;
+    Tcl_ResetResult(interp);
+    return TCL_OK;
 }
 
 }  // namespace asna

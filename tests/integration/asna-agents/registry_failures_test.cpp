@@ -1,5 +1,6 @@
-// Registries that are gone and daemons that misbehave: clear Tcl errors, no crash, and the
-// other agents carry on.
+// Registries that die (and come back through the daemon, or do not) and daemons that
+// misbehave: agents registered again or clear Tcl errors, no crash, and the other agents
+// carry on.
 #include <catch2/catch.hpp>
 
 #include <csignal>
@@ -52,27 +53,99 @@ TEST_CASE("Agents register through the daemon and share one connection per regis
     CHECK_THAT(jsonl, Catch::Contains("-max-invocations 2"));
 }
 
-TEST_CASE("A registry that is gone gives clear errors, and agents of other registries carry on") {
+TEST_CASE("A registry killed with SIGKILL: its agents are registered again, as they are now, and the run goes on") {
     Daemons d;
     EnvVar daemon("ASN_DAEMON", d.address().c_str());
     TclSession s;
+    s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " first]");
+    s.eval(std::string("set b [ASNA-become-unregistered-agent ") + kAt + " second]");
+    s.eval(std::string("set v [ASNA-become-sensor ") + kAt + " first door-is-open T]");
+    s.eval(std::string("set w [ASNA-become-sensor ") + kAt + " first window-is-open F]");
+    s.eval(std::string("set g [ASNA-become-goal ") + kAt + " first door-is-open T]");
+    s.eval(std::string("set k [ASNA-become-skill ") + kAt +
+           " first open-door {{{door-is-open F}}} {{{door-is-open T}}} -max-invocations 2"
+           " -body {main [list lappend ::ran $step]}]");
+    // The values the registry has now differ from the registered ones.
+    s.eval("ASNA-set-sensor $v F");
+    s.eval("ASNA-send $u {ASNR-update-sensor-value {window-is-open T}}");
+    // The skill runs, and has not reported completion when its registry dies.
+    s.eval("ASNA-send $u {ASNR-set theta 1}");
+    REQUIRE(s.eval("ASNA-send $u {ASNR-spread-for 1}") == "1");
+    s.wait_for("[info exists ::ran]");
+    const std::string old_address = s.eval("ASNA-send $u ASNR-info");
+    const int pid = pid_of(d, "first");
+    const int other = pid_of(d, "second");
+    REQUIRE(pid > 0);
+    kill(pid, SIGKILL);
+
+    // A command on a reconnecting agent waits for the registry to be back, then goes through.
+    s.eval("ASNA-set-sensor $w F");
+    s.wait_for("![catch {ASNA-send $u ASNR-info} ::a] && $::a ne {" + old_address + "}");
+    CHECK(pid_of(d, "first") != pid);
+    CHECK(pid_of(d, "second") == other);
+    CHECK(s.eval("ASNA-agents") == "agent1 agent2 agent3 agent4 agent5 agent6");
+    // The new registry starts afresh (step 0, default parameters), with every agent asna holds.
+    CHECK(s.eval("ASNA-send $u {ASNR-get step}") == "0");
+    CHECK(s.eval("ASNA-send $u {ASNR-get theta}") != "1");
+    CHECK(s.eval("llength [ASNA-send $u ASNR-list-agents]") == "5");
+    const std::string jsonl = d.log("first.jsonl");
+    CHECK_THAT(jsonl, Catch::Contains("\"command\":\"ASNR-register-sensor door-is-open F\""));
+    CHECK_THAT(jsonl, Catch::Contains("\"command\":\"ASNR-register-goal door-is-open T\""));
+    CHECK_THAT(jsonl, Catch::Contains("{door-is-open F}} {{door-is-open T}} {} -max-invocations 2"));
+    // ASNA-send's sensor update was kept too, and the set after the kill came after it.
+    CHECK_THAT(jsonl, Catch::Contains("\"command\":\"ASNR-register-sensor window-is-open T\""));
+    CHECK_THAT(jsonl, Catch::Contains("ASNR-update-sensor-value {window-is-open F}"));
+    const std::string net = s.eval("ASNA-send $u ASNR-show-network");
+    CHECK_THAT(net, Catch::Contains("proposition = window-is-open value = F"));
+    CHECK_THAT(net, Catch::Contains("max-invocations = 2"));
+    // The old execution's completion is not the new registry's business: no error.
+    s.eval("ASNA-skill-completed $k");
+    // The dude selects and runs the skill again; its completion now goes to the registry.
+    s.eval("ASNA-send $u {ASNR-set theta 1}");
+    CHECK(s.eval("ASNA-send $u {ASNR-spread-for 1}") == "1");
+    s.wait_for("[llength $::ran] == 2");
+    CHECK(s.eval("set ::ran") == "1 1");
+    s.eval("ASNA-skill-completed $k");
+    CHECK_THAT(s.error("ASNA-skill-completed $k"), Catch::Contains("is not executing"));
+    CHECK(s.eval("ASNA-send $b {ASNR-get step}") == "0");
+}
+
+TEST_CASE("A registry that cannot come back: its agents are retired with a clear error, the others carry on") {
+    Daemons d;
+    EnvVar daemon("ASN_DAEMON", d.address().c_str());
+    TclSession s;
+    s.eval("set ::asna::reconnect_seconds 2");
     s.eval(std::string("set a [ASNA-become-unregistered-agent ") + kAt + " first]");
     s.eval(std::string("set b [ASNA-become-unregistered-agent ") + kAt + " second]");
     s.eval(std::string("set v [ASNA-become-sensor ") + kAt + " first door-is-open F]");
     REQUIRE(s.eval("ASNA-send $a {ASNR-get step}") == "0");
     const int pid = pid_of(d, "first");
     REQUIRE(pid > 0);
+    // A stopped asnd holds its port and answers nothing: asna can neither ask it nor start
+    // another.
+    const int daemon_pid = std::stoi(d.log("asnd.pid"));
+    kill(daemon_pid, SIGSTOP);
+    struct Resume {
+        int pid;
+        ~Resume() { kill(pid, SIGCONT); }  // even if a check throws: the daemon must be stoppable
+    } resume{daemon_pid};
     kill(pid, SIGKILL);
-    // asna notices the broken connection while it serves events.
     s.wait_for("[llength [ASNA-agents]] <= 1");
     CHECK(s.eval("ASNA-agents") == "agent2");
-    CHECK_THAT(s.error("ASNA-send $a {ASNR-get step}"),
-               Catch::StartsWith("agent agent1 is gone: connection to registry first lost: "));
+    const std::string e = s.error("ASNA-send $a {ASNR-get step}");
+    CHECK_THAT(e, Catch::StartsWith("agent agent1 is gone: connection to registry first lost: "));
+    CHECK_THAT(e, Catch::Contains("no registry came back within 2 s (last attempt: the daemon at " + d.address() +
+                                  " did not locate registry first: no answer in time)"));
     CHECK_THAT(s.error("ASNA-set-sensor $v T"), Catch::StartsWith("agent agent3 is gone: "));
+    kill(daemon_pid, SIGCONT);
     CHECK(s.eval("ASNA-send $b {ASNR-get step}") == "0");
-    // A new agent for the dead registry gets a new one from the daemon.
+    // With reconnecting turned off, a lost connection retires its agents at once, as before.
+    s.eval("set ::asna::reconnect_seconds 0");
     s.eval(std::string("set c [ASNA-become-unregistered-agent ") + kAt + " first]");
-    CHECK(s.eval("ASNA-send $c {ASNR-get step}") == "0");
+    kill(pid_of(d, "first"), SIGKILL);
+    s.wait_for("[llength [ASNA-agents]] <= 1");
+    CHECK_THAT(s.error("ASNA-send $c {ASNR-get step}"),
+               Catch::Matches("agent agent4 is gone: connection to registry first lost: closed by [0-9.:]+"));
 }
 
 TEST_CASE("ASNA-kill and ASNA-disable: the registry sees a dead or silent agent") {

@@ -12,6 +12,6 @@ asn_add_test(reliability-faults faults_test.cpp LIBS asn_test_support)
 add_dependencies(reliability-faults asnr asnd rel-agent)
 asn_add_test(reliability-security security_test.cpp LIBS asn_test_support)
 add_dependencies(reliability-security asnr asnd)
-# asna's side of the handshake (the asna binary).
+# asna's agents when their registry dies, and asna's side of the handshake (the asna binary).
 asn_add_test(reliability-asna asna_test.cpp LIBS asn_test_support)
 add_dependencies(reliability-asna asna asnr asnd)

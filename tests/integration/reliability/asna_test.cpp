@@ -1,6 +1,8 @@
-// asna and the shared secret, with real processes: the asna binary running a script, asnd
-// spawning real registries. asna proves the daemons' shared secret, and a wrong or missing
-// one is a clear error naming the daemon.
+// asna under faults and secrets, with real processes: the asna binary running a script, asnd
+// spawning real registries. A registry killed with SIGKILL under asna's agents is reached
+// again through asnd and given the agents as asna holds them; when nothing can come back the
+// agents are retired with a clear error. asna proves the daemons' shared secret, and a wrong
+// or missing one is a clear error naming the daemon.
 #include <catch2/catch.hpp>
 
 #include <dirent.h>
@@ -85,6 +87,27 @@ proc await {condition} {
 }
 )";
 
+// A socket that holds port and accepts nothing: connections queue and are never answered.
+struct PortHolder {
+  int fd = -1;
+  explicit PortHolder(std::uint16_t port) {
+    fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    int one = 1;
+    setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(port);
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(fd, 16) != 0) {
+      ::close(fd);
+      fd = -1;
+    }
+  }
+  ~PortHolder() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
 std::uint16_t free_port() {
   int fd = ::socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in a{};
@@ -118,6 +141,89 @@ int pid_with_command_line(const std::vector<std::string>& argv) {
 }
 
 }  // namespace
+
+TEST_CASE("asna's agents are registered again when their registry is killed with SIGKILL, and the dude runs on") {
+  rel::Asnd d;
+  rel::TempDir run;
+  EnvVar daemon("ASN_DAEMON", daemon_address(d.port).c_str());
+  auto p = asna(run, kPrelude + R"(
+set u [ASNA-become-unregistered-agent {*}$at dude]
+set v [ASNA-become-sensor {*}$at dude door-is-open T]
+set g [ASNA-become-goal {*}$at dude door-is-open T]
+set k [ASNA-become-skill {*}$at dude open-door {{door-is-open F}} {{door-is-open T}} -max-invocations 3 \
+           -body {main [list lappend ::ran $step]}]
+set old [ASNA-send $u ASNR-info]
+puts "ready"; flush stdout
+# The registry is killed now. Commands wait while asna reconnects; one already sent fails.
+await {![catch {ASNA-send $u ASNR-info} ::now] && $::now ne $::old}
+ASNA-set-sensor $v F
+ASNA-send $u {ASNR-set theta 1}
+ASNA-send $u {ASNR-spread-for 1}
+await {[info exists ::ran]}
+puts "ran $::ran"
+puts "agents [ASNA-agents]"
+puts "registered [llength [ASNA-send $u ASNR-list-agents]]"
+)");
+  REQUIRE(p->read_line() == "ready");
+  const int old_pid = registry_pid(d.port, "dude");
+  REQUIRE(old_pid > 0);
+  kill(old_pid, SIGKILL);
+  CHECK(p->read_line() == "ran 1");
+  CHECK(p->read_line() == "agents agent1 agent2 agent3 agent4");
+  CHECK(p->read_line() == "registered 4");
+  CHECK(p->wait() == 0);
+  const int new_pid = registry_pid(d.port, "dude");
+  CHECK(new_pid > 0);
+  CHECK(new_pid != old_pid);
+  const std::string err = run.slurp("asna.err");
+  INFO(err);
+  // "closed by ..." or, with data unread when it died, "... Connection reset by peer".
+  CHECK(err.find("asna: connection to registry dude lost: ") != std::string::npos);
+  CHECK(err.find("; reconnecting through the daemon at " + daemon_address(d.port)) != std::string::npos);
+  const auto back = err.find("asna: registry dude back at 127.0.0.1:");
+  CHECK(back != std::string::npos);
+  CHECK(err.substr(back, err.find('\n', back) - back).find(" s, 4 agents registered again") != std::string::npos);
+  // The new registry's trace: the agents as asna held them, the sensor value set after the
+  // kill, and the skill selected and run again.
+  const std::string jsonl = d.dir.slurp("logs/dude.jsonl");
+  CHECK(jsonl.find("\"command\":\"ASNR-register-sensor door-is-open T\"") != std::string::npos);
+  CHECK(jsonl.find("\"command\":\"ASNR-register-skill open-door {{door-is-open F}} {{door-is-open T}} {} "
+                   "-max-invocations 3\"") != std::string::npos);
+  CHECK(jsonl.find("\"command\":\"ASNR-update-sensor-value {door-is-open F}\"") != std::string::npos);
+  CHECK(jsonl.find("{\"type\":\"execute\",\"step\":1,\"skill\":\"open-door\"}") != std::string::npos);
+  if (new_pid > 0) kill(new_pid, SIGTERM);
+}
+
+TEST_CASE("asnd killed too and its port taken: asna retires the agents with a clear error") {
+  auto d = std::make_unique<rel::Asnd>();
+  const std::uint16_t port = d->port;
+  rel::TempDir run;
+  EnvVar daemon("ASN_DAEMON", daemon_address(port).c_str());
+  auto p = asna(run, kPrelude + R"(
+set ::asna::reconnect_seconds 2
+set u [ASNA-become-unregistered-agent {*}$at dude]
+set v [ASNA-become-sensor {*}$at dude door-is-open T]
+puts "ready"; flush stdout
+await {[llength [ASNA-agents]] == 0}
+catch {ASNA-set-sensor $v F} e
+puts $e
+)");
+  REQUIRE(p->read_line() == "ready");
+  const int reg = registry_pid(port, "dude");
+  REQUIRE(reg > 0);
+  d->proc->signal(SIGKILL);
+  CHECK(d->proc->wait() == 128 + SIGKILL);
+  // Nobody may start another asnd there: asna can only wait for an answer that never comes.
+  PortHolder held(port);
+  REQUIRE(held.fd >= 0);
+  kill(reg, SIGKILL);
+  const std::string gone = p->read_line();
+  CHECK_THAT(gone, Catch::StartsWith("agent agent2 is gone: connection to registry dude lost: "));
+  CHECK_THAT(gone, Catch::Contains("; no registry came back within 2 s (last attempt: the daemon at " +
+                                   daemon_address(port) + " did not locate registry dude: no answer in time)"));
+  CHECK(p->wait() == 0);
+  CHECK_THAT(run.slurp("asna.err"), Catch::Contains("(2 agents gone)"));
+}
 
 TEST_CASE("asna with the daemons' secret registers and steps, with a wrong or missing one it gets a clear error") {
   rel::TempDir keys;

@@ -1,0 +1,157 @@
+// The manager's half of reconnecting (reconnection.hpp finds the registry again): what a lost
+// connection does to its agents, registering them again on the new connection, and retiring
+// them when no registry came back in time.
+#include <cstdio>
+
+#include "appcom/endpoint.hpp"
+#include "manager.hpp"
+#include "registration.hpp"
+
+namespace asna {
+namespace {
+
+// How long the new registry has to answer the registrations.
+constexpr std::chrono::seconds kReplayTimeout{15};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+// The registrations sent to one new connection; the last answer says how it went.
+struct Manager::Replay {
+    std::string registry;
+    std::string where;
+    std::chrono::steady_clock::time_point lost_at;
+    std::map<const Agent*, int> unanswered;  // agents are never freed while the manager lives
+    int registered = 0;
+    int refused = 0;
+    bool broken = false;  // the new connection broke too
+};
+
+double Manager::reconnect_seconds() {
+    Tcl_Obj* v = Tcl_GetVar2Ex(interp_, "::asna::reconnect_seconds", nullptr, TCL_GLOBAL_ONLY);
+    double s = kDefaultReconnectSeconds;
+    if (v != nullptr && (Tcl_GetDoubleFromObj(nullptr, v, &s) != TCL_OK || !(s >= 0 && s <= 86400))) {
+        std::fprintf(stderr, "asna: ::asna::reconnect_seconds is \"%s\", not a number of seconds from 0 to 86400: using %g\n",
+                     Tcl_GetString(v), kDefaultReconnectSeconds);
+        s = kDefaultReconnectSeconds;
+    }
+    return s;
+}
+
+// Other agents, on other registries, carry on.
+void Manager::on_close(Link* link, const std::string& key, const std::string& why) {
+    std::vector<Agent*> lost = on_link(link);
+    for (auto it = tags_.begin(); it != tags_.end();) {
+        it = it->first.first == link ? tags_.erase(it) : std::next(it);
+    }
+    auto it = registries_.find(key);
+    if (lost.empty() || it == registries_.end()) return;
+    Registry& r = it->second;
+    r.lost = "connection to registry " + r.name + " lost: " + why;
+    const double limit = reconnect_seconds();
+    if (limit <= 0) {
+        for (Agent* a : lost) retire(*a, r.lost);
+        std::fprintf(stderr, "asna: %s (%zu agents gone)\n", r.lost.c_str(), lost.size());
+        return;
+    }
+    using namespace std::chrono;
+    r.lost_at = steady_clock::now();
+    const auto deadline = r.lost_at + duration_cast<steady_clock::duration>(duration<double>(limit));
+    r.back_by = deadline + kReplayTimeout;
+    for (Agent* a : lost) {
+        a->reconnecting = true;
+        a->back_by = r.back_by;
+        // The new registry will not be waiting for this skill to complete.
+        if (a->executing) a->completion_lost = true;
+        a->executing = false;
+    }
+    std::fprintf(stderr, "asna: %s; reconnecting through the daemon at %s for up to %g s (%zu agents)\n",
+                 r.lost.c_str(), appcom::format_endpoint(r.daemon_host, r.daemon_port).c_str(), limit,
+                 lost.size());
+    r.reconnection = std::make_shared<Reconnection>(
+        r.daemon_host, r.daemon_port, r.name, deadline,
+        [this, key](std::shared_ptr<Link> l) { resume(key, std::move(l)); },
+        [this, key](const std::string& w) { give_up(key, w); });
+    r.reconnection->start();
+}
+
+// Every agent moves to the new connection, keeping its handle and tag, before any is sent:
+// if this connection breaks too, on_close finds them all on it.
+void Manager::resume(const std::string& key, std::shared_ptr<Link> link) {
+    Registry& r = registries_.at(key);
+    r.reconnection.reset();
+    const std::vector<Agent*> agents = on_link(r.link.get());
+    r.link = link;
+    attach(link, key);
+    auto replay = std::make_shared<Replay>();
+    replay->registry = r.name;
+    replay->where = link->peer();
+    replay->lost_at = r.lost_at;
+    for (Agent* a : agents) {
+        a->link = link;
+        tags_[{link.get(), a->tag}] = a;
+    }
+    if (agents.empty()) {
+        link->close("its agents were killed while asna reconnected");
+        return;
+    }
+    for (Agent* a : agents) {
+        std::vector<std::string> commands = follow_up_commands(*a);
+        commands.insert(commands.begin(), registration_command(*a));
+        replay->unanswered[a] = static_cast<int>(commands.size());
+        for (std::size_t i = 0; i < commands.size(); ++i) {
+            appcom::Frame f;
+            f.source = a->tag;
+            f.payload = commands[i];
+            const bool registration = i == 0;
+            std::string why;
+            auto done = [this, a, replay, registration](const appcom::Frame* reply, const std::string&) {
+                replayed(*a, replay, registration, reply);
+            };
+            if (!link->request_async(f, done, why)) return;  // on_close has taken over
+        }
+    }
+}
+
+void Manager::replayed(Agent& a, const std::shared_ptr<Replay>& replay, bool registration,
+                       const appcom::Frame* reply) {
+    if (reply == nullptr) {
+        replay->broken = true;  // on_close is reconnecting again
+        return;
+    }
+    if (reply->has(appcom::kError) && a.gone.empty()) {
+        std::fprintf(stderr, "asna: registry %s refused %s when it was sent again: %s\n",
+                     replay->registry.c_str(), a.describe().c_str(), reply->payload.c_str());
+        if (registration) {
+            retire(a, "registry " + replay->registry + " refused to register it again: " + reply->payload);
+            ++replay->refused;
+        }
+    }
+    if (--replay->unanswered[&a] > 0) return;
+    replay->unanswered.erase(&a);
+    if (a.gone.empty()) {
+        a.reconnecting = false;
+        ++replay->registered;
+    }
+    if (!replay->unanswered.empty() || replay->broken) return;
+    std::fprintf(stderr, "asna: registry %s back at %s after %.1f s, %d agents registered again%s\n",
+                 replay->registry.c_str(), replay->where.c_str(), seconds_since(replay->lost_at),
+                 replay->registered,
+                 replay->refused > 0 ? (", " + std::to_string(replay->refused) + " refused").c_str() : "");
+}
+
+void Manager::give_up(const std::string& key, const std::string& why) {
+    Registry& r = registries_.at(key);
+    r.reconnection.reset();
+    const std::vector<Agent*> agents = on_link(r.link.get());
+    const std::string gone = r.lost + "; no registry came back within " +
+                             std::to_string(static_cast<int>(seconds_since(r.lost_at) + 0.5)) +
+                             " s (last attempt: " + why + ")";
+    for (Agent* a : agents) retire(*a, gone);
+    std::fprintf(stderr, "asna: %s (%zu agents gone)\n", gone.c_str(), agents.size());
+}
+
+}  // namespace asna

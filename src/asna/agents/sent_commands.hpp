@@ -1,0 +1,16 @@
+#pragma once
+// What asna remembers of the registry-side commands ASNA-send passed on, so that a restarted
+// registry is given the agents as they are now: sensor values (ASNR-update-sensor-value and
+// ASNR-update-sensors-values, for the sensors asna hosts on that registry), a goal's new value or
+// its withdrawal, tick subscriptions. Everything else (parameters, followers, weights,
+// spreading) is the registry's own state, and is not sent again.
+#include <tcl.h>
+
+#include "manager.hpp"
+
+namespace asna {
+
+// Called once the registry has accepted command from agent from.
+void note_sent(Manager& m, Agent& from, Tcl_Obj* command);
+
+}  // namespace asna

@@ -137,7 +137,7 @@ void Manager::replayed(Agent& a, const std::shared_ptr<Replay>& replay, bool reg
         ++replay->registered;
     }
     if (!replay->unanswered.empty() || replay->broken) return;
-    std::fprintf(stderr, "asna: registry %s back at %s after %.1f s, %d agents registered again%s\n",
+    std::fprintf(stderr, "asna: registry %s back at %s after %.2f s, %d agents registered again%s\n",
                  replay->registry.c_str(), replay->where.c_str(), seconds_since(replay->lost_at),
                  replay->registered,
                  replay->refused > 0 ? (", " + std::to_string(replay->refused) + " refused").c_str() : "");

@@ -130,7 +130,10 @@ TEST_CASE("A registry that cannot come back: its agents are retired with a clear
         ~Resume() { kill(pid, SIGCONT); }  // even if a check throws: the daemon must be stoppable
     } resume{daemon_pid};
     kill(pid, SIGKILL);
+    // The attempts wait inside nothing: a timer fires while the agents are still reconnecting.
+    s.eval("after 300 {set ::seen [ASNA-agents]}");
     s.wait_for("[llength [ASNA-agents]] <= 1");
+    CHECK(s.eval("set ::seen") == "agent1 agent2 agent3");
     CHECK(s.eval("ASNA-agents") == "agent2");
     const std::string e = s.error("ASNA-send $a {ASNR-get step}");
     CHECK_THAT(e, Catch::StartsWith("agent agent1 is gone: connection to registry first lost: "));

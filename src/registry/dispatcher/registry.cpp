@@ -123,8 +123,6 @@ Tcl_Interp* Registry::role_interp(Role r) {
 
 Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
   caller_ = caller;
-  if (caller.agent != 0)
-    if (Agent* a = agent(caller.agent)) a->heard = true;  // alive: no ping at the next check
   reply_step_ = 0;
   std::string text(script);
   if (attached_ == Logging::all) text_->command(text);

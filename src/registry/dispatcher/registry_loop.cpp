@@ -50,7 +50,6 @@ void Registry::answered(std::uint64_t id, std::uint32_t seq, bool error, const s
                         [seq](const Agent::Waiting& x) { return x.seq == seq; });
   if (w == a->waiting.end()) return;  // a late answer to a forgotten message
   a->waiting.erase(w);
-  a->heard = true;
   step_waiting_.erase({id, seq});
   a->misses = 0;
   if (error) note(a->label() + " answered with an error: " + text);
@@ -93,12 +92,9 @@ void Registry::check_disabled(Clock::time_point now) {
     }
     if (a.misses >= tunables_.ping_misses) {
       dead.push_back(a.id);
-    } else if (a.waiting.empty() && (!a.heard || a.disabled) && outbox_) {
-      // One that sent something since the last check is alive; a disabled
-      // one is pinged anyway, since only an answer enables it again.
+    } else if (a.waiting.empty() && outbox_) {
       expect(a, outbox_->send(a, "ASNA-ping", true), false);
     }
-    a.heard = false;
   }
   for (std::uint64_t id : dead) {
     amputate_agent(id, "did not answer " + std::to_string(tunables_.ping_misses) + " messages");

@@ -35,7 +35,6 @@ struct Agent {
   std::uint32_t tag = 0;
   bool disabled = false;   // stopped answering (skills are also disabled in the network)
   bool ticks = false;      // subscribed to ASNA-tick
-  bool heard = false;      // sent or answered something since the last check
   int misses = 0;          // unanswered messages since it last answered
   // Every message sent to it that expects an answer, oldest first: rarely
   // more than one, so a vector (no allocation while empty, none per entry).

@@ -12,6 +12,7 @@ add_library(asna_agents STATIC
   daemon_start.cpp
   enable_commands.cpp
   history_command.cpp
+  interp_command.cpp
   install.cpp
   kill_command.cpp
   link.cpp

@@ -1,6 +1,8 @@
 #pragma once
 // One agent hosted by asna: its role, what it registered, its registry connection and tag, and
-// its own Tcl interpreter (a child of asna's main interpreter, named after the handle). What it
+// its own Tcl interpreter (a child of asna's main interpreter, named after the handle, created
+// the first time the agent runs a script or ASNA-interp asks for it: a Tcl interpreter costs
+// milliseconds and hundreds of KiB, and most sensors and goals never run one). What it
 // registered is kept as it is now, so a restarted registry can be given the agent again.
 #include <chrono>
 #include <cstdint>
@@ -33,7 +35,8 @@ struct Agent {
     bool completion_lost = false;  // skill: the registry that started it died meanwhile
     std::string on_tick;      // unregistered: run on ASNA-tick (subscribes to ticks)
     bool ticks = false;       // subscribed to ticks
-    Tcl_Interp* interp = nullptr;
+    Tcl_Interp* owner = nullptr;   // asna's main interpreter, the parent of interp
+    Tcl_Interp* interp = nullptr;  // created on first use (agent_interp.hpp)
     bool disabled = false;
     unsigned long ignored = 0;  // registry messages ignored while disabled
     std::string gone;  // why the agent no longer works (killed, amputated, connection lost)

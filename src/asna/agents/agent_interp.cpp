@@ -9,7 +9,7 @@ namespace {
 constexpr const char* kAliased[] = {
     "ASNA-become-goal", "ASNA-become-sensor", "ASNA-become-skill",
     "ASNA-become-unregistered-agent", "ASNA-send", "ASNA-set-sensor", "ASNA-skill-completed",
-    "ASNA-disable", "ASNA-enable", "ASNA-kill", "ASNA-agents", "ASNA-history",
+    "ASNA-disable", "ASNA-enable", "ASNA-kill", "ASNA-agents", "ASNA-history", "ASNA-interp",
 };
 
 int self_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
@@ -25,28 +25,38 @@ void drop_obj(ClientData data) { Tcl_DecrRefCount(static_cast<Tcl_Obj*>(data)); 
 
 }  // namespace
 
-int create_agent_interp(Tcl_Interp* main, Agent& a) {
-    Tcl_Interp* child = Tcl_CreateSlave(main, a.handle.c_str(), 0);
-    if (child == nullptr) return TCL_ERROR;
-    Tcl_Preserve(child);
-    a.interp = child;
-    for (const char* name : kAliased) {
-        if (Tcl_CreateAlias(child, name, main, name, 0, nullptr) != TCL_OK) return TCL_ERROR;
+Tcl_Interp* agent_interp(Agent& a, std::string& why) {
+    if (!a.gone.empty()) {
+        why = "the agent is gone";
+        return nullptr;
     }
+    if (a.interp != nullptr) return a.interp;
+    Tcl_Interp* main = a.owner;
+    Tcl_Interp* child = Tcl_CreateSlave(main, a.handle.c_str(), 0);
+    if (child == nullptr) {
+        why = std::string("cannot create its interpreter: ") + Tcl_GetStringResult(main);
+        return nullptr;
+    }
+    Tcl_Preserve(child);
+    a.interp = child;  // released with the agent, whatever happens below
+    bool ok = true;
+    for (const char* name : kAliased)
+        ok = ok && Tcl_CreateAlias(child, name, main, name, 0, nullptr) == TCL_OK;
     const char* level[] = {"#0"};
-    if (Tcl_CreateAlias(child, "main", main, "uplevel", 1, level) != TCL_OK) return TCL_ERROR;
+    ok = ok && Tcl_CreateAlias(child, "main", main, "uplevel", 1, level) == TCL_OK;
+    if (!ok) {
+        why = std::string("cannot set up its interpreter: ") + Tcl_GetStringResult(child);
+        return nullptr;
+    }
     Tcl_Obj* handle = Tcl_NewStringObj(a.handle.c_str(), -1);
     Tcl_IncrRefCount(handle);
     Tcl_CreateObjCommand(child, "self", self_cmd, handle, drop_obj);
-    return TCL_OK;
+    return child;
 }
 
 int run_agent_script(Agent& a, const std::string& script, long step, std::string& error) {
-    Tcl_Interp* interp = a.interp;
-    if (interp == nullptr) {
-        error = "the agent is gone";
-        return TCL_ERROR;
-    }
+    Tcl_Interp* interp = agent_interp(a, error);
+    if (interp == nullptr) return TCL_ERROR;
     Tcl_Preserve(interp);
     if (step >= 0) Tcl_SetVar2Ex(interp, "step", nullptr, Tcl_NewLongObj(step), TCL_GLOBAL_ONLY);
     Tcl_Obj* code = Tcl_NewStringObj(script.c_str(), -1);

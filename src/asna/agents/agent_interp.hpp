@@ -8,10 +8,12 @@
 
 namespace asna {
 
-// Creates a.interp. TCL_ERROR, with the reason in main's result, if Tcl refuses.
-int create_agent_interp(Tcl_Interp* main, Agent& a);
+// The agent's interpreter, created with its aliases on first use. nullptr, with why, if the
+// agent is gone or Tcl refuses.
+Tcl_Interp* agent_interp(Agent& a, std::string& why);
 
-// Evaluates script at the agent interpreter's global level with ::step set (when step >= 0).
+// Evaluates script at the agent interpreter's global level with ::step set (when step >= 0),
+// creating the interpreter first if need be.
 // TCL_OK, or TCL_ERROR with the message (and errorInfo's first lines) in error.
 int run_agent_script(Agent& a, const std::string& script, long step, std::string& error);
 

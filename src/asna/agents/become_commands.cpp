@@ -49,7 +49,7 @@ int parse_options(Tcl_Interp* interp, int first, int objc, Tcl_Obj* const objv[]
 // What the command says the agent is: role, proposition and value, or skill and lists.
 using Describe = std::function<void(Agent&)>;
 
-// The common part: connect, register, set up the interpreter. The registration is sent as
+// The common part: connect and register (the interpreter comes when first needed). The registration is sent as
 // registration_command() builds it, so a restarted registry is sent the same.
 int become(Manager& m, Tcl_Interp* interp, Tcl_Obj* const objv[], Role role,
            const Describe& describe, const Options& o, Agent** out) {
@@ -78,10 +78,6 @@ int become(Manager& m, Tcl_Interp* interp, Tcl_Obj* const objv[], Role role,
         m.discard(a);
         return fail(interp, "cannot register " + std::string(role_name(role)) + " agent: " + why,
                     "REGISTRY");
-    }
-    if (create_agent_interp(interp, a) != TCL_OK) {
-        m.retire(a, "no interpreter");
-        return TCL_ERROR;
     }
     *out = &a;
     return TCL_OK;

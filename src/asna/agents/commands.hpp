@@ -16,5 +16,6 @@ Tcl_ObjCmdProc enable_cmd;
 Tcl_ObjCmdProc kill_cmd;
 Tcl_ObjCmdProc agents_cmd;
 Tcl_ObjCmdProc history_cmd;
+Tcl_ObjCmdProc interp_cmd;
 
 }  // namespace asna

@@ -30,6 +30,7 @@ constexpr Entry kCommands[] = {
     {"ASNA-kill", kill_cmd},
     {"ASNA-agents", agents_cmd},
     {"ASNA-history", history_cmd},
+    {"ASNA-interp", interp_cmd},
 };
 
 constexpr const char* kDefaultHost = "127.0.0.1";

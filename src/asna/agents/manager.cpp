@@ -131,6 +131,7 @@ Agent& Manager::add(Role role, const std::string& registry, std::shared_ptr<Link
     a->handle = "agent" + std::to_string(n);
     a->role = role;
     a->registry = registry;
+    a->owner = interp_;
     for (auto& [key, r] : registries_) {
         if (r.link == link) a->tag = ++r.last_tag;
     }
@@ -156,10 +157,16 @@ void Manager::retire(Agent& a, const std::string& why) {
 
 Agent* Manager::find(Tcl_Interp* interp, Tcl_Obj* handle) {
     const std::string h = Tcl_GetString(handle);
-    for (auto& [n, a] : agents_) {
-        if (a->handle != h) continue;
-        if (a->gone.empty()) return a.get();
-        gone_error(interp, *a);
+    // Handles are "agentN": look N up rather than comparing every handle.
+    unsigned n = 0;
+    const bool numbered = h.rfind("agent", 0) == 0 && h.size() > 5 && h.size() < 15 &&
+                          h.find_first_not_of("0123456789", 5) == std::string::npos;
+    if (numbered) n = static_cast<unsigned>(std::stoul(h.substr(5)));
+    auto it = numbered ? agents_.find(n) : agents_.end();
+    if (it != agents_.end() && it->second->handle == h) {
+        Agent& a = *it->second;
+        if (a.gone.empty()) return &a;
+        gone_error(interp, a);
         return nullptr;
     }
     const std::string m = "no agent named \"" + h + "\" (ASNA-agents lists them)";

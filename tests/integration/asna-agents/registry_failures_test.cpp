@@ -33,11 +33,20 @@ TEST_CASE("Agents register through the daemon and share one connection per regis
            " -body {main [list set ::ran [list [self] $step]]}]");
     CHECK(s.eval("ASNA-agents") == "agent1 agent2 agent3 agent4");
     CHECK(s.eval("lindex [ASNA-agents -long] 3") == "agent4 skill dude open-door enabled 0");
+    // No agent has needed an interpreter yet; ASNA-interp makes one on demand.
+    CHECK(s.eval("interp exists agent3") == "0");
+    CHECK(s.eval("interp eval [ASNA-interp $v] self") == "agent3");
+    CHECK(s.eval("interp exists agent3") == "1");
+    CHECK(s.eval("ASNA-interp $v") == "agent3");
+    CHECK(s.error("ASNA-interp agent99") == "no agent named \"agent99\" (ASNA-agents lists them)");
+    CHECK(s.error("ASNA-interp") == "wrong # args: should be \"ASNA-interp handle\"");
+    CHECK(s.eval("interp exists agent4") == "0");
     // The skill is executable at once; its body runs in its own interpreter.
     s.eval("ASNA-send $u {ASNR-set theta 1}");
     CHECK(s.eval("ASNA-send $u {ASNR-spread-for 1}") == "1");
     s.wait_for("[info exists ::ran]");
     CHECK(s.eval("set ::ran") == "agent4 1");
+    CHECK(s.eval("interp exists agent4") == "1");
     s.eval("ASNA-set-sensor $v T");
     s.eval("ASNA-skill-completed $k");
     // A registry error becomes a Tcl error with the registry's reason.

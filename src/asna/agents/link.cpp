@@ -1,6 +1,8 @@
 // A Connection on Tcl's notifier, in the manner of Tcl's own socket channels.
 #include "link.hpp"
 
+#include <poll.h>
+
 #include <vector>
 
 #include "appcom/errors.hpp"
@@ -46,7 +48,30 @@ void Link::watch() {
     if (closed_ || conn_->closed()) return;
     int mask = TCL_READABLE;
     if (conn_->wants_write()) mask |= TCL_WRITABLE;
+    if (mask == watched_) return;
     Tcl_CreateFileHandler(fd_, mask, on_event, this);
+    watched_ = mask;
+}
+
+// Serves this socket alone for up to kDirectWait, while done() is false. A reply on loopback
+// comes within tens of microseconds; waiting for it through Tcl's notifier costs a hand-off to
+// and from the notifier thread each time, which halved the rate of closed loops. Whatever else
+// arrives meanwhile (timers, the console, other connections) waits at most that long.
+void Link::serve_directly(const std::function<bool()>& done) {
+    constexpr auto kDirectWait = std::chrono::milliseconds(2);
+    const auto until = std::chrono::steady_clock::now() + kDirectWait;
+    while (!closed_ && !done()) {
+        const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
+            until - std::chrono::steady_clock::now());
+        if (left.count() <= 0) return;
+        pollfd p{fd_, static_cast<short>(POLLIN | (conn_->wants_write() ? POLLOUT : 0)), 0};
+        const int ms = static_cast<int>((left.count() + 999) / 1000);
+        if (::poll(&p, 1, ms) <= 0) return;
+        int mask = 0;
+        if (p.revents & (POLLIN | POLLHUP | POLLERR)) mask |= TCL_READABLE;
+        if (p.revents & POLLOUT) mask |= TCL_WRITABLE;
+        serve(mask);
+    }
 }
 
 void Link::close(const std::string& why) {
@@ -101,6 +126,7 @@ int Link::request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
     const std::uint32_t seq = f.seq;
     waiting_[seq];
     auto done = [&] { return closed_ || waiting_[seq].has_value(); };
+    serve_directly(done);
     const int code = timeout ? wait_until(interp, done, *timeout, what) : wait_until(interp, done);
     std::optional<appcom::Frame> got = std::move(waiting_[seq]);
     waiting_.erase(seq);  // a late reply to an abandoned wait is dropped on arrival

@@ -68,10 +68,12 @@ private:
     static void on_event(ClientData data, int mask);
     void serve(int mask);
     void watch();
+    void serve_directly(const std::function<bool()>& done);
     void dispatch();
     bool asks_for_secret(const appcom::Frame& f) const;
 
     std::unique_ptr<appcom::Connection> conn_;
+    int watched_ = 0;  // the mask the notifier has for fd_
     int fd_;  // kept: the connection forgets its fd when it closes, the notifier must not
     std::string peer_;
     bool authenticated_;  // it passed the handshake: a challenge now is not for us

@@ -119,6 +119,9 @@ std::error_code Connection::on_readable(std::vector<Frame>& out) {
       // A completed frame restarts the clock for whatever follows it.
       if (parser_.buffered() == 0) partial_since_.reset();
       else if (out.size() != before || !partial_since_) partial_since_ = std::chrono::steady_clock::now();
+      // A short read drained the socket: asking again would only say EAGAIN (a system call per
+      // message). Every caller polls level-triggered, so bytes that arrive later are not missed.
+      if (static_cast<std::size_t>(n) < sizeof buf) break;
       continue;
     }
     if (n == 0) {

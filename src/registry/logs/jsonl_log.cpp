@@ -88,7 +88,7 @@ void JsonlLog::command(const asn::net::Network& net, std::string_view text) {
 }
 
 void JsonlLog::on_step_begin(const asn::net::Network&, std::uint64_t) {
-  reset_buffer(flows_);
+  flows_.clear();  // its memory was judged at the end of the last step
   flow_count_ = 0;
 }
 

@@ -84,7 +84,7 @@ void flow_line(std::string& b, const asn::net::Flow& f) {
 }  // namespace
 
 void TextLog::levels(std::span<const asn::net::SkillLevel> ls) {
-  std::string& b = step_;
+  std::string& b = buf_;
   for (const auto& l : ls) {
     b += "skill ";
     angle(b, l.name) += " = ";
@@ -128,7 +128,7 @@ void TextLog::command(std::string_view t) {
 void TextLog::note(std::string_view t) { text(t); }
 
 void TextLog::on_step_begin(const asn::net::Network&, std::uint64_t step) {
-  reset_buffer(step_);
+  step_.clear();  // its memory was judged at the end of the last step
   step_ += "**** Time Step [";
   append_uint(step_, step);
   step_ += "]:\n";
@@ -144,6 +144,11 @@ void TextLog::on_flow(const asn::net::Network&, const asn::net::Flow& f) {
     return;
   }
   flow_line(step_, f);
+  // With no limit nothing is held back: a large step goes out in pieces.
+  if (flow_limit_ == 0 && step_.size() >= kSpill) {
+    sink_.put(step_);
+    step_.clear();
+  }
 }
 
 void TextLog::flows_omitted(std::uint64_t count, std::uint64_t limit) {
@@ -153,8 +158,12 @@ void TextLog::flows_omitted(std::uint64_t count, std::uint64_t limit) {
 }
 
 void TextLog::on_step_end(const asn::net::Network&, const asn::net::StepReport& r) {
-  std::string& b = step_;
   if (flow_limit_ != 0 && flow_count_ > flow_limit_) flows_omitted(flow_count_, flow_limit_);
+  // The header and the flows (held until the limit was known), then the
+  // levels, which go out in pieces for a large network.
+  sink_.put(step_);
+  reset_buffer(step_);
+  std::string& b = start();
   b += "Skills' activation level before decay:\n";
   levels(r.before);
   if (r.decayed) {
@@ -172,7 +181,7 @@ void TextLog::on_step_end(const asn::net::Network&, const asn::net::StepReport& 
   append_f(b, r.threshold);
   b += '\n';
   sink_.lines(b);
-  reset_buffer(step_);
+  reset_buffer(buf_);
   flow_count_ = 0;
 }
 

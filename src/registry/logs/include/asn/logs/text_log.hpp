@@ -70,8 +70,8 @@ class TextLog : public asn::net::Observer {
   void levels(std::span<const asn::net::SkillLevel> ls);  // "skill <s> = %f" lines
 
   Sink sink_;
-  std::string buf_;   // reused for every event
-  std::string step_;  // the current step's lines, written at its end
+  std::string buf_;   // reused for every event, and for a step's levels
+  std::string step_;  // the current step's header and flow lines, held until its end
   std::size_t flows_at_ = 0;       // where the flow lines begin in step_
   std::uint64_t flow_count_ = 0;   // the current step's flows, listed or not
   std::uint64_t flow_limit_ = 0;

@@ -61,33 +61,42 @@ void Registry::answered(std::uint64_t id, std::uint32_t seq, bool error, const s
   }
 }
 
+// One check is one miss, however many messages went unanswered since the last one: an agent
+// that stopped reading while spreading sent it a tick every step is a few missed checks, not
+// tens of thousands of misses (and log lines) at once.
 void Registry::check_disabled(Clock::time_point now) {
   const auto timeout = std::chrono::duration<double>(tunables_.ping_timeout);
   std::vector<std::uint64_t> dead;
   for (auto& [id, a] : agents_) {
     if (a.peer == 0) continue;
+    std::size_t stale = 0;
+    Clock::time_point oldest = now;
     for (auto it = a.waiting.begin(); it != a.waiting.end();) {
-      double ago = std::chrono::duration<double>(now - it->sent).count();
       if (now - it->sent < timeout) {
         ++it;
         continue;
       }
+      oldest = std::min(oldest, it->sent);
+      ++stale;
       step_waiting_.erase({a.id, it->seq});
       it = a.waiting.erase(it);
+    }
+    if (stale > 0) {
       ++a.misses;
       char secs[32];
-      std::snprintf(secs, sizeof secs, "%.1f", ago);
+      std::snprintf(secs, sizeof secs, "%.1f", std::chrono::duration<double>(now - oldest).count());
       std::string who = a.role == Role::control ? "control-" + std::to_string(a.tag) : a.name;
+      std::string what = "a message sent " + std::string(secs) + " seconds ago";
+      if (stale > 1) what += " (and " + std::to_string(stale - 1) + " more)";
       if (!a.disabled) {
         a.disabled = true;
-        note("agent <" + who + "> has not responded to a message sent " + secs +
-             " seconds ago - marking it disabled");
+        note("agent <" + who + "> has not responded to " + what + " - marking it disabled");
         record("disabled-agent", json_field("agent", a.label()));
         if (a.role == Role::skill) net_.disable(a.name);
       } else {
-        note("agent <" + who + "> has not responded to a message sent " + secs +
-             " seconds ago (" + std::to_string(a.misses) + " of " +
-             std::to_string(tunables_.ping_misses) + " misses)");
+        note("agent <" + who + "> has not responded to " + what + " (" +
+             std::to_string(a.misses) + " of " + std::to_string(tunables_.ping_misses) +
+             " misses)");
       }
     }
     if (a.misses >= tunables_.ping_misses) {
@@ -97,7 +106,7 @@ void Registry::check_disabled(Clock::time_point now) {
     }
   }
   for (std::uint64_t id : dead) {
-    amputate_agent(id, "did not answer " + std::to_string(tunables_.ping_misses) + " messages");
+    amputate_agent(id, "missed " + std::to_string(tunables_.ping_misses) + " checks in a row");
   }
 }
 

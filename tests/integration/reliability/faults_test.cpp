@@ -98,11 +98,20 @@ TEST_CASE("an agent stopped with SIGSTOP never blocks the registry: disabled, th
     return !listed(c, "walk-to-door");
   }));
   CHECK(served > 0);
+  // Stopped first: while the test reads the log it answers no pings.
+  Reply stop = c.request(1, "ASNR-stop-spreading");
+  INFO("ASNR-stop-spreading: " << stop.text);
+  CHECK(stop.ok);
   std::string log = reg.plog();
   CHECK(log.find("agent <walk-to-door> has not responded to a message sent") != std::string::npos);
   CHECK(log.find("marking it disabled") != std::string::npos);
-  CHECK(log.find("amputating agent <walk-to-door>") != std::string::npos);
-  CHECK(c.request(1, "ASNR-stop-spreading").ok);
+  CHECK(log.find("amputating agent <walk-to-door>: missed 3 checks in a row") != std::string::npos);
+  // Thousands of unanswered ticks are a few missed checks, not a line each.
+  std::size_t lines = 0;
+  for (std::size_t at = log.find("has not responded"); at != std::string::npos;
+       at = log.find("has not responded", at + 1))
+    ++lines;
+  CHECK(lines <= 3);
   hung->signal(SIGCONT);
   hung->signal(SIGKILL);
   hung->wait();

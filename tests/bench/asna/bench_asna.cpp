@@ -3,6 +3,7 @@
 // loops (sensor update, one step, the skill's body run on ASNA-execute, its
 // completion) with the default logging and with logging off. Medians of 3
 // runs. Prints figures, asserts nothing.
+#include <csignal>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -14,8 +15,9 @@ using namespace asn::bench;
 
 namespace {
 
-// Runs the script in a fresh asna and returns the value of its "result KEY".
-double run(const Asnd& asnd, const std::vector<std::string>& args, const std::string& key) {
+// Runs the script in a fresh asna and returns the value of its "result KEY"; stops the
+// registry asnd spawned for it (registries outlive the agents that used them).
+double run(Asnd& asnd, const std::vector<std::string>& args, const std::string& key) {
   std::vector<std::string> argv = {std::string(ASN_BIN_DIR) + "/asna", ASN_SCRIPT,
                                    std::to_string(asnd.port())};
   argv.insert(argv.end(), args.begin(), args.end());
@@ -28,6 +30,7 @@ double run(const Asnd& asnd, const std::vector<std::string>& args, const std::st
   }
   if (asna.wait() != 0 || value < 0)
     die("asna " + args[0] + " failed (see its stderr in " + asnd.dir() + ")");
+  if (pid_t pid = asnd.pid_of(args[1]); pid > 0) ::kill(pid, SIGTERM);
   return value;
 }
 

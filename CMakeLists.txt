@@ -16,6 +16,9 @@ option(ASN_BUILD_BENCH "Build the benchmark programs (with the tests)" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
 if(ASN_SANITIZE)
+  # -O1 as the sanitizers recommend, and line tables only (-g1): all a report needs, and the
+  # sanitizer build (every test included) compiles in half the time of -O2 -g.
+  add_compile_options(-O1 -g1)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()

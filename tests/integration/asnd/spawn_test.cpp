@@ -153,9 +153,11 @@ TEST_CASE("a registry that exits before calling back fails every waiting request
 }
 
 TEST_CASE("a registry that never calls back is stopped at the spawn timeout") {
-  Asnd d({"--spawn-timeout", "0.5"});
+  // Long enough for the stand-in to start and note its pid even as a sanitizer build on a
+  // loaded machine (at 0.5 s it was sometimes stopped before it had).
+  Asnd d({"--spawn-timeout", "2"});
   std::string msg = error_of(d.address, "ASND-registry-info hang-1");
-  CHECK(msg.find("asnd: registry hang-1 did not call back within 0.5 s (spawned: ") == 0);
+  CHECK(msg.find("asnd: registry hang-1 did not call back within 2 s (spawned: ") == 0);
   CHECK(msg.find("still running; asnd stopped it)") != std::string::npos);
   pid_t pid = d.spawned_pids("hang-1").at(0);
   CHECK(eventually([&] { return !process_exists(pid); }));

@@ -20,21 +20,16 @@
 #include "asn/logs/jsonl_log.hpp"
 #include "asn/logs/text_log.hpp"
 #include "asn/network/network.hpp"
+#include "figures.hpp"
 #include "sample_networks.hpp"
 
 using asn::bench::NetworkSpec;
+using asn::bench::cpu_now;
+using asn::bench::median;
+using asn::bench::result;
 using asn::net::Network;
 
 namespace {
-
-double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-void result(const std::string& key, double value) { std::printf("result %s %.6g\n", key.c_str(), value); }
 
 enum class Flush { line, step, buffer };
 enum class Logs { off, jsonl_no_flows, jsonl, text, all };

@@ -19,23 +19,17 @@
 #include "asn/logs/jsonl_log.hpp"
 #include "asn/network/network.hpp"
 #include "reference_network.hpp"
+#include "figures.hpp"
 #include "sample_networks.hpp"
 
 using asn::bench::NetworkSpec;
+using asn::bench::cpu_now;
+using asn::bench::median;
+using asn::bench::result;
 using asn::bench::ReferenceNetwork;
 using asn::net::Network;
 
 namespace {
-
-// Process CPU time: the figures stay meaningful on a shared machine.
-double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-void result(const std::string& key, double value) { std::printf("result %s %.6g\n", key.c_str(), value); }
 
 struct Figures {
   double steps_per_s;

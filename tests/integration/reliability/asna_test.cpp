@@ -14,6 +14,7 @@
 
 #include "appcom/secret.hpp"
 #include "rel.hpp"
+#include "support/env_var.hpp"
 #include "support/agent_client.hpp"
 
 using asn::test::AgentClient;
@@ -24,23 +25,7 @@ namespace {
 
 const std::string kSecret = "correct horse battery staple";
 
-// Sets (or, with nullptr, unsets) an environment variable while it lives; children inherit it.
-struct EnvVar {
-  std::string name;
-  bool had = false;
-  std::string old;
-  EnvVar(const char* n, const char* value) : name(n) {
-    const char* o = std::getenv(n);
-    had = o != nullptr;
-    if (had) old = o;
-    if (value) setenv(n, value, 1);
-    else unsetenv(n);
-  }
-  ~EnvVar() {
-    if (had) setenv(name.c_str(), old.c_str(), 1);
-    else unsetenv(name.c_str());
-  }
-};
+using asn::test::EnvVar;
 
 std::string secret_file(const rel::TempDir& dir, const std::string& name, const std::string& text, mode_t mode) {
   std::string path = dir.write(name, text);

@@ -9,12 +9,21 @@
 #include "../asna-console/temp_dir.hpp"
 #include "../scenarios/daemons.hpp"
 
+namespace {
+
+// asna's console in a pseudo-terminal, talking to d, with its own home, inputrc and history.
+PtySession console(const Daemons& d, TempDir& home) {
+    home.write("inputrc", "set enable-bracketed-paste off\n");
+    return PtySession({}, {{"ASN_DAEMON", d.address()}, {"TERM", "xterm"}, {"HOME", home.path},
+                           {"INPUTRC", home.path + "/inputrc"}, {"ASNA_HISTORY", home.path + "/history"}});
+}
+
+}  // namespace
+
 TEST_CASE("The console completes agent handles and propositions") {
     Daemons d;
     TempDir home;
-    home.write("inputrc", "set enable-bracketed-paste off\n");
-    PtySession asna({}, {{"ASN_DAEMON", d.address()}, {"TERM", "xterm"}, {"HOME", home.path},
-                         {"INPUTRC", home.path + "/inputrc"}, {"ASNA_HISTORY", home.path + "/history"}});
+    PtySession asna = console(d, home);
     asna.expect("asna> ");
     asna.send("set s [ASNA-become-sensor $::asna::daemon_host $::asna::daemon_port tabs window-is-ajar F]\r");
     asna.expect("agent1\r\n");
@@ -39,9 +48,7 @@ TEST_CASE("The console completes agent handles and propositions") {
 TEST_CASE("Ctrl-C during a long ASNA-send returns to the prompt with asna and its agents alive") {
     Daemons d;
     TempDir home;
-    home.write("inputrc", "set enable-bracketed-paste off\n");
-    PtySession asna({}, {{"ASN_DAEMON", d.address()}, {"TERM", "xterm"}, {"HOME", home.path},
-                         {"INPUTRC", home.path + "/inputrc"}, {"ASNA_HISTORY", home.path + "/history"}});
+    PtySession asna = console(d, home);
     asna.expect("asna> ");
     asna.send("set u [ASNA-become-unregistered-agent $::asna::daemon_host $::asna::daemon_port slow]\r");
     asna.expect("agent1\r\n");

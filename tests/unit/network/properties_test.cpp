@@ -110,8 +110,7 @@ TEST_CASE("random networks: a skill registered and amputated leaves no trace") {
       register_all(a, r);
       // b: the same, with three strangers registered among the skills (one
       // also a follower target) and amputated again before any step.
-      for (auto& [p, v] : r.sensors) b.register_sensor(p, v);
-      for (auto& [p, v] : r.goals) b.register_goal(p, v);
+      register_state(b, r);
       for (std::size_t i = 0; i < r.skills.size(); ++i) {
         if (i % 10 == 3) {
           auto s = extra.skills[i / 10];
@@ -159,8 +158,7 @@ TEST_CASE("random networks: heavy churn of strangers leaves the same network") {
       REQUIRE(a.set_semantics(sem).ok());
       REQUIRE(b.set_semantics(sem).ok());
       register_all(a, r);
-      for (auto& [p, v] : r.sensors) b.register_sensor(p, v);
-      for (auto& [p, v] : r.goals) b.register_goal(p, v);
+      register_state(b, r);
       std::mt19937 rng(seed);
       std::vector<std::string> strangers;
       std::size_t next_extra = 0;

@@ -35,8 +35,13 @@ inline RandomNet random_net(unsigned seed, int n_skills, int n_props) {
   return r;
 }
 
-inline void register_all(asn::net::Network& net, const RandomNet& r) {
+// The sensors and goals only, for tests that register the skills their own way.
+inline void register_state(asn::net::Network& net, const RandomNet& r) {
   for (auto& [p, v] : r.sensors) net.register_sensor(p, v);
   for (auto& [p, v] : r.goals) net.register_goal(p, v);
+}
+
+inline void register_all(asn::net::Network& net, const RandomNet& r) {
+  register_state(net, r);
   for (auto& s : r.skills) net.register_skill(s);
 }

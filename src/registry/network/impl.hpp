@@ -45,12 +45,15 @@ struct Ref {
 };
 
 // One pv entry of a skill's condition / add / delete / effect list; `pos`
-// is where it sits in its proposition's list, for O(1) removal.
+// is where it sits in its proposition's list, for O(1) removal; `truth`
+// is whether the sensor measures it now, kept up to date by the sensor
+// events so the step tests it without a lookup.
 struct Entry {
   Id prop;
   Id value;
   Id pv;
   Id pos;
+  bool truth = false;
 };
 
 enum ListKind { kCond = 0, kAdd = 1, kDel = 2, kEff = 3 };
@@ -123,6 +126,10 @@ struct Network::Impl {
   // The thesis step's backward / forward shares sent through each
   // proposition, summed while the skills are walked; zero between steps.
   std::vector<double> share_back, share_fwd;
+  // Per sensed proposition: what the state gives each true condition on it
+  // before the division by the skill's #c (phi / #C(p), weighted); set at
+  // the start of each thesis step.
+  std::vector<double> state_in;
   std::vector<std::uint32_t> prop_stamp;
   std::vector<std::string> values;
   std::unordered_map<std::uint64_t, Id> pv_ids;
@@ -142,6 +149,9 @@ struct Network::Impl {
   std::vector<double> inc;       // this step's sum of flows
   std::vector<double> weight;
   std::vector<std::uint8_t> executable, executing, disabled;
+  // Per slot: conditions not true now, and effects (add or delete entries)
+  // not true now; executable is computed from them at each step.
+  std::vector<std::uint32_t> false_conds, open_effects;
 
   // Scratch for the conflicter pass (per slot).
   std::vector<Owed> owed;
@@ -161,16 +171,19 @@ struct Network::Impl {
   Id find_value(std::string_view v) const;
   Id find_pv(Id prop, Id value) const;
   Id find_slot(std::string_view name) const;
-  bool is_true(const Entry& e) const { return sval[e.prop] == e.value; }
+  bool is_true(const Entry& e) const { return e.truth; }
+  void sense(Id prop, Id value);  // a sensor's new value (kNone: none), entries updated
   std::span<Entry> list(Id slot, int k) { return entries[k].at(slot); }
   std::span<const Entry> list(Id slot, int k) const { return entries[k].at(slot); }
   const std::vector<Id>& slots_in_order() const;
-  std::uint32_t next_stamp();
+  std::uint32_t next_stamp() { return ++stamp_no; }
   void reset_stamps_if_needed();
 
   // --- the step (step.cpp, spread_thesis.cpp, spread_effects.cpp) ---
   void mark_executable();
   void spread_thesis(bool report);
+  template <bool Report>
+  void spread_thesis_as();
   void spread_effects(bool report);
   void emit(FlowKind kind, std::string_view from, Id to_slot, double amount,
             std::string_view via_name, std::string_view value) const;

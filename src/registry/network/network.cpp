@@ -38,6 +38,7 @@ Id Network::Impl::intern_prop(std::string_view name) {
   sval.push_back(kNone);
   share_back.push_back(0.0);
   share_fwd.push_back(0.0);
+  state_in.push_back(0.0);
   prop_stamp.push_back(0);
   return id;
 }
@@ -98,8 +99,6 @@ const std::vector<Id>& Network::Impl::slots_in_order() const {
   return order;
 }
 
-std::uint32_t Network::Impl::next_stamp() { return ++stamp_no; }
-
 void Network::Impl::reset_stamps_if_needed() {
   // Called between steps, so no stamp in use can be cleared.
   if (stamp_no < 0x7fffffffu) return;
@@ -107,6 +106,28 @@ void Network::Impl::reset_stamps_if_needed() {
   std::fill(stamp2.begin(), stamp2.end(), 0);
   std::fill(prop_stamp.begin(), prop_stamp.end(), 0);
   stamp_no = 0;
+}
+
+// A sensor's value changed: every entry on p whose truth flips learns it,
+// and its skill's counts follow, so the step never looks the value up.
+void Network::Impl::sense(Id p, Id v) {
+  const Id old = sval[p];
+  props[p].sensor_value = v;
+  props[p].sensor_pv = v == kNone ? kNone : find_pv(p, v);
+  sval[p] = v;
+  if (old == v) return;
+  for (int k = 0; k < 4; ++k) {
+    const auto pl = lists[k].at(p);
+    for (Id i = 0; i < pl.size(); ++i) {
+      const Ref& r = pl[i];
+      if (r.value != old && r.value != v) continue;
+      const bool now = r.value == v;
+      for (Entry& e : list(r.slot, k))
+        if (e.prop == p && e.pos == i) e.truth = now;
+      if (k == kCond) now ? --false_conds[r.slot] : ++false_conds[r.slot];
+      if (k == kEff) now ? --open_effects[r.slot] : ++open_effects[r.slot];
+    }
+  }
 }
 
 // --- observers -------------------------------------------------------------
@@ -140,9 +161,7 @@ Status Network::register_sensor(std::string_view proposition, std::string_view v
     pr.has_sensor = true;
     m.sensors.push_back(p);
   }
-  pr.sensor_value = m.intern_value(value);
-  pr.sensor_pv = m.find_pv(p, pr.sensor_value);
-  m.sval[p] = pr.sensor_value;
+  m.sense(p, m.intern_value(value));
   for (Observer* o : m.observers) o->on_register_sensor(*this, proposition, value);
   return Status::success();
 }
@@ -153,10 +172,7 @@ Status Network::update_sensor(std::string_view proposition, std::string_view val
   if (p == kNone || !m.props[p].has_sensor)
     return Status::fail("no sensor measures " + quoted(proposition));
   if (value.empty()) return Status::fail("sensor " + quoted(proposition) + ": the value is empty");
-  Prop& pr = m.props[p];
-  pr.sensor_value = m.intern_value(value);
-  pr.sensor_pv = m.find_pv(p, pr.sensor_value);
-  m.sval[p] = pr.sensor_value;
+  m.sense(p, m.intern_value(value));
   for (Observer* o : m.observers) o->on_sensor(*this, proposition, value);
   return Status::success();
 }
@@ -168,9 +184,7 @@ Status Network::amputate_sensor(std::string_view proposition) {
     return Status::fail("no sensor measures " + quoted(proposition));
   Prop& pr = m.props[p];
   pr.has_sensor = false;
-  pr.sensor_value = kNone;
-  pr.sensor_pv = kNone;
-  m.sval[p] = kNone;
+  m.sense(p, kNone);
   pr.sensor_weight = 1.0;
   m.sensors.erase(std::find(m.sensors.begin(), m.sensors.end(), p));
   for (Observer* o : m.observers) o->on_amputate_sensor(*this, proposition);

@@ -56,14 +56,14 @@ Status Network::register_skill(const SkillSpec& spec) {
       auto& l = list[k];
       if (std::any_of(l.begin(), l.end(), [&](const Entry& x) { return x.prop == p && x.value == v; }))
         continue;
-      l.push_back(Entry{p, v, m.intern_pv(p, v), 0});
+      l.push_back(Entry{p, v, m.intern_pv(p, v), 0, m.sval[p] == v});
     }
   // Effects: add and delete entries together, distinct.
   for (int k = kAdd; k <= kDel; ++k)
     for (const Entry& e : list[k]) {
       auto& l = list[kEff];
       if (std::none_of(l.begin(), l.end(), [&](const Entry& x) { return x.pv == e.pv; }))
-        l.push_back(Entry{e.prop, e.value, e.pv, 0});
+        l.push_back(Entry{e.prop, e.value, e.pv, 0, e.truth});
     }
   // Hook every entry onto its proposition's list and count it.
   for (int k = 0; k < 4; ++k)
@@ -92,6 +92,11 @@ Status Network::register_skill(const SkillSpec& spec) {
   m.inc.push_back(0.0);
   m.weight.push_back(1.0);
   m.executable.push_back(0);
+  auto untrue = [](const std::vector<Entry>& l) {
+    return static_cast<std::uint32_t>(std::count_if(l.begin(), l.end(), [](const Entry& e) { return !e.truth; }));
+  };
+  m.false_conds.push_back(untrue(list[kCond]));
+  m.open_effects.push_back(untrue(list[kEff]));
   m.executing.push_back(0);
   m.disabled.push_back(0);
   m.owed.emplace_back();
@@ -162,6 +167,8 @@ Status Network::amputate(std::string_view name) {
     move_one(m.act);
     move_one(m.weight);
     move_one(m.executable);
+    move_one(m.false_conds);
+    move_one(m.open_effects);
     move_one(m.executing);
     move_one(m.disabled);
   }
@@ -172,6 +179,8 @@ Status Network::amputate(std::string_view name) {
   pop(m.inc);
   pop(m.weight);
   pop(m.executable);
+  pop(m.false_conds);
+  pop(m.open_effects);
   pop(m.executing);
   pop(m.disabled);
   pop(m.owed);

@@ -13,22 +13,13 @@ void Network::Impl::emit(FlowKind kind, std::string_view from, Id to_slot, doubl
   for (Observer* o : observers) o->on_flow(*self, f);
 }
 
+// Executable now: every condition true and, under effects, something to
+// change (a skill that can change nothing is not executable). The counts
+// are kept by the sensor events (Impl::sense).
 void Network::Impl::mark_executable() {
-  bool effects = params.semantics == Semantics::effects;
-  for (Id x = 0; x < skills.size(); ++x) {
-    bool ok = true;
-    for (const Entry& e : list(x, kCond))
-      if (!is_true(e)) {
-        ok = false;
-        break;
-      }
-    if (ok && effects) {
-      // A skill that can change nothing is not executable.
-      const auto eff = list(x, kEff);
-      ok = std::any_of(eff.begin(), eff.end(), [&](const Entry& e) { return !is_true(e); });
-    }
-    executable[x] = ok;
-  }
+  const bool effects = params.semantics == Semantics::effects;
+  for (Id x = 0; x < skills.size(); ++x)
+    executable[x] = false_conds[x] == 0 && (!effects || open_effects[x] > 0);
 }
 
 StepResult Network::step() {

@@ -30,6 +30,7 @@ int SetCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
     if (!err.empty()) return cmd_error(interp, objv[0], err);
     if (name == "logging") reg.set_logging(reg.tunables().logging);
     if (name == "log-flow-limit") reg.set_flow_limit(reg.tunables().log_flow_limit);
+    if (name == "threads") reg.net().set_threads(reg.tunables().threads);
     reg.record("tunable", json_field("name", name) + json_field("value", value));
     return cmd_result(interp, value);
   }

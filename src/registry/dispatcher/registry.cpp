@@ -26,6 +26,7 @@ Registry::Registry(std::string name, Outbox* outbox, appcom::Log* plog)
   static const bool tcl_ready = (Tcl_FindExecutable(nullptr), true);
   (void)tcl_ready;
   master_ = Tcl_CreateInterp();
+  net_.set_threads(tunables_.threads);
 }
 
 Registry::~Registry() {

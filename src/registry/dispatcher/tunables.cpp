@@ -1,6 +1,7 @@
 #include "asn/dispatcher/tunables.hpp"
 
 #include <cmath>
+#include <thread>
 
 #include "asn/network/params.hpp"
 
@@ -10,7 +11,7 @@ namespace {
 
 const char* const kNames[] = {"rate",         "lockstep",    "logging",         "log-flow-limit",
                               "ping-interval", "ping-timeout", "ping-misses", "eval-time-limit",
-                              nullptr};
+                              "threads",      nullptr};
 
 bool positive(std::string_view name, std::string_view text, bool allow_zero, double& out,
               std::string& err) {
@@ -38,6 +39,11 @@ bool seconds(std::string_view name, std::string_view text, double& out, std::str
 }  // namespace
 
 const char* const* tunable_names() { return kNames; }
+
+unsigned default_threads() {
+  const unsigned n = std::thread::hardware_concurrency();  // 0 when unknown
+  return n < 1 ? 1 : n > 64 ? 64 : n;
+}
 
 bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std::string& err) {
   double d = 0;
@@ -76,6 +82,13 @@ bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std
     } else {
       t.log_flow_limit = static_cast<std::uint64_t>(d);
     }
+  } else if (name == "threads") {
+    if (positive(name, value, false, d, err)) {
+      if (d != std::floor(d) || d > 64)
+        err = "threads must be a whole number from 1 to 64, not \"" + std::string(value) + "\"";
+      else
+        t.threads = static_cast<unsigned>(d);
+    }
   } else if (name == "ping-interval") {
     if (seconds(name, value, d, err)) t.ping_interval = d;
   } else if (name == "ping-timeout") {
@@ -106,6 +119,8 @@ bool get_tunable(const Tunables& t, std::string_view name, std::string& out) {
     out = t.logging == Logging::all ? "all" : t.logging == Logging::jsonl ? "jsonl" : "off";
   } else if (name == "log-flow-limit") {
     out = std::to_string(t.log_flow_limit);
+  } else if (name == "threads") {
+    out = std::to_string(t.threads);
   } else if (name == "ping-interval") {
     out = format_number(t.ping_interval);
   } else if (name == "ping-timeout") {

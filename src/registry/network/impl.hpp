@@ -10,12 +10,14 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
 
 #include "asn/network/network.hpp"
+#include "crew.hpp"
 #include "segments.hpp"
 
 namespace asn::net {
@@ -63,6 +65,21 @@ struct Owed {
   std::uint32_t stamp = 0;
   Id via = kNone;
   double amount = 0.0;
+};
+
+// One thread's part of the thesis step (spread_thesis.cpp): its skills,
+// and what they send, summed where no other thread writes; the lanes are
+// added up at the end of the step.
+struct alignas(64) Lane {  // a cache line of its own: two lanes never share one
+  Id lo = 0, hi = 0;               // its skills: slots [lo, hi)
+  Id plo = 0, phi = 0;             // its propositions, for adding up the shares
+  std::vector<double> in;          // flows to each skill from this lane's skills
+  std::vector<double> back;        // backward shares sent through each proposition
+  std::vector<Owed> owed;          // the conflicter pass's per-target sums
+  std::vector<std::uint32_t> prop_stamp;
+  std::vector<Id> touched;
+  std::uint32_t stamp_no = 0;
+  std::uint64_t visits = 0;
 };
 
 struct Prop {
@@ -123,14 +140,10 @@ struct Network::Impl {
   Segments<Ref> lists[4] = {Segments<Ref>(true), Segments<Ref>(true), Segments<Ref>(true),
                             Segments<Ref>(true)};
   std::vector<Id> sval;  // props[p].sensor_value, contiguous for the step's truth tests
-  // The thesis step's backward / forward shares sent through each
-  // proposition, summed while the skills are walked; zero between steps.
-  std::vector<double> share_back, share_fwd;
   // Per sensed proposition: what the state gives each true condition on it
   // before the division by the skill's #c (phi / #C(p), weighted); set at
   // the start of each thesis step.
   std::vector<double> state_in;
-  std::vector<std::uint32_t> prop_stamp;
   std::vector<std::string> values;
   std::unordered_map<std::uint64_t, Id> pv_ids;
   std::vector<PvCounts> pvs;
@@ -153,7 +166,15 @@ struct Network::Impl {
   // not true now; executable is computed from them at each step.
   std::vector<std::uint32_t> false_conds, open_effects;
 
-  // Scratch for the conflicter pass (per slot).
+  // The thesis step's lanes: one, or kLanes for a network of
+  // kParallelFrom skills or more, run by up to `threads` threads.
+  static constexpr std::size_t kParallelFrom = 2048;
+  static constexpr unsigned kLanes = 2;
+  unsigned threads = 1;
+  std::vector<Lane> lanes;
+  std::unique_ptr<Crew> crew;
+
+  // Scratch for the effects step's conflicter pass (per slot).
   std::vector<Owed> owed;
   std::vector<std::uint32_t> stamp2;
   std::vector<Id> touched;
@@ -182,8 +203,12 @@ struct Network::Impl {
   // --- the step (step.cpp, spread_thesis.cpp, spread_effects.cpp) ---
   void mark_executable();
   void spread_thesis(bool report);
+  double state_part(Id prop) const;
+  void weigh_state(unsigned lane);
   template <bool Report>
-  void spread_thesis_as();
+  void send_thesis(Lane& lane);
+  void add_up_shares(unsigned lane);
+  void gather_thesis(unsigned lane);
   void spread_effects(bool report);
   void emit(FlowKind kind, std::string_view from, Id to_slot, double amount,
             std::string_view via_name, std::string_view value) const;

@@ -36,10 +36,7 @@ Id Network::Impl::intern_prop(std::string_view name) {
   prop_ids.emplace(std::string(name), id);
   for (auto& l : lists) l.add({});
   sval.push_back(kNone);
-  share_back.push_back(0.0);
-  share_fwd.push_back(0.0);
   state_in.push_back(0.0);
-  prop_stamp.push_back(0);
   return id;
 }
 
@@ -101,11 +98,17 @@ const std::vector<Id>& Network::Impl::slots_in_order() const {
 
 void Network::Impl::reset_stamps_if_needed() {
   // Called between steps, so no stamp in use can be cleared.
-  if (stamp_no < 0x7fffffffu) return;
-  for (Owed& o : owed) o.stamp = 0;
-  std::fill(stamp2.begin(), stamp2.end(), 0);
-  std::fill(prop_stamp.begin(), prop_stamp.end(), 0);
-  stamp_no = 0;
+  if (stamp_no >= 0x7fffffffu) {
+    for (Owed& o : owed) o.stamp = 0;
+    std::fill(stamp2.begin(), stamp2.end(), 0);
+    stamp_no = 0;
+  }
+  for (Lane& l : lanes) {
+    if (l.stamp_no < 0x7fffffffu) continue;
+    for (Owed& o : l.owed) o.stamp = 0;
+    std::fill(l.prop_stamp.begin(), l.prop_stamp.end(), 0);
+    l.stamp_no = 0;
+  }
 }
 
 // A sensor's value changed: every entry on p whose truth flips learns it,
@@ -255,6 +258,16 @@ bool Network::all_goals_achieved() const {
     if (impl_->props[g.prop].sensor_value != g.value) return false;
   return true;
 }
+
+// --- threads -------------------------------------------------------------------
+
+Status Network::set_threads(unsigned n) {
+  if (n < 1 || n > 64) return Status::fail("threads must be 1 to 64, not " + std::to_string(n));
+  impl_->threads = n;
+  return Status::success();
+}
+
+unsigned Network::threads() const { return impl_->threads; }
 
 // --- parameters ----------------------------------------------------------------
 

@@ -99,8 +99,6 @@ Status Network::register_skill(const SkillSpec& spec) {
   m.open_effects.push_back(untrue(list[kEff]));
   m.executing.push_back(0);
   m.disabled.push_back(0);
-  m.owed.emplace_back();
-  m.stamp2.push_back(0);
   if (!m.order_dirty) m.order.push_back(slot);
   for (Observer* o : m.observers) o->on_register_skill(*this, spec.name);
   return Status::success();
@@ -183,8 +181,6 @@ Status Network::amputate(std::string_view name) {
   pop(m.open_effects);
   pop(m.executing);
   pop(m.disabled);
-  pop(m.owed);
-  pop(m.stamp2);
   m.order_dirty = true;
   for (Observer* o : m.observers) o->on_amputated(*this, gone);
   return Status::success();

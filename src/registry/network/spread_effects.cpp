@@ -13,6 +13,8 @@ void Network::Impl::spread_effects(bool report) {
   double* in = inc.data();
   const std::uint8_t* off = disabled.data();
   const Id n = static_cast<Id>(skills.size());
+  if (owed.size() < n) owed.resize(n);
+  if (stamp2.size() < n) stamp2.resize(n, 0);
   // Skills with an effect that undoes (p, v): any other value of p.
   auto undoers = [&](Id prop, Id pv) {
     return props[prop].effect_skills - (pv == kNone ? 0u : pvs[pv].single);

@@ -2,11 +2,15 @@
 // B): every link between skills goes through a proposition, whatever value
 // each entry gives it, and a skill may be linked to itself.
 //
-// One walk over each skill's conditions does its state input, its backward
-// shares and what it is owed by conflicters; backward and forward shares
-// are summed per proposition and handed out at the end. With Report (an
-// observer listens) every flow is also reported one by one, in the order
-// the 1991 log printed them: state, goals, then skill by skill.
+// The skills are cut into lanes, one per thread (one lane for a small
+// network, or when flows are reported). A lane walks its skills and sums
+// what they send into its own arrays: one walk over a skill's conditions
+// does its state input, its backward shares (summed per proposition, as
+// every add entry on it gets the same share) and what it is owed by
+// conflicters. Then the lanes' backward shares are added up, and each skill
+// takes its part of the shares of the propositions it adds. With Report
+// every flow is also reported, in the order the 1991 log printed them:
+// state, goals, then skill by skill.
 #include <algorithm>
 
 #include "impl.hpp"
@@ -14,34 +18,42 @@
 namespace asn::net {
 
 void Network::Impl::spread_thesis(bool report) {
-  if (report) spread_thesis_as<true>();
-  else spread_thesis_as<false>();
-}
-
-template <bool Report>
-void Network::Impl::spread_thesis_as() {
   const Params& P = params;
-  const double* a = act.data();
-  double* in = inc.data();
   const Id n = static_cast<Id>(skills.size());
-  std::uint64_t visits = 0;
+  const Id np = static_cast<Id>(props.size());
+  // The lanes depend on the network's size only, so every run of a network
+  // adds the same numbers in the same order, on one thread or several,
+  // observed or not: the results are the same to the last bit.
+  const unsigned K = n < kParallelFrom ? 1 : kLanes;
+  const unsigned T = report ? 1 : std::min(threads, K);
+  lanes.resize(K);
+  for (unsigned t = 0; t < K; ++t) {
+    Lane& L = lanes[t];
+    L.lo = static_cast<Id>(std::uint64_t{n} * t / K);
+    L.hi = static_cast<Id>(std::uint64_t{n} * (t + 1) / K);
+    L.plo = static_cast<Id>(std::uint64_t{np} * t / K);
+    L.phi = static_cast<Id>(std::uint64_t{np} * (t + 1) / K);
+    L.in.resize(n);
+    L.owed.resize(n);
+    L.back.resize(np);
+    L.prop_stamp.resize(np, 0);
+  }
 
-  // Input from the state: phi / #C(p) / #c_x per true condition, given in
-  // the walk below; the per-proposition part is worked out here.
-  for (Id p : sensors) {
-    const Prop& pr = props[p];
-    const auto C = lists[kCond].at(p);
-    visits += C.size();
-    if (C.empty()) continue;
-    state_in[p] = pr.sensor_weight * P.phi / static_cast<double>(C.size());
-    if constexpr (Report)
+  if (report) {
+    // The state's flows, reported first as the 1991 log did; the lanes'
+    // walk gives them.
+    for (Id p : sensors) {
+      const Prop& pr = props[p];
+      const auto C = lists[kCond].at(p);
       for (const Ref& r : C)
         if (r.value == pr.sensor_value)
-          emit(FlowKind::state, pr.name, r.slot, state_in[p] / r.n, pr.name, values[r.value]);
+          emit(FlowKind::state, pr.name, r.slot, state_part(p) / r.n, pr.name, values[r.value]);
+    }
   }
 
   // Goals feed every skill with exactly the goal on its add list; achieved
   // goals take from every skill with exactly the goal on its delete list.
+  const double* a = act.data();
   for (const Goal& g : goals) {
     const Prop& pr = props[g.prop];
     const PvCounts& c = pvs[g.pv];
@@ -50,35 +62,84 @@ void Network::Impl::spread_thesis_as() {
       for (const Ref& r : lists[kAdd].at(g.prop)) {
         if (r.value != g.value) continue;
         const double amt = base / r.n;
-        in[r.slot] += amt;
-        if constexpr (Report) emit(FlowKind::goal, pr.name, r.slot, amt, pr.name, values[g.value]);
+        inc[r.slot] += amt;
+        if (report) emit(FlowKind::goal, pr.name, r.slot, amt, pr.name, values[g.value]);
       }
-      visits += lists[kAdd].size(g.prop);
+      last_visits += lists[kAdd].size(g.prop);
     }
     if (c.del > 0 && pr.sensor_value == g.value) {
       const double base = g.weight * P.delta / c.del;
       for (const Ref& r : lists[kDel].at(g.prop)) {
         if (r.value != g.value) continue;
         const double amt = std::min(base / r.n, a[r.slot]);
-        in[r.slot] -= amt;
-        if constexpr (Report)
-          emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
+        inc[r.slot] -= amt;
+        if (report) emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
       }
-      visits += lists[kDel].size(g.prop);
+      last_visits += lists[kDel].size(g.prop);
     }
   }
 
+  // The skills' flows, lane by lane: on this thread, or one thread a lane.
+  if (T == 1) {
+    for (unsigned t = 0; t < K; ++t) weigh_state(t);
+    for (Lane& L : lanes) report ? send_thesis<true>(L) : send_thesis<false>(L);
+    for (unsigned t = 0; t < K; ++t) add_up_shares(t);
+    for (unsigned t = 0; t < K; ++t) gather_thesis(t);
+  } else {
+    if (!crew || crew->size() != T) crew = std::make_unique<Crew>(T);
+    crew->run([this](unsigned t) {
+      weigh_state(t);
+      crew->sync();
+      send_thesis<false>(lanes[t]);
+      crew->sync();
+      add_up_shares(t);
+      crew->sync();
+      gather_thesis(t);
+    });
+  }
+  for (const Lane& L : lanes) last_visits += L.visits;
+}
+
+// Input from the state: phi / #C(p) / #c_x per true condition, given in
+// the lanes' walk; the per-proposition part, phi / #C(p) weighted, is
+// worked out first, each lane taking its share of the sensors.
+double Network::Impl::state_part(Id p) const {
+  return props[p].sensor_weight * params.phi / static_cast<double>(lists[kCond].size(p));
+}
+
+void Network::Impl::weigh_state(unsigned t) {
+  const std::size_t T = lanes.size(), ns = sensors.size();
+  std::uint64_t visits = 0;
+  for (std::size_t i = ns * t / T; i < ns * (t + 1) / T; ++i) {
+    const Id p = sensors[i];
+    const std::size_t nc = lists[kCond].size(p);
+    visits += nc;
+    if (nc > 0) state_in[p] = state_part(p);
+  }
+  lanes[t].visits = visits;
+}
+
+template <bool Report>
+void Network::Impl::send_thesis(Lane& L) {
+  const Params& P = params;
+  const double* a = act.data();
+  double* in = L.in.data();
+  double* back = L.back.data();
+  std::fill(L.in.begin(), L.in.end(), 0.0);
+  std::fill(L.back.begin(), L.back.end(), 0.0);
+  std::uint64_t visits = L.visits;  // the state's, counted by weigh_state
+
   const double fwd = P.phi / P.gamma;
   const double con = P.delta / P.gamma;
-  for (Id x = 0; x < n; ++x) {
+  for (Id x = L.lo; x < L.hi; ++x) {
     const Skill& sx = skills[x];
     const double ax = a[x] * weight[x];
     const bool sends = ax > 0.0;
     // A zero-activation x owes nothing, but the 1991 log still printed its
     // conflicter pairs, so they are walked when someone listens.
     const bool owes = sends || Report;
-    const std::uint32_t st = owes ? next_stamp() : 0;
-    touched.clear();
+    const std::uint32_t st = owes ? ++L.stamp_no : 0;
+    L.touched.clear();
 
     const auto cond = list(x, kCond);
     double state = 0.0;
@@ -94,10 +155,10 @@ void Network::Impl::spread_thesis_as() {
         const double base = ax * con / static_cast<double>(D.size());
         for (const Ref& r : D) {
           if (r.slot == x) continue;
-          Owed& o = owed[r.slot];
+          Owed& o = L.owed[r.slot];
           if (o.stamp != st) {
             o = Owed{st, e.prop, 0.0};
-            touched.push_back(r.slot);
+            L.touched.push_back(r.slot);
           }
           o.amount += base / r.n;
         }
@@ -108,7 +169,7 @@ void Network::Impl::spread_thesis_as() {
         visits += A.size();
         if (A.empty()) continue;
         const double base = ax / static_cast<double>(A.size());
-        share_back[e.prop] += base;
+        back[e.prop] += base;
         if constexpr (Report)
           for (const Ref& r : A)
             emit(FlowKind::backward, sx.name, r.slot, base / r.n, props[e.prop].name,
@@ -118,19 +179,20 @@ void Network::Impl::spread_thesis_as() {
     if (state != 0.0) in[x] += state / static_cast<double>(cond.size());
 
     if (sends && executable[x]) {
-      // Forward: the same share to every condition entry on the proposition
-      // of a false add entry, divided by its own skill's #c when handed out.
+      // Forward: to every condition entry on the proposition of a false add
+      // entry (few skills are executable, so sent one by one).
       for (const Entry& e : list(x, kAdd)) {
         if (e.truth) continue;
         const auto C = lists[kCond].at(e.prop);
         visits += C.size();
         if (C.empty()) continue;
         const double base = ax * fwd / static_cast<double>(C.size());
-        share_fwd[e.prop] += base;
-        if constexpr (Report)
-          for (const Ref& r : C)
-            emit(FlowKind::forward, sx.name, r.slot, base / r.n, props[e.prop].name,
-                 values[e.value]);
+        for (const Ref& r : C) {
+          const double amt = base / r.n;
+          in[r.slot] += amt;
+          if constexpr (Report)
+            emit(FlowKind::forward, sx.name, r.slot, amt, props[e.prop].name, values[e.value]);
+        }
       }
     }
     if (sends && executing[x] && !sx.followers.empty()) {
@@ -145,38 +207,49 @@ void Network::Impl::spread_thesis_as() {
     }
 
     bool marked = false;
-    for (Id y : touched) {
+    for (Id y : L.touched) {
       // Maes' exception: a weaker x does not take from a y whose true
       // condition sits on a proposition x itself deletes.
       if (a[x] < a[y]) {
         if (!marked) {
-          for (const Entry& e : list(x, kDel)) prop_stamp[e.prop] = st;
+          for (const Entry& e : list(x, kDel)) L.prop_stamp[e.prop] = st;
           marked = true;
         }
         const auto cy = list(y, kCond);
         if (std::any_of(cy.begin(), cy.end(),
-                        [&](const Entry& e) { return prop_stamp[e.prop] == st && e.truth; }))
+                        [&](const Entry& e) { return L.prop_stamp[e.prop] == st && e.truth; }))
           continue;
       }
-      const double amt = std::min(owed[y].amount, a[y]);
+      const double amt = std::min(L.owed[y].amount, a[y]);
       in[y] -= amt;
-      if constexpr (Report) emit(FlowKind::conflicter, sx.name, y, amt, props[owed[y].via].name, {});
+      if constexpr (Report)
+        emit(FlowKind::conflicter, sx.name, y, amt, props[L.owed[y].via].name, {});
     }
   }
+  L.visits = visits;
+}
 
-  // Hand out the backward and forward shares summed above.
-  const Id props_n = static_cast<Id>(props.size());
-  for (Id p = 0; p < props_n; ++p) {
-    if (share_back[p] != 0.0) {
-      for (const Ref& r : lists[kAdd].at(p)) in[r.slot] += share_back[p] / r.n;
-      share_back[p] = 0.0;
-    }
-    if (share_fwd[p] != 0.0) {
-      for (const Ref& r : lists[kCond].at(p)) in[r.slot] += share_fwd[p] / r.n;
-      share_fwd[p] = 0.0;
-    }
+// Every lane's backward shares into lane 0's, for lane t's propositions.
+void Network::Impl::add_up_shares(unsigned t) {
+  double* back = lanes[0].back.data();
+  for (unsigned u = 1; u < lanes.size(); ++u)
+    for (Id p = lanes[t].plo; p < lanes[t].phi; ++p) back[p] += lanes[u].back[p];
+}
+
+// Lane t's skills take what every lane sent them, and their part of the
+// backward share of each proposition they add (lane 0 holds the sums).
+void Network::Impl::gather_thesis(unsigned t) {
+  const Lane& L = lanes[t];
+  const double* back = lanes[0].back.data();
+  for (Id x = L.lo; x < L.hi; ++x) {
+    double got = 0.0;
+    for (const Lane& M : lanes) got += M.in[x];
+    const auto add = list(x, kAdd);
+    double share = 0.0;
+    for (const Entry& e : add) share += back[e.prop];
+    if (share != 0.0) got += share / static_cast<double>(add.size());
+    inc[x] += got;
   }
-  last_visits += visits;
 }
 
 }  // namespace asn::net

@@ -25,6 +25,8 @@ void Network::Impl::mark_executable() {
 StepResult Network::step() {
   Impl& m = *impl_;
   const bool report = !m.observers.empty();
+  const bool flows = std::any_of(m.observers.begin(), m.observers.end(),
+                                 [](const Observer* o) { return o->wants_flows(); });
   const std::uint64_t number = m.step_no + 1;
   for (Observer* o : m.observers) o->on_step_begin(*this, number);
 
@@ -33,8 +35,8 @@ StepResult Network::step() {
   m.last_visits = 0;
   m.reset_stamps_if_needed();
   m.mark_executable();
-  if (m.params.semantics == Semantics::thesis) m.spread_thesis(report);
-  else m.spread_effects(report);
+  if (m.params.semantics == Semantics::thesis) m.spread_thesis(flows);
+  else m.spread_effects(flows);
   m.total_visits += m.last_visits;
 
   // a(t) = max(0, a(t-1) + flows): the "before decay" values.

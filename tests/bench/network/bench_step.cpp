@@ -24,6 +24,7 @@
 
 using asn::bench::NetworkSpec;
 using asn::bench::cpu_now;
+using asn::bench::wall_now;
 using asn::bench::median;
 using asn::bench::result;
 using asn::bench::ReferenceNetwork;
@@ -44,7 +45,8 @@ std::uint64_t no_visits(const ReferenceNetwork&) { return 0; }
 // Steps for about `budget` seconds; a selected skill completes in the next
 // step so selection keeps happening.
 template <class Net>
-Figures run(Net& net, double budget, std::uint64_t (*visits)(const Net&), int warm_up = 3) {
+Figures run(Net& net, double budget, std::uint64_t (*visits)(const Net&), int warm_up = 3,
+            double (*now)() = cpu_now) {
   std::string pending;
   for (int i = 0; i < warm_up; ++i) {
     if (!pending.empty()) net.complete(pending);
@@ -52,33 +54,35 @@ Figures run(Net& net, double budget, std::uint64_t (*visits)(const Net&), int wa
   }
   const std::uint64_t visits0 = visits(net);
   std::uint64_t steps = 0;
-  const double t0 = cpu_now();
+  const double t0 = now();
   double el = 0;
   bool slow = false;  // steps of over 50 us: read the clock after each
   do {
     if (!pending.empty()) net.complete(pending);
     pending = step_of(net);
     ++steps;
-    if (slow || (steps & 63) == 0 || steps < 64) el = cpu_now() - t0;
+    if (slow || (steps & 63) == 0 || steps < 64) el = now() - t0;
     if (steps == 1) slow = el > 50e-6;
   } while (el < budget);
-  el = cpu_now() - t0;
+  el = now() - t0;
   return {static_cast<double>(steps) / el,
           static_cast<double>(visits(net) - visits0) / static_cast<double>(steps)};
 }
 
 enum class Mode { off, jsonl_no_flows, jsonl };
 
-Figures median_run(const NetworkSpec& spec, Mode mode, double budget, int runs) {
+// threads > 1: the step shared by that many threads, timed by the wall clock.
+Figures median_run(const NetworkSpec& spec, Mode mode, double budget, int runs, unsigned threads = 1) {
   std::vector<double> sps;
   double vps = 0;
   std::FILE* null = std::fopen("/dev/null", "w");
   for (int i = 0; i < runs; ++i) {
     Network net;
+    net.set_threads(threads);
     asn::bench::build(net, spec);
     asn::logs::JsonlLog log(null, asn::logs::JsonlOptions{mode == Mode::jsonl});
     if (mode != Mode::off) net.add_observer(&log);
-    Figures f = run<Network>(net, budget, lib_visits);
+    Figures f = run<Network>(net, budget, lib_visits, 3, threads > 1 ? wall_now : cpu_now);
     sps.push_back(f.steps_per_s);
     vps = f.visits_per_step;
     if (mode != Mode::off) net.remove_observer(&log);
@@ -160,8 +164,9 @@ int main(int argc, char** argv) {
   }
   std::printf("bench-step: random networks have n skills over n propositions, 3 conditions,\n"
               "2 adds and 1 delete per skill (lists of 3 / 2 / 1 entries on average), a sensor\n"
-              "on every proposition, 3 goals; thesis semantics. Times are process CPU time,\n"
-              "medians of 5 runs. A link-visit is one (spreader, entry on a proposition's list)\n"
+              "on every proposition, 3 goals; thesis semantics. Times are process CPU time\n"
+              "(wall-clock time for the step shared by threads), medians of 5 runs (3 for\n"
+              "100,000 skills). A link-visit is one (spreader, entry on a proposition's list)\n"
               "pair processed. The reference is the naive transcription of the formulas.\n\n");
 
   if (only.empty()) check_agreement();
@@ -201,6 +206,23 @@ int main(int argc, char** argv) {
     result("step." + c.key + ".visits", off.visits_per_step);
     result("step." + c.key + ".ns_per_visit", ns);
     if (ref > 0) result("step." + c.key + ".reference", ref);
+  }
+
+  // The large networks' step shared by two threads (the machine's cores).
+  if (only.empty() || only == "10000" || only == "100000")
+    std::printf("\n%-16s %8s %20s %10s %12s\n", "network", "threads", "wall steps/s, off", "ns/visit",
+              "vs 1 thread");
+  for (const Case& c : cases) {
+    if (c.key != "10000" && c.key != "100000") continue;
+    if (!only.empty() && c.key != only) continue;
+    const int runs = c.key == "100000" ? 3 : 5;
+    Figures one = median_run(c.spec, Mode::off, c.budget, runs, 1);
+    Figures two = median_run(c.spec, Mode::off, c.budget, runs, 2);
+    const double ns = 1e9 / two.steps_per_s / two.visits_per_step;
+    std::printf("%-16s %8d %20.0f %10.2f %11.2fx\n", c.label.c_str(), 2, two.steps_per_s, ns,
+                two.steps_per_s / one.steps_per_s);
+    result("step." + c.key + ".threads2", two.steps_per_s);
+    result("step." + c.key + ".threads2_ns_per_visit", ns);
   }
 
   if (only.empty()) {

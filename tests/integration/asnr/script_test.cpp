@@ -1,4 +1,7 @@
 // asnr --script: the thesis' four logged runs, errors with file:line, --keep-going.
+#include <algorithm>
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include "support/process.hpp"
@@ -110,5 +113,55 @@ TEST_CASE("log-flow-limit: a step over it lists no flow in either log, and says 
     std::string s = dir.file("bad.tcl", std::string("ASNR-set log-flow-limit ") + bad + "\n");
     CHECK(asn::test::run_to_completion({asnr_bin(), "--script", s, "--log-dir", dir / "logs"}, &err) == 1);
     CHECK(err.find("bad.tcl:1: ASNR-set: log-flow-limit must be") != std::string::npos);
+  }
+}
+
+TEST_CASE("threads: a large network's step shared by two threads gives one thread's numbers, to the bit") {
+  TempDir dir;
+  // 2,100 skills (the step is shared from 2,048), spread with the logs off
+  // (so that no log wants flows), then one logged step to read the levels.
+  auto script = [&](const char* threads) {
+    return dir.file(std::string("t") + threads + ".tcl",
+                    std::string("ASNR-set threads ") + threads + "\n" +
+                        "if {[ASNR-get threads] != " + threads + "} { error \"get: [ASNR-get threads]\" }\n"
+                        "for {set i 0} {$i < 700} {incr i} { ASNR-register-sensor p$i [expr {$i % 3 ? \"T\" : \"F\"}] }\n"
+                        "ASNR-register-goal p1 F\n"
+                        "ASNR-register-goal p5 T\n"
+                        "for {set i 0} {$i < 2100} {incr i} {\n"
+                        "  ASNR-register-skill s$i [list [list p[expr {$i * 7 % 700}] T] [list p[expr {$i * 11 % 700}] F]] \\\n"
+                        "    [list [list p[expr {$i * 13 % 700}] T] [list p[expr {$i * 3 % 700}] F]] [list [list p[expr {$i * 17 % 700}] F]]\n"
+                        "}\n"
+                        "ASNR-set logging off\n"
+                        "ASNR-spread-for 30\n"
+                        "ASNR-set logging jsonl\n"
+                        "ASNR-spread-for 1\n");
+  };
+  std::string err;
+  for (const char* t : {"1", "2"}) {
+    INFO("threads " << t);
+    REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script(t), "--log-dir", dir / "logs",
+                                          "--name", std::string("t") + t}, &err) == 0);
+  }
+  auto one = step_records(dir / "logs/t1.jsonl"), two = step_records(dir / "logs/t2.jsonl");
+  REQUIRE(one.size() == 1);
+  REQUIRE(two.size() == 1);
+  const json& a = one.begin()->second;
+  const json& b = two.begin()->second;
+  CHECK(a["step"] == 31);
+  CHECK(a["selected"] == b["selected"]);
+  REQUIRE(a["before"].size() == 2100);
+  int active = 0;
+  for (auto& [name, level] : a["before"].items()) {
+    INFO(name);
+    const double x = level.get<double>(), y = b["before"][name].get<double>();
+    CHECK(x == y);  // the same sums in the same order, on one thread or two
+    active += x > 0;
+  }
+  CHECK(active > 100);  // the comparison means something
+
+  for (const char* bad : {"0", "65", "1.5", "all"}) {
+    std::string s = dir.file("bad.tcl", std::string("ASNR-set threads ") + bad + "\n");
+    CHECK(asn::test::run_to_completion({asnr_bin(), "--script", s, "--log-dir", dir / "logs"}, &err) == 1);
+    CHECK(err.find("bad.tcl:1: ASNR-set: threads must be") != std::string::npos);
   }
 }

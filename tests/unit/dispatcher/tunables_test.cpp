@@ -46,3 +46,21 @@ TEST_CASE("log-flow-limit: 10,000 by default, whole numbers from 0, refused othe
   for (const char* const* n = tunable_names(); *n; ++n) listed = listed || std::string(*n) == "log-flow-limit";
   CHECK(listed);
 }
+
+TEST_CASE("threads: the machine's cores by default, 1 to 64, refused otherwise") {
+  Tunables t;
+  std::string v, err;
+  REQUIRE(get_tunable(t, "threads", v));
+  CHECK(v == std::to_string(default_threads()));
+  CHECK(default_threads() >= 1);
+  CHECK(default_threads() <= 64);
+  CHECK(set_tunable(t, "threads", "2", err));
+  CHECK(err.empty());
+  CHECK(t.threads == 2);
+  for (const char* bad : {"0", "-1", "1.5", "65", "some", ""}) {
+    err.clear();
+    CHECK(set_tunable(t, "threads", bad, err));
+    CHECK(err.find("threads must be") != std::string::npos);
+    CHECK(t.threads == 2);
+  }
+}

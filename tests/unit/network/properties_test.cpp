@@ -1,5 +1,6 @@
 // Invariants on seeded random networks, in both semantics.
 #include <cmath>
+#include <map>
 #include <random>
 
 #include <catch2/catch.hpp>
@@ -200,5 +201,118 @@ TEST_CASE("random networks: heavy churn of strangers leaves the same network") {
         for (std::size_t i = 0; i < la.size(); ++i) REQUIRE(rel_close(la[i], lb[i], 1e-9));
       }
     }
+  }
+}
+
+TEST_CASE("random networks: sensor changes leave every entry's truth as a fresh network's") {
+  for (Semantics sem : {Semantics::thesis, Semantics::effects}) {
+    for (unsigned seed = 1; seed <= 8; ++seed) {
+      INFO("seed " << seed << " semantics " << asn::net::to_string(sem));
+      RandomNet r = random_net(seed, 40, 20);
+      Network a;
+      REQUIRE(a.set_semantics(sem).ok());
+      register_all(a, r);
+      // Many changes on a: new values, amputated sensors, sensors registered
+      // again, some with values no entry has.
+      std::mt19937 rng(seed);
+      std::map<std::string, std::string> now(r.sensors.begin(), r.sensors.end());
+      const char* vals[] = {"T", "F", "maybe"};
+      for (int i = 0; i < 300; ++i) {
+        const std::string p = "p" + std::to_string(rng() % 20);
+        const std::string v = vals[rng() % 3];
+        switch (rng() % 4) {
+          case 0:
+            if (now.count(p)) REQUIRE(a.amputate_sensor(p).ok());
+            now.erase(p);
+            break;
+          case 1:
+            REQUIRE(a.register_sensor(p, v).ok());
+            now[p] = v;
+            break;
+          default:
+            if (now.count(p)) {
+              REQUIRE(a.update_sensor(p, v).ok());
+              now[p] = v;
+            }
+        }
+      }
+      // b: the same skills, the final sensor values registered once.
+      Network b;
+      REQUIRE(b.set_semantics(sem).ok());
+      for (const auto& [p, v] : r.goals) b.register_goal(p, v);
+      for (const auto& s : r.skills) REQUIRE(b.register_skill(s).ok());
+      for (const auto& [p, v] : now) REQUIRE(b.register_sensor(p, v).ok());
+      for (int t = 0; t < 10; ++t) {
+        auto ra = a.step(), rb = b.step();
+        REQUIRE(ra.selected == rb.selected);
+        auto ia = a.skills(), ib = b.skills();
+        REQUIRE(ia.size() == ib.size());
+        for (std::size_t i = 0; i < ia.size(); ++i) {
+          INFO("skill " << ia[i].name);
+          REQUIRE(rel_close(ia[i].activation, ib[i].activation, 1e-9));
+          REQUIRE(ia[i].executable == ib[i].executable);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("random networks: the step shared by threads gives one thread's numbers, to the bit") {
+  struct Quiet : asn::net::Observer {
+    bool wants_flows() const override { return false; }
+    void on_step_end(const Network&, const asn::net::StepReport& r) override {
+      before.assign(r.before.begin(), r.before.end());
+    }
+    std::vector<asn::net::SkillLevel> before;
+  };
+  struct Listener : asn::net::Observer {
+    void on_flow(const Network&, const asn::net::Flow&) override { ++flows; }
+    std::uint64_t flows = 0;
+  };
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    INFO("seed " << seed);
+    // Big enough for the step to be shared (2,048 skills or more).
+    RandomNet r = random_net(seed, 2600, 900);
+    Network one, two, three, heard;
+    REQUIRE(two.set_threads(2).ok());
+    REQUIRE(three.set_threads(3).ok());
+    REQUIRE(heard.set_threads(2).ok());
+    CHECK_FALSE(one.set_threads(0).ok());
+    CHECK_FALSE(one.set_threads(65).ok());
+    CHECK(two.threads() == 2);
+    Quiet quiet;  // wants no flows, so `three` still shares its step
+    three.add_observer(&quiet);
+    Listener listener;  // wants every flow: `heard` steps on one thread
+    heard.add_observer(&listener);
+    Network* nets[] = {&one, &two, &three, &heard};
+    for (Network* n : nets) register_all(*n, r);
+    Script s1(seed), s2(seed), s3(seed), s4(seed);
+    Script* scripts[] = {&s1, &s2, &s3, &s4};
+    for (int t = 0; t < 40; ++t) {
+      for (int i = 0; i < 4; ++i) scripts[i]->between_steps(*nets[i], r);
+      if (t == 20)  // lanes resized: one skill fewer, then a new one
+        for (Network* n : nets) {
+          REQUIRE(n->amputate(r.skills[7].name).ok());
+          auto extra = r.skills[11];
+          extra.name = "extra";
+          REQUIRE(n->register_skill(extra).ok());
+        }
+      auto r1 = one.step();
+      for (Network* n : {&two, &three, &heard}) {
+        auto rn = n->step();
+        REQUIRE(rn.selected == r1.selected);
+        REQUIRE(rn.threshold == r1.threshold);
+        // (A listened-to step also walks the pairs of skills with nothing
+        // to send, for the log, and counts them.)
+        if (n != &heard) CHECK(n->last_step_link_visits() == one.last_step_link_visits());
+      }
+      // The same sums in the same order: equal, not merely close.
+      auto l1 = levels(one), l2 = levels(two), l3 = levels(three), l4 = levels(heard);
+      REQUIRE(l1 == l2);
+      REQUIRE(l1 == l3);
+      REQUIRE(l1 == l4);
+      REQUIRE(quiet.before.size() == l1.size());
+    }
+    CHECK(listener.flows > 0);
   }
 }

@@ -11,6 +11,9 @@ namespace asn::reg {
 
 enum class Logging { all, jsonl, off };
 
+// The machine's cores (at least 1, at most 64).
+unsigned default_threads();
+
 struct Tunables {
   double rate = 0.0;             // steps per second while spreading; 0 = as fast as possible
   bool lockstep = false;         // a step waits for every answer the previous one asked for
@@ -22,6 +25,9 @@ struct Tunables {
   double ping_timeout = 10.0;    // seconds an agent has to answer a message
   int ping_misses = 3;           // unanswered messages before an agent is amputated
   double eval_time_limit = 1.0;  // seconds one message's evaluation may take
+  // Threads sharing the step of a network of 2,048 skills or more while no
+  // log lists flows: the machine's cores, at most 64.
+  unsigned threads = default_threads();
 };
 
 // Sets a tunable by name. Returns false if `name` is not a tunable; sets

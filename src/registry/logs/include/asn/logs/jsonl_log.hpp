@@ -40,6 +40,7 @@ class JsonlLog : public asn::net::Observer {
 
   void on_step_begin(const asn::net::Network& net, std::uint64_t step) override;
   void on_flow(const asn::net::Network& net, const asn::net::Flow& flow) override;
+  bool wants_flows() const override { return opt_.flows; }
   void on_step_end(const asn::net::Network& net, const asn::net::StepReport& report) override;
 
   void on_register_sensor(const asn::net::Network& net, std::string_view proposition,

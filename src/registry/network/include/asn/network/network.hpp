@@ -137,6 +137,13 @@ class Network {
   // --- The step ------------------------------------------------------------
   StepResult step();
 
+  // Up to n threads (1 to 64) share the thesis step of a network of 2,048
+  // skills or more while no observer wants flows. The sums then come out in
+  // another order: the numbers agree with one thread's to about 1e-15
+  // relative. Default 1.
+  Status set_threads(unsigned n);
+  unsigned threads() const;
+
   // --- Queries -------------------------------------------------------------
   std::size_t skill_count() const;            // n
   std::uint64_t steps() const;                // the last completed step (0 before the first)

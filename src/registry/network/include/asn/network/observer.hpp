@@ -64,6 +64,9 @@ class Observer {
   // The step.
   virtual void on_step_begin(const Network& /*net*/, std::uint64_t /*step*/) {}
   virtual void on_flow(const Network& /*net*/, const Flow& /*flow*/) {}
+  // Whether on_flow is wanted. When no observer wants flows, the step
+  // computes them in bulk (the fast way) and reports only its begin and end.
+  virtual bool wants_flows() const { return true; }
   virtual void on_step_end(const Network& /*net*/, const StepReport& /*report*/) {}
 
   // Events between steps.

@@ -1,6 +1,7 @@
 // The skill network: sensors, goals and skills, the per-proposition lists
 // that link them, and one time step of spreading activation and selection
-// (algorithm.md). Pure: no I/O, no clock, no sockets; one thread.
+// (algorithm.md). Pure: no I/O, no clock, no sockets. One caller thread; a
+// large network's thesis step may use a second one (set_threads).
 //
 // Events (registrations, sensor values, completions, ...) are applied
 // between steps, in the order called, and take effect from the next step.

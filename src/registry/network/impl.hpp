@@ -165,6 +165,9 @@ struct Network::Impl {
   // Per slot: conditions not true now, and effects (add or delete entries)
   // not true now; executable is computed from them at each step.
   std::vector<std::uint32_t> false_conds, open_effects;
+  // Per slot: one bit per true condition's proposition (prop_bit), so the
+  // thesis step can rule out Maes' exception without reading the skill's list.
+  std::vector<std::uint64_t> true_bits;
 
   // The thesis step's lanes: one, or kLanes for a network of
   // kParallelFrom skills or more, run by up to `threads` threads.
@@ -193,6 +196,12 @@ struct Network::Impl {
   Id find_pv(Id prop, Id value) const;
   Id find_slot(std::string_view name) const;
   bool is_true(const Entry& e) const { return e.truth; }
+  static std::uint64_t prop_bit(Id prop) { return std::uint64_t{1} << (prop * 0x9E3779B1u >> 26); }
+  std::uint64_t bits_of_true(std::span<const Entry> conds) const {
+    std::uint64_t b = 0;
+    for (const Entry& e : conds) b |= e.truth ? prop_bit(e.prop) : 0;
+    return b;
+  }
   void sense(Id prop, Id value);  // a sensor's new value (kNone: none), entries updated
   std::span<Entry> list(Id slot, int k) { return entries[k].at(slot); }
   std::span<const Entry> list(Id slot, int k) const { return entries[k].at(slot); }

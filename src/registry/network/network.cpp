@@ -127,7 +127,10 @@ void Network::Impl::sense(Id p, Id v) {
       const bool now = r.value == v;
       for (Entry& e : list(r.slot, k))
         if (e.prop == p && e.pos == i) e.truth = now;
-      if (k == kCond) now ? --false_conds[r.slot] : ++false_conds[r.slot];
+      if (k == kCond) {
+        now ? --false_conds[r.slot] : ++false_conds[r.slot];
+        true_bits[r.slot] = bits_of_true(list(r.slot, kCond));
+      }
       if (k == kEff) now ? --open_effects[r.slot] : ++open_effects[r.slot];
     }
   }

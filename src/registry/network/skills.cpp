@@ -96,6 +96,7 @@ Status Network::register_skill(const SkillSpec& spec) {
     return static_cast<std::uint32_t>(std::count_if(l.begin(), l.end(), [](const Entry& e) { return !e.truth; }));
   };
   m.false_conds.push_back(untrue(list[kCond]));
+  m.true_bits.push_back(m.bits_of_true(list[kCond]));
   m.open_effects.push_back(untrue(list[kEff]));
   m.executing.push_back(0);
   m.disabled.push_back(0);
@@ -166,6 +167,7 @@ Status Network::amputate(std::string_view name) {
     move_one(m.weight);
     move_one(m.executable);
     move_one(m.false_conds);
+    move_one(m.true_bits);
     move_one(m.open_effects);
     move_one(m.executing);
     move_one(m.disabled);
@@ -178,6 +180,7 @@ Status Network::amputate(std::string_view name) {
   pop(m.weight);
   pop(m.executable);
   pop(m.false_conds);
+  pop(m.true_bits);
   pop(m.open_effects);
   pop(m.executing);
   pop(m.disabled);

@@ -140,10 +140,14 @@ void Network::Impl::spread_effects(bool report) {
       }
       last_visits += E.size();
     }
+    std::uint64_t eff_bits = 0;
+    if (!touched.empty())
+      for (const Entry& f : list(x, kEff)) eff_bits |= prop_bit(f.prop);
     for (Id y : touched) {
       // Maes' exception: a weaker x does not take from a y with a true
-      // condition that one of x's effects would undo.
-      if (a[x] < a[y]) {
+      // condition that one of x's effects would undo (the bits rule most y
+      // out without reading y's conditions).
+      if (a[x] < a[y] && (true_bits[y] & eff_bits) != 0) {
         const auto cy = list(y, kCond);
         const auto ex = list(x, kEff);
         bool guarded = std::any_of(cy.begin(), cy.end(), [&](const Entry& c) {

@@ -207,10 +207,14 @@ void Network::Impl::send_thesis(Lane& L) {
     }
 
     bool marked = false;
+    std::uint64_t del_bits = 0;
+    if (!L.touched.empty())
+      for (const Entry& e : list(x, kDel)) del_bits |= prop_bit(e.prop);
     for (Id y : L.touched) {
       // Maes' exception: a weaker x does not take from a y whose true
-      // condition sits on a proposition x itself deletes.
-      if (a[x] < a[y]) {
+      // condition sits on a proposition x itself deletes (the bits rule
+      // most y out without reading y's conditions).
+      if (a[x] < a[y] && (true_bits[y] & del_bits) != 0) {
         if (!marked) {
           for (const Entry& e : list(x, kDel)) L.prop_stamp[e.prop] = st;
           marked = true;

@@ -1,5 +1,6 @@
 // Parameters, refused events, followers, weights and the completion
 // formula, each on a small hand-computed case.
+#include <algorithm>
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -229,4 +230,50 @@ TEST_CASE("describe: the sensors' sk_c / sk_a / sk_d lists, skills, goals") {
   CHECK(net.describe_agent("door-is-open T").ok());
   CHECK(net.describe_agent("door-is-open").ok());
   CHECK_FALSE(net.describe_agent("window").ok());
+}
+
+TEST_CASE("Maes' exception: a weaker skill takes nothing from one whose true condition it deletes") {
+  // x needs p and deletes q; y needs q, deletes p and achieves the goal g,
+  // so from step 2 on y is the stronger. x's true p is owed by y (y deletes
+  // p), but y's true q is one x deletes: x takes nothing from y. y takes
+  // from x as usual. With q false, y's q is not true and x takes from y.
+  struct Conflicts : asn::net::Observer {
+    std::vector<std::pair<std::string, std::string>> pairs;
+    void on_flow(const Network&, const asn::net::Flow& f) override {
+      if (f.kind == asn::net::FlowKind::conflicter && f.amount > 0)
+        pairs.emplace_back(std::string(f.from), std::string(f.to));
+    }
+  };
+  for (auto sem : {asn::net::Semantics::thesis, asn::net::Semantics::effects}) {
+    INFO(asn::net::to_string(sem));
+    for (const char* q : {"T", "F"}) {
+      INFO("q " << q);
+      Network heard, silent;
+      Conflicts seen;
+      heard.add_observer(&seen);
+      for (Network* n : {&heard, &silent}) {
+        REQUIRE(n->set_semantics(sem).ok());
+        n->register_sensor("p", "T");
+        n->register_sensor("q", q);
+        n->register_sensor("g", "F");
+        n->register_goal("g", "T");
+        REQUIRE(n->register_skill({"x", {{"p", "T"}}, {{"r", "T"}}, {{"q", "F"}}, {}}).ok());
+        REQUIRE(n->register_skill({"y", {{"q", "T"}}, {{"g", "T"}}, {{"p", "F"}}, {}}).ok());
+        n->step();
+      }
+      seen.pairs.clear();
+      REQUIRE(*heard.activation("x") < *heard.activation("y"));
+      heard.step();
+      silent.step();
+      const bool x_takes = std::count(seen.pairs.begin(), seen.pairs.end(),
+                                      std::pair<std::string, std::string>{"x", "y"}) > 0;
+      const bool y_takes = std::count(seen.pairs.begin(), seen.pairs.end(),
+                                      std::pair<std::string, std::string>{"y", "x"}) > 0;
+      CHECK(x_takes == (std::string(q) == "F"));
+      CHECK(y_takes == (std::string(q) == "T"));
+      // The silent step computes the same numbers.
+      CHECK(*heard.activation("x") == *silent.activation("x"));
+      CHECK(*heard.activation("y") == *silent.activation("y"));
+    }
+  }
 }

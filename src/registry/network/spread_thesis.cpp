@@ -2,9 +2,9 @@
 // B): every link between skills goes through a proposition, whatever value
 // each entry gives it, and a skill may be linked to itself.
 //
-// The skills are cut into lanes, one per thread (one lane for a small
-// network, or when flows are reported). A lane walks its skills and sums
-// what they send into its own arrays: one walk over a skill's conditions
+// The skills of a large network are cut into two lanes (one for a small
+// network), which two threads can run at once. A lane walks its skills
+// and sums what they send into its own arrays: one walk over a skill's conditions
 // does its state input, its backward shares (summed per proposition, as
 // every add entry on it gets the same share) and what it is owed by
 // conflicters. Then the lanes' backward shares are added up, and each skill
@@ -108,9 +108,9 @@ double Network::Impl::state_part(Id p) const {
 }
 
 void Network::Impl::weigh_state(unsigned t) {
-  const std::size_t T = lanes.size(), ns = sensors.size();
+  const std::size_t K = lanes.size(), ns = sensors.size();
   std::uint64_t visits = 0;
-  for (std::size_t i = ns * t / T; i < ns * (t + 1) / T; ++i) {
+  for (std::size_t i = ns * t / K; i < ns * (t + 1) / K; ++i) {
     const Id p = sensors[i];
     const std::size_t nc = lists[kCond].size(p);
     visits += nc;

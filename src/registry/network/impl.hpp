@@ -69,7 +69,8 @@ struct Owed {
 
 // One thread's part of the thesis step (spread_thesis.cpp): its skills,
 // and what they send, summed where no other thread writes; the lanes are
-// added up at the end of the step.
+// added up at the end of the step. The effects step, on one thread, uses
+// lane 0's scratch.
 struct alignas(64) Lane {  // a cache line of its own: two lanes never share one
   Id lo = 0, hi = 0;               // its skills: slots [lo, hi)
   Id plo = 0, phi = 0;             // its propositions, for adding up the shares
@@ -77,9 +78,11 @@ struct alignas(64) Lane {  // a cache line of its own: two lanes never share one
   std::vector<double> back;        // backward shares sent through each proposition
   std::vector<Owed> owed;          // the conflicter pass's per-target sums
   std::vector<std::uint32_t> prop_stamp;
+  std::vector<std::uint32_t> slot_stamp;  // effects: each skill once per condition
   std::vector<Id> touched;
   std::uint32_t stamp_no = 0;
   std::uint64_t visits = 0;
+  std::uint32_t next_stamp() { return ++stamp_no; }
 };
 
 struct Prop {
@@ -139,7 +142,6 @@ struct Network::Impl {
   // C(p), A(p), D(p), E(p) (effects: distinct per skill), by proposition.
   Segments<Ref> lists[4] = {Segments<Ref>(true), Segments<Ref>(true), Segments<Ref>(true),
                             Segments<Ref>(true)};
-  std::vector<Id> sval;  // props[p].sensor_value, contiguous for the step's truth tests
   // Per sensed proposition: what the state gives each true condition on it
   // before the division by the skill's #c (phi / #C(p), weighted); set at
   // the start of each thesis step.
@@ -177,12 +179,6 @@ struct Network::Impl {
   std::vector<Lane> lanes;
   std::unique_ptr<Crew> crew;
 
-  // Scratch for the effects step's conflicter pass (per slot).
-  std::vector<Owed> owed;
-  std::vector<std::uint32_t> stamp2;
-  std::vector<Id> touched;
-  std::uint32_t stamp_no = 0;
-
   // Slots in registration order, rebuilt lazily after an amputation.
   mutable std::vector<Id> order;
   mutable bool order_dirty = false;
@@ -206,11 +202,11 @@ struct Network::Impl {
   std::span<Entry> list(Id slot, int k) { return entries[k].at(slot); }
   std::span<const Entry> list(Id slot, int k) const { return entries[k].at(slot); }
   const std::vector<Id>& slots_in_order() const;
-  std::uint32_t next_stamp() { return ++stamp_no; }
   void reset_stamps_if_needed();
 
   // --- the step (step.cpp, spread_thesis.cpp, spread_effects.cpp) ---
   void mark_executable();
+  void lay_lanes(unsigned count);  // `count` lanes, sized for the network
   void spread_thesis(bool report);
   double state_part(Id prop) const;
   void weigh_state(unsigned lane);

@@ -35,7 +35,6 @@ Id Network::Impl::intern_prop(std::string_view name) {
   props.back().name = std::string(name);
   prop_ids.emplace(std::string(name), id);
   for (auto& l : lists) l.add({});
-  sval.push_back(kNone);
   state_in.push_back(0.0);
   return id;
 }
@@ -98,15 +97,11 @@ const std::vector<Id>& Network::Impl::slots_in_order() const {
 
 void Network::Impl::reset_stamps_if_needed() {
   // Called between steps, so no stamp in use can be cleared.
-  if (stamp_no >= 0x7fffffffu) {
-    for (Owed& o : owed) o.stamp = 0;
-    std::fill(stamp2.begin(), stamp2.end(), 0);
-    stamp_no = 0;
-  }
   for (Lane& l : lanes) {
     if (l.stamp_no < 0x7fffffffu) continue;
     for (Owed& o : l.owed) o.stamp = 0;
     std::fill(l.prop_stamp.begin(), l.prop_stamp.end(), 0);
+    std::fill(l.slot_stamp.begin(), l.slot_stamp.end(), 0);
     l.stamp_no = 0;
   }
 }
@@ -114,10 +109,9 @@ void Network::Impl::reset_stamps_if_needed() {
 // A sensor's value changed: every entry on p whose truth flips learns it,
 // and its skill's counts follow, so the step never looks the value up.
 void Network::Impl::sense(Id p, Id v) {
-  const Id old = sval[p];
+  const Id old = props[p].sensor_value;
   props[p].sensor_value = v;
   props[p].sensor_pv = v == kNone ? kNone : find_pv(p, v);
-  sval[p] = v;
   if (old == v) return;
   for (int k = 0; k < 4; ++k) {
     const auto pl = lists[k].at(p);

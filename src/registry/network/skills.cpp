@@ -56,7 +56,7 @@ Status Network::register_skill(const SkillSpec& spec) {
       auto& l = list[k];
       if (std::any_of(l.begin(), l.end(), [&](const Entry& x) { return x.prop == p && x.value == v; }))
         continue;
-      l.push_back(Entry{p, v, m.intern_pv(p, v), 0, m.sval[p] == v});
+      l.push_back(Entry{p, v, m.intern_pv(p, v), 0, m.props[p].sensor_value == v});
     }
   // Effects: add and delete entries together, distinct.
   for (int k = kAdd; k <= kDel; ++k)

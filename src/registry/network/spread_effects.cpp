@@ -13,8 +13,13 @@ void Network::Impl::spread_effects(bool report) {
   double* in = inc.data();
   const std::uint8_t* off = disabled.data();
   const Id n = static_cast<Id>(skills.size());
-  if (owed.size() < n) owed.resize(n);
-  if (stamp2.size() < n) stamp2.resize(n, 0);
+  // One thread: lane 0's scratch, with a second per-slot stamp.
+  lay_lanes(1);
+  Lane& L = lanes[0];
+  L.slot_stamp.resize(n, 0);
+  std::vector<Owed>& owed = L.owed;
+  std::vector<Id>& touched = L.touched;
+  std::uint32_t* stamp2 = L.slot_stamp.data();
   // Skills with an effect that undoes (p, v): any other value of p.
   auto undoers = [&](Id prop, Id pv) {
     return props[prop].effect_skills - (pv == kNone ? 0u : pvs[pv].single);
@@ -52,7 +57,7 @@ void Network::Impl::spread_effects(bool report) {
       const std::uint32_t u = undoers(g.prop, g.pv);
       if (u == 0) continue;
       const double base = g.weight * P.delta / u;
-      const std::uint32_t st = next_stamp();
+      const std::uint32_t st = L.next_stamp();
       for (const Ref& r : E) {
         if (r.value == g.value || off[r.slot] || owed[r.slot].stamp == st) continue;
         owed[r.slot].stamp = st;
@@ -118,7 +123,7 @@ void Network::Impl::spread_effects(bool report) {
 
     // Conflicters: each true condition j of x is owed by every other skill
     // with an effect undoing j (once per j and skill); clamped per pair.
-    const std::uint32_t st = next_stamp();
+    const std::uint32_t st = L.next_stamp();
     touched.clear();
     for (const Entry& e : list(x, kCond)) {
       if (!is_true(e)) continue;
@@ -126,7 +131,7 @@ void Network::Impl::spread_effects(bool report) {
       if (u == 0) continue;
       const auto E = lists[kEff].at(e.prop);
       const double base = ax * con / u;
-      const std::uint32_t st2 = next_stamp();
+      const std::uint32_t st2 = L.next_stamp();
       for (const Ref& r : E) {
         const Id y = r.slot;
         if (r.value == e.value || y == x || off[y] || stamp2[y] == st2) continue;

@@ -17,15 +17,9 @@
 
 namespace asn::net {
 
-void Network::Impl::spread_thesis(bool report) {
-  const Params& P = params;
+void Network::Impl::lay_lanes(unsigned K) {
   const Id n = static_cast<Id>(skills.size());
   const Id np = static_cast<Id>(props.size());
-  // The lanes depend on the network's size only, so every run of a network
-  // adds the same numbers in the same order, on one thread or several,
-  // observed or not: the results are the same to the last bit.
-  const unsigned K = n < kParallelFrom ? 1 : kLanes;
-  const unsigned T = report ? 1 : std::min(threads, K);
   lanes.resize(K);
   for (unsigned t = 0; t < K; ++t) {
     Lane& L = lanes[t];
@@ -38,6 +32,17 @@ void Network::Impl::spread_thesis(bool report) {
     L.back.resize(np);
     L.prop_stamp.resize(np, 0);
   }
+}
+
+void Network::Impl::spread_thesis(bool report) {
+  const Params& P = params;
+  const Id n = static_cast<Id>(skills.size());
+  // The lanes depend on the network's size only, so every run of a network
+  // adds the same numbers in the same order, on one thread or several,
+  // observed or not: the results are the same to the last bit.
+  const unsigned K = n < kParallelFrom ? 1 : kLanes;
+  const unsigned T = report ? 1 : std::min(threads, K);
+  lay_lanes(K);
 
   if (report) {
     // The state's flows, reported first as the 1991 log did; the lanes'
@@ -138,7 +143,7 @@ void Network::Impl::send_thesis(Lane& L) {
     // A zero-activation x owes nothing, but the 1991 log still printed its
     // conflicter pairs, so they are walked when someone listens.
     const bool owes = sends || Report;
-    const std::uint32_t st = owes ? ++L.stamp_no : 0;
+    const std::uint32_t st = owes ? L.next_stamp() : 0;
     L.touched.clear();
 
     const auto cond = list(x, kCond);

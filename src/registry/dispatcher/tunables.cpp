@@ -25,6 +25,16 @@ bool positive(std::string_view name, std::string_view text, bool allow_zero, dou
   return true;
 }
 
+// A whole number: first as positive() has it, then at most `most`; `range`
+// is how the error puts it ("from 1 to 64").
+bool whole(std::string_view name, std::string_view text, bool allow_zero, double most,
+           const char* range, double& out, std::string& err) {
+  if (!positive(name, text, allow_zero, out, err)) return false;
+  if (out == std::floor(out) && out <= most) return true;
+  err = std::string(name) + " must be a whole number " + range + ", not \"" + std::string(text) + "\"";
+  return false;
+}
+
 // Seconds become clock durations and timer deadlines: past a day they would
 // overflow the clock's arithmetic, and nobody means them.
 constexpr double kMaxSeconds = 86400;
@@ -75,20 +85,10 @@ bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std
   } else if (name == "log-flow-limit") {
     // Whole numbers up to a billion: more flows than that in one step would
     // not fit in memory anyway.
-    if (!positive(name, value, true, d, err)) {
-    } else if (d != std::floor(d) || d > 1e9) {
-      err = "log-flow-limit must be a whole number from 0 (no limit) to 1000000000, not \"" +
-            std::string(value) + "\"";
-    } else {
+    if (whole(name, value, true, 1e9, "from 0 (no limit) to 1000000000", d, err))
       t.log_flow_limit = static_cast<std::uint64_t>(d);
-    }
   } else if (name == "threads") {
-    if (positive(name, value, false, d, err)) {
-      if (d != std::floor(d) || d > 64)
-        err = "threads must be a whole number from 1 to 64, not \"" + std::string(value) + "\"";
-      else
-        t.threads = static_cast<unsigned>(d);
-    }
+    if (whole(name, value, false, 64, "from 1 to 64", d, err)) t.threads = static_cast<unsigned>(d);
   } else if (name == "ping-interval") {
     if (seconds(name, value, d, err)) t.ping_interval = d;
   } else if (name == "ping-timeout") {
@@ -96,13 +96,7 @@ bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std
   } else if (name == "eval-time-limit") {
     if (seconds(name, value, d, err)) t.eval_time_limit = d;
   } else if (name == "ping-misses") {
-    if (positive(name, value, false, d, err)) {
-      if (d != std::floor(d) || d > 1000000) {
-        err = "ping-misses must be a whole number >= 1, not \"" + std::string(value) + "\"";
-      } else {
-        t.ping_misses = static_cast<int>(d);
-      }
-    }
+    if (whole(name, value, false, 1000000, ">= 1", d, err)) t.ping_misses = static_cast<int>(d);
   } else {
     return false;
   }

@@ -218,8 +218,9 @@ void Network::Impl::send_thesis(Lane& L) {
     for (Id y : L.touched) {
       // Maes' exception: a weaker x does not take from a y whose true
       // condition sits on a proposition x itself deletes (the bits rule
-      // most y out without reading y's conditions).
-      if (a[x] < a[y] && (true_bits[y] & del_bits) != 0) {
+      // most y out without reading y's conditions). & rather than &&: the
+      // comparison alone is a coin toss, the two together are rarely true.
+      if ((a[x] < a[y]) & ((true_bits[y] & del_bits) != 0)) {
         if (!marked) {
           for (const Entry& e : list(x, kDel)) L.prop_stamp[e.prop] = st;
           marked = true;

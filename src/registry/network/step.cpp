@@ -17,9 +17,10 @@ void Network::Impl::emit(FlowKind kind, std::string_view from, Id to_slot, doubl
 // change (a skill that can change nothing is not executable). The counts
 // are kept by the sensor events (Impl::sense).
 void Network::Impl::mark_executable() {
-  const bool effects = params.semantics == Semantics::effects;
+  // Written without && so the loop has no branch to mispredict.
+  const std::uint8_t thesis = params.semantics == Semantics::thesis;
   for (Id x = 0; x < skills.size(); ++x)
-    executable[x] = false_conds[x] == 0 && (!effects || open_effects[x] > 0);
+    executable[x] = (false_conds[x] == 0) & (thesis | (open_effects[x] > 0));
 }
 
 StepResult Network::step() {

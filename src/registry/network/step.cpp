@@ -17,10 +17,15 @@ void Network::Impl::emit(FlowKind kind, std::string_view from, Id to_slot, doubl
 // change (a skill that can change nothing is not executable). The counts
 // are kept by the sensor events (Impl::sense).
 void Network::Impl::mark_executable() {
-  // Written without && so the loop has no branch to mispredict.
+  // Written without && so the loop has no branch to mispredict, and on
+  // local pointers: a byte store may alias anything, so the vectors would
+  // be read again at every skill.
   const std::uint8_t thesis = params.semantics == Semantics::thesis;
-  for (Id x = 0; x < skills.size(); ++x)
-    executable[x] = (false_conds[x] == 0) & (thesis | (open_effects[x] > 0));
+  const std::uint32_t* fc = false_conds.data();
+  const std::uint32_t* oe = open_effects.data();
+  std::uint8_t* ex = executable.data();
+  const std::size_t n = skills.size();
+  for (std::size_t x = 0; x < n; ++x) ex[x] = (fc[x] == 0) & (thesis | (oe[x] > 0));
 }
 
 StepResult Network::step() {

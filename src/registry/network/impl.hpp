@@ -143,9 +143,14 @@ struct Network::Impl {
   Segments<Ref> lists[4] = {Segments<Ref>(true), Segments<Ref>(true), Segments<Ref>(true),
                             Segments<Ref>(true)};
   // Per sensed proposition: what the state gives each true condition on it
-  // before the division by the skill's #c (phi / #C(p), weighted); set at
-  // the start of each thesis step.
+  // before the division by the skill's #c (phi / #C(p), weighted). Worked
+  // out again (weigh_state) only when phi or state_version has moved:
+  // state_version is bumped by every change to the sensors, their weights
+  // or the condition lists; a sensor's new value changes none of it.
   std::vector<double> state_in;
+  std::uint64_t state_version = 1, state_weighed = 0;
+  double state_phi = 0.0;
+  std::uint64_t state_visits = 0;  // the state's link-visits per step
   std::vector<std::string> values;
   std::unordered_map<std::uint64_t, Id> pv_ids;
   std::vector<PvCounts> pvs;
@@ -209,7 +214,7 @@ struct Network::Impl {
   void lay_lanes(unsigned count);  // `count` lanes, sized for the network
   void spread_thesis(bool report);
   double state_part(Id prop) const;
-  void weigh_state(unsigned lane);
+  void weigh_state();
   template <bool Report>
   void send_thesis(Lane& lane);
   void add_up_shares(unsigned lane);

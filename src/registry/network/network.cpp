@@ -162,6 +162,7 @@ Status Network::register_sensor(std::string_view proposition, std::string_view v
     m.sensors.push_back(p);
   }
   m.sense(p, m.intern_value(value));
+  ++m.state_version;
   for (Observer* o : m.observers) o->on_register_sensor(*this, proposition, value);
   return Status::success();
 }
@@ -187,6 +188,7 @@ Status Network::amputate_sensor(std::string_view proposition) {
   m.sense(p, kNone);
   pr.sensor_weight = 1.0;
   m.sensors.erase(std::find(m.sensors.begin(), m.sensors.end(), p));
+  ++m.state_version;
   for (Observer* o : m.observers) o->on_amputate_sensor(*this, proposition);
   return Status::success();
 }
@@ -199,6 +201,7 @@ Status Network::set_sensor_weight(std::string_view proposition, double w) {
   if (!std::isfinite(w) || w < 0)
     return Status::fail("a weight must be a finite number >= 0, not " + format_number(w));
   m.props[p].sensor_weight = w;
+  ++m.state_version;
   for (Observer* o : m.observers) o->on_weight(*this, "sensor", proposition, w);
   return Status::success();
 }

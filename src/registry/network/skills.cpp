@@ -72,6 +72,7 @@ Status Network::register_skill(const SkillSpec& spec) {
       m.lists[k].push(e.prop, Ref{slot, e.value, static_cast<std::uint32_t>(list[k].size())});
       ++counter(m.pvs[e.pv], k);
     }
+  ++m.state_version;  // the condition lists grew
   // Per proposition: does this skill have effects on it, and only one?
   const auto& eff = list[kEff];
   for (Id i = 0; i < eff.size(); ++i) {
@@ -137,6 +138,7 @@ Status Network::amputate(std::string_view name) {
       }
       m.lists[k].pop(e.prop);
     }
+  ++m.state_version;  // the condition lists shrank
   // Follower links at either end.
   for (auto& [to, w] : sk.followers) {
     (void)w;

@@ -85,16 +85,15 @@ void Network::Impl::spread_thesis(bool report) {
   }
 
   // The skills' flows, lane by lane: on this thread, or one thread a lane.
+  if (state_weighed != state_version || state_phi != P.phi) weigh_state();
+  last_visits += state_visits;
   if (T == 1) {
-    for (unsigned t = 0; t < K; ++t) weigh_state(t);
     for (Lane& L : lanes) report ? send_thesis<true>(L) : send_thesis<false>(L);
     for (unsigned t = 0; t < K; ++t) add_up_shares(t);
     for (unsigned t = 0; t < K; ++t) gather_thesis(t);
   } else {
     if (!crew || crew->size() != T) crew = std::make_unique<Crew>(T);
     crew->run([this](unsigned t) {
-      weigh_state(t);
-      crew->sync();
       send_thesis<false>(lanes[t]);
       crew->sync();
       add_up_shares(t);
@@ -107,21 +106,21 @@ void Network::Impl::spread_thesis(bool report) {
 
 // Input from the state: phi / #C(p) / #c_x per true condition, given in
 // the lanes' walk; the per-proposition part, phi / #C(p) weighted, is
-// worked out first, each lane taking its share of the sensors.
+// worked out beforehand, and kept while nothing it depends on changes.
 double Network::Impl::state_part(Id p) const {
   return props[p].sensor_weight * params.phi / static_cast<double>(lists[kCond].size(p));
 }
 
-void Network::Impl::weigh_state(unsigned t) {
-  const std::size_t K = lanes.size(), ns = sensors.size();
+void Network::Impl::weigh_state() {
   std::uint64_t visits = 0;
-  for (std::size_t i = ns * t / K; i < ns * (t + 1) / K; ++i) {
-    const Id p = sensors[i];
+  for (Id p : sensors) {
     const std::size_t nc = lists[kCond].size(p);
     visits += nc;
     if (nc > 0) state_in[p] = state_part(p);
   }
-  lanes[t].visits = visits;
+  state_visits = visits;
+  state_weighed = state_version;
+  state_phi = params.phi;
 }
 
 template <bool Report>
@@ -132,7 +131,7 @@ void Network::Impl::send_thesis(Lane& L) {
   double* back = L.back.data();
   std::fill(L.in.begin(), L.in.end(), 0.0);
   std::fill(L.back.begin(), L.back.end(), 0.0);
-  std::uint64_t visits = L.visits;  // the state's, counted by weigh_state
+  std::uint64_t visits = 0;
 
   const double fwd = P.phi / P.gamma;
   const double con = P.delta / P.gamma;

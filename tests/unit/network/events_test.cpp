@@ -277,3 +277,43 @@ TEST_CASE("Maes' exception: a weaker skill takes nothing from one whose true con
     }
   }
 }
+
+TEST_CASE("the state's input follows every change made between steps") {
+  // No observer: the silent step, which keeps the state's shares between
+  // steps. a has one condition, p, and nothing else sends it anything, so
+  // each step adds exactly phi * w(p) / #C(p) / #c_a to it (no decay).
+  Network net;
+  REQUIRE(net.set("pi", "1e9").ok());
+  REQUIRE(net.register_sensor("p", "T").ok());
+  REQUIRE(net.register_skill({"a", {{"p", "T"}}, {{"q", "T"}}, {}, {}}).ok());
+  double before = 0;
+  auto gained = [&] {
+    net.step();
+    const double now = *net.activation("a");
+    const double g = now - before;
+    before = now;
+    return g;
+  };
+  CHECK(gained() == Approx(20));  // phi 20 / #C(p) 1 / #c 1
+  CHECK(gained() == Approx(20));
+  REQUIRE(net.set("phi", "40").ok());
+  CHECK(gained() == Approx(40));
+  REQUIRE(net.set_sensor_weight("p", 2).ok());
+  CHECK(gained() == Approx(80));
+  // A second skill on p halves a's share; b sends a nothing (its add list
+  // is not a's condition, and neither deletes anything).
+  REQUIRE(net.register_skill({"b", {{"p", "T"}}, {{"r", "T"}}, {}, {}}).ok());
+  CHECK(gained() == Approx(40));
+  REQUIRE(net.amputate("b").ok());
+  CHECK(gained() == Approx(80));
+  REQUIRE(net.amputate_sensor("p").ok());
+  CHECK(gained() == Approx(0));
+  // Registered again: weight 1, phi still 40.
+  REQUIRE(net.register_sensor("p", "T").ok());
+  CHECK(gained() == Approx(40));
+  // A sensor's new value changes the truth, not the shares.
+  REQUIRE(net.update_sensor("p", "F").ok());
+  CHECK(gained() == Approx(0));
+  REQUIRE(net.update_sensor("p", "T").ok());
+  CHECK(gained() == Approx(40));
+}

@@ -134,9 +134,10 @@ void JsonlLog::on_step_end(const asn::net::Network&, const asn::net::StepReport&
   if (!opt_.flows) {
     l += "}\n";
     sink_.lines(l);
-  } else if (opt_.flow_limit != 0 && flow_count_ > opt_.flow_limit) {
+  } else if (opt_.flow_limit != 0 && r.flows > opt_.flow_limit) {
+    // The network's count: over every limit, the flows were counted, not heard.
     l += ",\"flows_omitted\":";
-    append_uint(l, flow_count_);
+    append_uint(l, r.flows);
     l += ",\"flow_limit\":";
     append_uint(l, opt_.flow_limit);
     l += "}\n";

@@ -158,7 +158,8 @@ void TextLog::flows_omitted(std::uint64_t count, std::uint64_t limit) {
 }
 
 void TextLog::on_step_end(const asn::net::Network&, const asn::net::StepReport& r) {
-  if (flow_limit_ != 0 && flow_count_ > flow_limit_) flows_omitted(flow_count_, flow_limit_);
+  // The network's count: over every limit, the flows were counted, not heard.
+  if (flow_limit_ != 0 && r.flows > flow_limit_) flows_omitted(r.flows, flow_limit_);
   // The header and the flows (held until the limit was known), then the
   // levels, which go out in pieces for a large network.
   sink_.put(step_);

@@ -60,6 +60,11 @@ struct Entry {
 
 enum ListKind { kCond = 0, kAdd = 1, kDel = 2, kEff = 3 };
 
+// How a thesis step treats its flows: not at all, counted only (the
+// numbers of a silent step, and how many flows a reporting step would
+// report), or each reported to the observers.
+enum class Pass { silent, count, report };
+
 // Per-slot scratch of the conflicter pass, together so one miss fetches all.
 struct Owed {
   std::uint32_t stamp = 0;
@@ -82,6 +87,7 @@ struct alignas(64) Lane {  // a cache line of its own: two lanes never share one
   std::vector<Id> touched;
   std::uint32_t stamp_no = 0;
   std::uint64_t visits = 0;
+  std::uint64_t flows = 0;  // counted by Pass::count
   std::uint32_t next_stamp() { return ++stamp_no; }
 };
 
@@ -129,6 +135,7 @@ struct Network::Impl {
   std::uint64_t next_id = 1;
   std::uint64_t last_visits = 0;
   std::uint64_t total_visits = 0;
+  std::uint64_t flows = 0;  // this step's flows, reported (emit) or counted
   // The registry's sequence of selections, as needed for `cur`.
   std::uint64_t last_selected = 0;
   int run_length = 0;
@@ -212,16 +219,16 @@ struct Network::Impl {
   // --- the step (step.cpp, spread_thesis.cpp, spread_effects.cpp) ---
   void mark_executable();
   void lay_lanes(unsigned count);  // `count` lanes, sized for the network
-  void spread_thesis(bool report);
+  void spread_thesis(Pass pass);
   double state_part(Id prop) const;
   void weigh_state();
-  template <bool Report>
+  template <Pass P>
   void send_thesis(Lane& lane);
   void add_up_shares(unsigned lane);
   void gather_thesis(unsigned lane);
   void spread_effects(bool report);
   void emit(FlowKind kind, std::string_view from, Id to_slot, double amount,
-            std::string_view via_name, std::string_view value) const;
+            std::string_view via_name, std::string_view value);
 
   // Back-reference from a Network to hand observers.
   const Network* self = nullptr;

@@ -8,9 +8,10 @@
 // does its state input, its backward shares (summed per proposition, as
 // every add entry on it gets the same share) and what it is owed by
 // conflicters. Then the lanes' backward shares are added up, and each skill
-// takes its part of the shares of the propositions it adds. With Report
-// every flow is also reported, in the order the 1991 log printed them:
-// state, goals, then skill by skill.
+// takes its part of the shares of the propositions it adds. With
+// Pass::report every flow is also reported, in the order the 1991 log
+// printed them: state, goals, then skill by skill; Pass::count walks as
+// report does and only counts them.
 #include <algorithm>
 
 #include "impl.hpp"
@@ -34,8 +35,9 @@ void Network::Impl::lay_lanes(unsigned K) {
   }
 }
 
-void Network::Impl::spread_thesis(bool report) {
+void Network::Impl::spread_thesis(Pass pass) {
   const Params& P = params;
+  const bool report = pass == Pass::report, count = pass == Pass::count;
   const Id n = static_cast<Id>(skills.size());
   // The lanes depend on the network's size only, so every run of a network
   // adds the same numbers in the same order, on one thread or several,
@@ -69,6 +71,7 @@ void Network::Impl::spread_thesis(bool report) {
         const double amt = base / r.n;
         inc[r.slot] += amt;
         if (report) emit(FlowKind::goal, pr.name, r.slot, amt, pr.name, values[g.value]);
+        flows += count;
       }
       last_visits += lists[kAdd].size(g.prop);
     }
@@ -79,6 +82,7 @@ void Network::Impl::spread_thesis(bool report) {
         const double amt = std::min(base / r.n, a[r.slot]);
         inc[r.slot] -= amt;
         if (report) emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
+        flows += count;
       }
       last_visits += lists[kDel].size(g.prop);
     }
@@ -88,20 +92,28 @@ void Network::Impl::spread_thesis(bool report) {
   if (state_weighed != state_version || state_phi != P.phi) weigh_state();
   last_visits += state_visits;
   if (T == 1) {
-    for (Lane& L : lanes) report ? send_thesis<true>(L) : send_thesis<false>(L);
+    for (Lane& L : lanes) {
+      if (report) send_thesis<Pass::report>(L);
+      else if (count) send_thesis<Pass::count>(L);
+      else send_thesis<Pass::silent>(L);
+    }
     for (unsigned t = 0; t < K; ++t) add_up_shares(t);
     for (unsigned t = 0; t < K; ++t) gather_thesis(t);
   } else {
     if (!crew || crew->size() != T) crew = std::make_unique<Crew>(T);
-    crew->run([this](unsigned t) {
-      send_thesis<false>(lanes[t]);
+    crew->run([this, count](unsigned t) {
+      if (count) send_thesis<Pass::count>(lanes[t]);
+      else send_thesis<Pass::silent>(lanes[t]);
       crew->sync();
       add_up_shares(t);
       crew->sync();
       gather_thesis(t);
     });
   }
-  for (const Lane& L : lanes) last_visits += L.visits;
+  for (const Lane& L : lanes) {
+    last_visits += L.visits;
+    flows += L.flows;
+  }
 }
 
 // Input from the state: phi / #C(p) / #c_x per true condition, given in
@@ -123,15 +135,16 @@ void Network::Impl::weigh_state() {
   state_phi = params.phi;
 }
 
-template <bool Report>
+template <Pass Mode>
 void Network::Impl::send_thesis(Lane& L) {
+  constexpr bool Report = Mode == Pass::report, Count = Mode == Pass::count;
   const Params& P = params;
   const double* a = act.data();
   double* in = L.in.data();
   double* back = L.back.data();
   std::fill(L.in.begin(), L.in.end(), 0.0);
   std::fill(L.back.begin(), L.back.end(), 0.0);
-  std::uint64_t visits = 0;
+  std::uint64_t visits = 0, counted = 0;
 
   const double fwd = P.phi / P.gamma;
   const double con = P.delta / P.gamma;
@@ -141,7 +154,7 @@ void Network::Impl::send_thesis(Lane& L) {
     const bool sends = ax > 0.0;
     // A zero-activation x owes nothing, but the 1991 log still printed its
     // conflicter pairs, so they are walked when someone listens.
-    const bool owes = sends || Report;
+    const bool owes = sends || Report || Count;
     const std::uint32_t st = owes ? L.next_stamp() : 0;
     L.touched.clear();
 
@@ -150,6 +163,7 @@ void Network::Impl::send_thesis(Lane& L) {
     for (const Entry& e : cond) {
       if (e.truth) {
         state += state_in[e.prop];
+        if constexpr (Count) ++counted;  // the state's flow to this entry
         if (!owes) continue;
         // Conflicters: what this true condition is owed by every skill that
         // deletes its proposition, summed per skill, clamped once below.
@@ -174,6 +188,7 @@ void Network::Impl::send_thesis(Lane& L) {
         if (A.empty()) continue;
         const double base = ax / static_cast<double>(A.size());
         back[e.prop] += base;
+        if constexpr (Count) counted += A.size();
         if constexpr (Report)
           for (const Ref& r : A)
             emit(FlowKind::backward, sx.name, r.slot, base / r.n, props[e.prop].name,
@@ -191,6 +206,7 @@ void Network::Impl::send_thesis(Lane& L) {
         visits += C.size();
         if (C.empty()) continue;
         const double base = ax * fwd / static_cast<double>(C.size());
+        if constexpr (Count) counted += C.size();
         for (const Ref& r : C) {
           const double amt = base / r.n;
           in[r.slot] += amt;
@@ -208,6 +224,7 @@ void Network::Impl::send_thesis(Lane& L) {
         if constexpr (Report) emit(FlowKind::follower, sx.name, y, amt, {}, {});
       }
       visits += sx.followers.size();
+      if constexpr (Count) counted += sx.followers.size();
     }
 
     bool marked = false;
@@ -231,11 +248,13 @@ void Network::Impl::send_thesis(Lane& L) {
       }
       const double amt = std::min(L.owed[y].amount, a[y]);
       in[y] -= amt;
+      if constexpr (Count) ++counted;
       if constexpr (Report)
         emit(FlowKind::conflicter, sx.name, y, amt, props[L.owed[y].via].name, {});
     }
   }
   L.visits = visits;
+  L.flows = counted;
 }
 
 // Every lane's backward shares into lane 0's, for lane t's propositions.

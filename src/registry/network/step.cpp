@@ -8,7 +8,8 @@
 namespace asn::net {
 
 void Network::Impl::emit(FlowKind kind, std::string_view from, Id to_slot, double amount,
-                         std::string_view via_name, std::string_view value) const {
+                         std::string_view via_name, std::string_view value) {
+  ++flows;
   Flow f{kind, from, skills[to_slot].name, amount, via_name, value};
   for (Observer* o : observers) o->on_flow(*self, f);
 }
@@ -31,18 +32,42 @@ void Network::Impl::mark_executable() {
 StepResult Network::step() {
   Impl& m = *impl_;
   const bool report = !m.observers.empty();
-  const bool flows = std::any_of(m.observers.begin(), m.observers.end(),
-                                 [](const Observer* o) { return o->wants_flows(); });
+  // Whether anyone wants flows, and the most flows any of them lists (0:
+  // one of them lists every flow).
+  bool flows = false, all = false;
+  std::uint64_t limit = 0;
+  for (const Observer* o : m.observers) {
+    if (!o->wants_flows()) continue;
+    flows = true;
+    all = all || o->flow_limit() == 0;
+    limit = std::max(limit, o->flow_limit());
+  }
+  if (all) limit = 0;
   const std::uint64_t number = m.step_no + 1;
   for (Observer* o : m.observers) o->on_step_begin(*this, number);
 
   const std::size_t n = m.skills.size();
   std::fill(m.inc.begin(), m.inc.end(), 0.0);
   m.last_visits = 0;
+  m.flows = 0;
   m.reset_stamps_if_needed();
   m.mark_executable();
-  if (m.params.semantics == Semantics::thesis) m.spread_thesis(flows);
-  else m.spread_effects(flows);
+  if (m.params.semantics == Semantics::effects) {
+    m.spread_effects(flows);
+  } else if (flows && limit != 0) {
+    // Every observer lists at most `limit` flows: count them first, on
+    // every thread; only if some observer will list them, step again
+    // reporting each (both give the same numbers to the bit).
+    m.spread_thesis(Pass::count);
+    if (m.flows <= limit) {
+      std::fill(m.inc.begin(), m.inc.end(), 0.0);
+      m.last_visits = 0;
+      m.flows = 0;
+      m.spread_thesis(Pass::report);
+    }
+  } else {
+    m.spread_thesis(flows ? Pass::report : Pass::silent);
+  }
   m.total_visits += m.last_visits;
 
   // a(t) = max(0, a(t-1) + flows): the "before decay" values.
@@ -99,7 +124,7 @@ StepResult Network::step() {
       after.reserve(n);
       for (Id x : m.slots_in_order()) after.push_back({m.skills[x].name, m.act[x]});
     }
-    StepReport rep{number, before, after, decayed, r.selected, m.threshold, best != kNone};
+    StepReport rep{number, before, after, decayed, r.selected, m.threshold, best != kNone, m.flows};
     for (Observer* o : m.observers) o->on_step_end(*this, rep);
   }
   return r;

@@ -316,3 +316,75 @@ TEST_CASE("random networks: the step shared by threads gives one thread's number
     CHECK(listener.flows > 0);
   }
 }
+
+TEST_CASE("random networks: flows over every observer's limit are counted, not reported, exactly") {
+  // Hears every flow, and what the step said it had.
+  struct Counter : asn::net::Observer {
+    explicit Counter(std::uint64_t limit) : limit(limit) {}
+    std::uint64_t flow_limit() const override { return limit; }
+    void on_step_begin(const Network&, std::uint64_t) override { heard = 0; }
+    void on_flow(const Network&, const asn::net::Flow&) override { ++heard; }
+    void on_step_end(const Network&, const asn::net::StepReport& r) override { had = r.flows; }
+    std::uint64_t limit, heard = 0, had = 0;
+  };
+  for (Semantics sem : {Semantics::thesis, Semantics::effects}) {
+    for (int size : {40, 400, 2600}) {
+      INFO((sem == Semantics::thesis ? "thesis" : "effects") << ", " << size << " skills");
+      RandomNet r = random_net(static_cast<unsigned>(size), size, size / 2);
+      Network all, capped, mid;
+      Counter every(0), one(1), some(0);
+      all.add_observer(&every);
+      capped.add_observer(&one);
+      mid.add_observer(&some);
+      Network* nets[] = {&all, &capped, &mid};
+      for (Network* n : nets) {
+        REQUIRE(n->set_semantics(sem).ok());
+        REQUIRE(n->set_threads(2).ok());
+        register_all(*n, r);
+        // Followers (every skill leads the next, so whichever runs sends to
+        // one), a silent skill (weight 0: it sends nothing, yet its pairs
+        // are logged) and a weighted sensor, so every kind of flow occurs.
+        for (std::size_t i = 0; i < r.skills.size(); ++i)
+          REQUIRE(n->add_follower(r.skills[i].name, r.skills[(i + 1) % r.skills.size()].name, 0.5)
+                      .ok());
+        REQUIRE(n->add_follower(r.skills[2].name, r.skills[2].name, 1).ok());
+        REQUIRE(n->set_skill_weight(r.skills[3].name, 0).ok());
+        REQUIRE(n->set_sensor_weight(r.sensors[0].first, 2).ok());
+      }
+      Script s1(7), s2(7), s3(7);
+      Script* scripts[] = {&s1, &s2, &s3};
+      bool counted = false, listed = false;
+      for (int t = 0; t < 30; ++t) {
+        for (int i = 0; i < 3; ++i) scripts[i]->between_steps(*nets[i], r);
+        // `mid` lists a step's flows when there are at most as many as the
+        // last step had: some steps are listed, some counted.
+        some.limit = every.had;
+        auto ra = all.step();
+        auto rc = capped.step();
+        auto rm = mid.step();
+        REQUIRE(every.heard == every.had);
+        REQUIRE(one.had == every.had);
+        REQUIRE(some.had == every.had);
+        if (sem == Semantics::effects || every.had <= 1) {
+          CHECK(one.heard == every.had);  // the effects step always reports
+        } else {
+          CHECK(one.heard == 0);
+          counted = true;
+        }
+        if (sem == Semantics::thesis && some.limit != 0 && every.had <= some.limit) listed = true;
+        CHECK(some.heard == (sem == Semantics::effects || some.limit == 0 || every.had <= some.limit
+                                 ? every.had
+                                 : 0));
+        REQUIRE(rc.selected == ra.selected);
+        REQUIRE(rm.selected == ra.selected);
+        REQUIRE(levels(capped) == levels(all));
+        REQUIRE(levels(mid) == levels(all));
+      }
+      CHECK(every.had > 0);
+      if (sem == Semantics::thesis) {
+        CHECK(counted);
+        CHECK(listed);
+      }
+    }
+  }
+}

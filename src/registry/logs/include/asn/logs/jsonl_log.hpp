@@ -41,6 +41,7 @@ class JsonlLog : public asn::net::Observer {
   void on_step_begin(const asn::net::Network& net, std::uint64_t step) override;
   void on_flow(const asn::net::Network& net, const asn::net::Flow& flow) override;
   bool wants_flows() const override { return opt_.flows; }
+  std::uint64_t flow_limit() const override { return opt_.flow_limit; }
   void on_step_end(const asn::net::Network& net, const asn::net::StepReport& report) override;
 
   void on_register_sensor(const asn::net::Network& net, std::string_view proposition,
@@ -72,7 +73,7 @@ class JsonlLog : public asn::net::Observer {
   Sink sink_;
   JsonlOptions opt_;
   std::string flows_;          // the current step's flow array, built as flows arrive
-  std::uint64_t flow_count_ = 0;  // the current step's flows, listed or not
+  std::uint64_t flow_count_ = 0;  // the current step's flows heard so far
   std::string line_;           // reused buffer
   SkillKeys keys_;
 };

@@ -39,6 +39,7 @@ class TextLog : public asn::net::Observer {
 
   void on_step_begin(const asn::net::Network& net, std::uint64_t step) override;
   void on_flow(const asn::net::Network& net, const asn::net::Flow& flow) override;
+  std::uint64_t flow_limit() const override { return flow_limit_; }
   void on_step_end(const asn::net::Network& net, const asn::net::StepReport& report) override;
 
   void on_register_sensor(const asn::net::Network& net, std::string_view proposition,
@@ -73,7 +74,7 @@ class TextLog : public asn::net::Observer {
   std::string buf_;   // reused for every event, and for a step's levels
   std::string step_;  // the current step's header and flow lines, held until its end
   std::size_t flows_at_ = 0;       // where the flow lines begin in step_
-  std::uint64_t flow_count_ = 0;   // the current step's flows, listed or not
+  std::uint64_t flow_count_ = 0;   // the current step's flows heard so far
   std::uint64_t flow_limit_ = 0;
 };
 

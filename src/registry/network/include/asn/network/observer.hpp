@@ -52,6 +52,10 @@ struct StepReport {
   std::string_view selected;           // empty when nothing was selected
   double threshold;                    // after this step's update
   bool threshold_reset;                // true: reset (selection); false: lowered
+  // How many flows the step had, whether or not they were reported through
+  // on_flow (none are when every observer's flow_limit() is below this);
+  // 0 when no observer wants flows.
+  std::uint64_t flows = 0;
 };
 
 // Override what you need; every callback defaults to nothing. `net` is the
@@ -67,6 +71,10 @@ class Observer {
   // Whether on_flow is wanted. When no observer wants flows, the step
   // computes them in bulk (the fast way) and reports only its begin and end.
   virtual bool wants_flows() const { return true; }
+  // The most flows of one step this observer lists; 0: every flow. When a
+  // step has more flows than every observer that wants them lists, the
+  // step counts them without reporting any (StepReport::flows).
+  virtual std::uint64_t flow_limit() const { return 0; }
   virtual void on_step_end(const Network& /*net*/, const StepReport& /*report*/) {}
 
   // Events between steps.

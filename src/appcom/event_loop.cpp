@@ -89,7 +89,14 @@ void EventLoop::run_once(std::chrono::milliseconds max_wait) {
     pfds.push_back({fd, ev, 0});
     watches.push_back(w);
   }
-  int n = poll(pfds.data(), pfds.size(), timeout);
+  int n = 0;
+  if (busy_ && spin_.count() > 0 && timeout != 0) {
+    const auto until = Clock::now() + spin_;
+    while ((n = poll(pfds.data(), pfds.size(), 0)) == 0 && Clock::now() < until) {
+    }
+  }
+  if (n == 0) n = poll(pfds.data(), pfds.size(), timeout);
+  busy_ = n > 0;
   if (n > 0) {
     for (std::size_t i = 0; i < pfds.size(); ++i) {
       if (pfds[i].revents == 0) continue;

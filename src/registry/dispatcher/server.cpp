@@ -14,7 +14,11 @@ namespace asn::reg {
 using appcom::Frame;
 
 Server::Server(std::string name, appcom::Log& plog)
-    : plog_(plog), registry_(std::move(name), this, &plog) {}
+    : plog_(plog), registry_(std::move(name), this, &plog) {
+  // Agents in a closed loop answer within tens of microseconds: stay awake
+  // that long after a message rather than sleep and be woken.
+  loop_.set_spin(std::chrono::microseconds(200));
+}
 
 Server::~Server() {
   for (auto& [id, p] : peers_) {

@@ -37,6 +37,11 @@ class EventLoop {
   // Runs until stop() (called from a handler or timer).
   void run();
   void stop() { stopped_ = true; }
+  // After a wait that ended with ready fds, the next wait first polls
+  // without sleeping for up to `spin`: a peer in a conversation answers
+  // within tens of microseconds, and waking a sleeping process costs about
+  // as much on a virtual machine. 0 (the default): never spin.
+  void set_spin(std::chrono::microseconds spin) { spin_ = spin; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -51,6 +56,8 @@ class EventLoop {
   };
   void fire_timers();
 
+  std::chrono::microseconds spin_{0};
+  bool busy_ = false;  // the last wait ended with ready fds
   std::map<int, std::shared_ptr<Watch>> fds_;
   std::map<TimerId, Timer> timers_;
   std::set<std::pair<Clock::time_point, TimerId>> order_;

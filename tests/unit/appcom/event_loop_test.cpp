@@ -106,3 +106,34 @@ TEST_CASE("event loop: re-watching changes the mask and the handler") {
   REQUIRE(writable == 1);
   REQUIRE(!loop.watching(p.w));
 }
+
+TEST_CASE("event loop: a spinning loop still serves every fd and timer, and goes idle") {
+  EventLoop loop;
+  loop.set_spin(200us);
+  Pipe a, b;
+  std::vector<char> got;
+  auto reader = [&](int fd, int) {
+    char c;
+    REQUIRE(::read(fd, &c, 1) == 1);
+    got.push_back(fd == a.r ? 'a' : 'b');
+  };
+  loop.watch(a.r, EventLoop::kReadable, reader);
+  loop.watch(b.r, EventLoop::kReadable, reader);
+  a.poke();
+  loop.run_once(1000ms);  // ends with a ready fd: the next wait spins first
+  REQUIRE(got == std::vector<char>{'a'});
+  b.poke();  // ready while the loop spins
+  loop.run_once(1000ms);
+  REQUIRE(got == std::vector<char>{'a', 'b'});
+  // Nothing comes: the spin gives up and the wait ends with the timer
+  // (before its max_wait), which fires.
+  bool fired = false;
+  loop.after(20ms, [&] { fired = true; });
+  while (!fired) loop.run_once(1000ms);
+  CHECK(got.size() == 2);
+  // Idle now: a zero wait returns at once, a readable fd is still served.
+  loop.run_once(0ms);
+  a.poke();
+  loop.run_once(1000ms);
+  REQUIRE(got == std::vector<char>{'a', 'b', 'a'});
+}

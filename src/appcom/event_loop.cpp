@@ -4,6 +4,7 @@
 #include "appcom/event_loop.hpp"
 
 #include <poll.h>
+#include <sched.h>
 
 #include <cerrno>
 #include <climits>
@@ -92,8 +93,8 @@ void EventLoop::run_once(std::chrono::milliseconds max_wait) {
   int n = 0;
   if (busy_ && spin_.count() > 0 && timeout != 0) {
     const auto until = Clock::now() + spin_;
-    while ((n = poll(pfds.data(), pfds.size(), 0)) == 0 && Clock::now() < until) {
-    }
+    // Yielding between polls: a process with work to do gets the core.
+    while ((n = poll(pfds.data(), pfds.size(), 0)) == 0 && Clock::now() < until) sched_yield();
   }
   if (n == 0) n = poll(pfds.data(), pfds.size(), timeout);
   busy_ = n > 0;

@@ -2,6 +2,7 @@
 #include "link.hpp"
 
 #include <poll.h>
+#include <sched.h>
 
 #include <vector>
 
@@ -70,8 +71,8 @@ void Link::serve_directly(const std::function<bool()>& done) {
         // about as much as the reply takes), then waited for.
         int n = 0;
         const auto awake = std::chrono::steady_clock::now() + kSpin;
-        while ((n = ::poll(&p, 1, 0)) == 0 && std::chrono::steady_clock::now() < awake) {
-        }
+        while ((n = ::poll(&p, 1, 0)) == 0 && std::chrono::steady_clock::now() < awake)
+            sched_yield();  // a process with work to do gets the core
         const int ms = static_cast<int>((left.count() + 999) / 1000);
         if (n == 0) n = ::poll(&p, 1, ms);
         if (n <= 0) return;

@@ -7,6 +7,7 @@ add_library(appcom STATIC
   connection.cpp
   listener.cpp
   event_loop.cpp
+  poll_awake.cpp
   socket.cpp
   log.cpp
   limits.cpp

@@ -4,11 +4,12 @@
 #include "appcom/event_loop.hpp"
 
 #include <poll.h>
-#include <sched.h>
 
 #include <cerrno>
 #include <climits>
 #include <vector>
+
+#include "appcom/poll_awake.hpp"
 
 namespace appcom {
 
@@ -90,13 +91,8 @@ void EventLoop::run_once(std::chrono::milliseconds max_wait) {
     pfds.push_back({fd, ev, 0});
     watches.push_back(w);
   }
-  int n = 0;
-  if (busy_ && spin_.count() > 0 && timeout != 0) {
-    const auto until = Clock::now() + spin_;
-    // Yielding between polls: a process with work to do gets the core.
-    while ((n = poll(pfds.data(), pfds.size(), 0)) == 0 && Clock::now() < until) sched_yield();
-  }
-  if (n == 0) n = poll(pfds.data(), pfds.size(), timeout);
+  const int n = poll_awake(pfds.data(), pfds.size(), busy_ ? spin_ : std::chrono::microseconds{0},
+                          timeout);
   busy_ = n > 0;
   if (n > 0) {
     for (std::size_t i = 0; i < pfds.size(); ++i) {

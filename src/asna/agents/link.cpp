@@ -2,11 +2,11 @@
 #include "link.hpp"
 
 #include <poll.h>
-#include <sched.h>
 
 #include <vector>
 
 #include "appcom/errors.hpp"
+#include "appcom/poll_awake.hpp"
 #include "appcom/secret.hpp"
 #include "asna/wait.hpp"
 
@@ -60,22 +60,15 @@ void Link::watch() {
 // arrives meanwhile (timers, the console, other connections) waits at most that long.
 void Link::serve_directly(const std::function<bool()>& done) {
     constexpr auto kDirectWait = std::chrono::milliseconds(2);
-    constexpr auto kSpin = std::chrono::microseconds(200);
+    constexpr auto kSpin = std::chrono::microseconds(200);  // awake this long first
     const auto until = std::chrono::steady_clock::now() + kDirectWait;
     while (!closed_ && !done()) {
         const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
             until - std::chrono::steady_clock::now());
         if (left.count() <= 0) return;
         pollfd p{fd_, static_cast<short>(POLLIN | (conn_->wants_write() ? POLLOUT : 0)), 0};
-        // Polled without sleeping for the first kSpin (being woken costs
-        // about as much as the reply takes), then waited for.
-        int n = 0;
-        const auto awake = std::chrono::steady_clock::now() + kSpin;
-        while ((n = ::poll(&p, 1, 0)) == 0 && std::chrono::steady_clock::now() < awake)
-            sched_yield();  // a process with work to do gets the core
         const int ms = static_cast<int>((left.count() + 999) / 1000);
-        if (n == 0) n = ::poll(&p, 1, ms);
-        if (n <= 0) return;
+        if (appcom::poll_awake(&p, 1, kSpin, ms) <= 0) return;
         int mask = 0;
         if (p.revents & (POLLIN | POLLHUP | POLLERR)) mask |= TCL_READABLE;
         if (p.revents & POLLOUT) mask |= TCL_WRITABLE;

@@ -218,12 +218,14 @@ struct Network::Impl {
 
   // --- the step (step.cpp, spread_thesis.cpp, spread_effects.cpp) ---
   void mark_executable();
+  void clear_flows();  // this step's sums, visits and flow count to zero
   void lay_lanes(unsigned count);  // `count` lanes, sized for the network
   void spread_thesis(Pass pass);
   double state_part(Id prop) const;
   void weigh_state();
   template <Pass P>
   void send_thesis(Lane& lane);
+  void send_thesis(Lane& lane, Pass pass);  // the instance for `pass`
   void add_up_shares(unsigned lane);
   void gather_thesis(unsigned lane);
   void spread_effects(bool report);

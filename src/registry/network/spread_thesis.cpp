@@ -71,7 +71,7 @@ void Network::Impl::spread_thesis(Pass pass) {
         const double amt = base / r.n;
         inc[r.slot] += amt;
         if (report) emit(FlowKind::goal, pr.name, r.slot, amt, pr.name, values[g.value]);
-        flows += count;
+        if (count) ++flows;
       }
       last_visits += lists[kAdd].size(g.prop);
     }
@@ -82,7 +82,7 @@ void Network::Impl::spread_thesis(Pass pass) {
         const double amt = std::min(base / r.n, a[r.slot]);
         inc[r.slot] -= amt;
         if (report) emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
-        flows += count;
+        if (count) ++flows;
       }
       last_visits += lists[kDel].size(g.prop);
     }
@@ -92,18 +92,13 @@ void Network::Impl::spread_thesis(Pass pass) {
   if (state_weighed != state_version || state_phi != P.phi) weigh_state();
   last_visits += state_visits;
   if (T == 1) {
-    for (Lane& L : lanes) {
-      if (report) send_thesis<Pass::report>(L);
-      else if (count) send_thesis<Pass::count>(L);
-      else send_thesis<Pass::silent>(L);
-    }
+    for (Lane& L : lanes) send_thesis(L, pass);
     for (unsigned t = 0; t < K; ++t) add_up_shares(t);
     for (unsigned t = 0; t < K; ++t) gather_thesis(t);
   } else {
     if (!crew || crew->size() != T) crew = std::make_unique<Crew>(T);
-    crew->run([this, count](unsigned t) {
-      if (count) send_thesis<Pass::count>(lanes[t]);
-      else send_thesis<Pass::silent>(lanes[t]);
+    crew->run([this, pass](unsigned t) {
+      send_thesis(lanes[t], pass);
       crew->sync();
       add_up_shares(t);
       crew->sync();
@@ -133,6 +128,14 @@ void Network::Impl::weigh_state() {
   state_visits = visits;
   state_weighed = state_version;
   state_phi = params.phi;
+}
+
+void Network::Impl::send_thesis(Lane& L, Pass pass) {
+  switch (pass) {
+    case Pass::silent: return send_thesis<Pass::silent>(L);
+    case Pass::count: return send_thesis<Pass::count>(L);
+    case Pass::report: return send_thesis<Pass::report>(L);
+  }
 }
 
 template <Pass Mode>

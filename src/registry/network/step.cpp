@@ -29,6 +29,12 @@ void Network::Impl::mark_executable() {
   for (std::size_t x = 0; x < n; ++x) ex[x] = (fc[x] == 0) & (thesis | (oe[x] > 0));
 }
 
+void Network::Impl::clear_flows() {
+  std::fill(inc.begin(), inc.end(), 0.0);
+  last_visits = 0;
+  flows = 0;
+}
+
 StepResult Network::step() {
   Impl& m = *impl_;
   const bool report = !m.observers.empty();
@@ -47,9 +53,7 @@ StepResult Network::step() {
   for (Observer* o : m.observers) o->on_step_begin(*this, number);
 
   const std::size_t n = m.skills.size();
-  std::fill(m.inc.begin(), m.inc.end(), 0.0);
-  m.last_visits = 0;
-  m.flows = 0;
+  m.clear_flows();
   m.reset_stamps_if_needed();
   m.mark_executable();
   if (m.params.semantics == Semantics::effects) {
@@ -60,9 +64,7 @@ StepResult Network::step() {
     // reporting each (both give the same numbers to the bit).
     m.spread_thesis(Pass::count);
     if (m.flows <= limit) {
-      std::fill(m.inc.begin(), m.inc.end(), 0.0);
-      m.last_visits = 0;
-      m.flows = 0;
+      m.clear_flows();
       m.spread_thesis(Pass::report);
     }
   } else {

@@ -18,6 +18,7 @@
 
 #include "asn/network/network.hpp"
 #include "crew.hpp"
+#include "debts.hpp"
 #include "segments.hpp"
 
 namespace asn::net {
@@ -46,16 +47,16 @@ struct Ref {
   std::uint32_t n;
 };
 
-// One pv entry of a skill's condition / add / delete / effect list; `pos`
-// is where it sits in its proposition's list, for O(1) removal; `truth`
-// is whether the sensor measures it now, kept up to date by the sensor
-// events so the step tests it without a lookup.
+// One pv entry of a skill's condition / add / delete / effect list (its
+// value is pvs[pv].value); `pos` is where it sits in its proposition's
+// list, for O(1) removal; `truth` is whether the sensor measures it now,
+// kept up to date by the sensor events so the step tests it without a
+// lookup. Twelve bytes: the step streams every skill's entries.
 struct Entry {
   Id prop;
-  Id value;
   Id pv;
-  Id pos;
-  bool truth = false;
+  std::uint32_t pos : 31;
+  std::uint32_t truth : 1;
 };
 
 enum ListKind { kCond = 0, kAdd = 1, kDel = 2, kEff = 3 };
@@ -64,13 +65,6 @@ enum ListKind { kCond = 0, kAdd = 1, kDel = 2, kEff = 3 };
 // numbers of a silent step, and how many flows a reporting step would
 // report), or each reported to the observers.
 enum class Pass { silent, count, report };
-
-// Per-slot scratch of the conflicter pass, together so one miss fetches all.
-struct Owed {
-  std::uint32_t stamp = 0;
-  Id via = kNone;
-  double amount = 0.0;
-};
 
 // One thread's part of the thesis step (spread_thesis.cpp): its skills,
 // and what they send, summed where no other thread writes; the lanes are
@@ -81,10 +75,9 @@ struct alignas(64) Lane {  // a cache line of its own: two lanes never share one
   Id plo = 0, phi = 0;             // its propositions, for adding up the shares
   std::vector<double> in;          // flows to each skill from this lane's skills
   std::vector<double> back;        // backward shares sent through each proposition
-  std::vector<Owed> owed;          // the conflicter pass's per-target sums
+  Debts debts;                     // what the skill being walked is owed
   std::vector<std::uint32_t> prop_stamp;
   std::vector<std::uint32_t> slot_stamp;  // effects: each skill once per condition
-  std::vector<Id> touched;
   std::uint32_t stamp_no = 0;
   std::uint64_t visits = 0;
   std::uint64_t flows = 0;  // counted by Pass::count
@@ -158,6 +151,13 @@ struct Network::Impl {
   std::uint64_t state_version = 1, state_weighed = 0;
   double state_phi = 0.0;
   std::uint64_t state_visits = 0;  // the state's link-visits per step
+  // Per slot: what the state gives the skill (its true conditions' shares,
+  // summed, over #c_x), worked out again for every skill when the shares
+  // are, and otherwise only for the skills whose condition a sensor event
+  // made true or false (listed in stale_slots, flagged in stale).
+  std::vector<double> state_of;
+  std::vector<std::uint8_t> stale;
+  std::vector<Id> stale_slots;
   std::vector<std::string> values;
   std::unordered_map<std::uint64_t, Id> pv_ids;
   std::vector<PvCounts> pvs;
@@ -204,6 +204,7 @@ struct Network::Impl {
   Id find_pv(Id prop, Id value) const;
   Id find_slot(std::string_view name) const;
   bool is_true(const Entry& e) const { return e.truth; }
+  Id value_of(const Entry& e) const { return pvs[e.pv].value; }
   static std::uint64_t prop_bit(Id prop) { return std::uint64_t{1} << (prop * 0x9E3779B1u >> 26); }
   std::uint64_t bits_of_true(std::span<const Entry> conds) const {
     std::uint64_t b = 0;
@@ -223,6 +224,7 @@ struct Network::Impl {
   void spread_thesis(Pass pass);
   double state_part(Id prop) const;
   void weigh_state();
+  void weigh_skill_state(Id slot);
   template <Pass P>
   void send_thesis(Lane& lane);
   void send_thesis(Lane& lane, Pass pass);  // the instance for `pass`

@@ -99,7 +99,6 @@ void Network::Impl::reset_stamps_if_needed() {
   // Called between steps, so no stamp in use can be cleared.
   for (Lane& l : lanes) {
     if (l.stamp_no < 0x7fffffffu) continue;
-    for (Owed& o : l.owed) o.stamp = 0;
     std::fill(l.prop_stamp.begin(), l.prop_stamp.end(), 0);
     std::fill(l.slot_stamp.begin(), l.slot_stamp.end(), 0);
     l.stamp_no = 0;
@@ -124,6 +123,10 @@ void Network::Impl::sense(Id p, Id v) {
       if (k == kCond) {
         now ? --false_conds[r.slot] : ++false_conds[r.slot];
         true_bits[r.slot] = bits_of_true(list(r.slot, kCond));
+        if (!stale[r.slot]) {
+          stale[r.slot] = 1;
+          stale_slots.push_back(r.slot);
+        }
       }
       if (k == kEff) now ? --open_effects[r.slot] : ++open_effects[r.slot];
     }

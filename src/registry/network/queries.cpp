@@ -8,7 +8,7 @@ namespace {
 PvList to_pvs(const Network::Impl& m, std::span<const Entry> l) {
   PvList out;
   out.reserve(l.size());
-  for (const Entry& e : l) out.push_back({m.props[e.prop].name, m.values[e.value]});
+  for (const Entry& e : l) out.push_back({m.props[e.prop].name, m.values[m.value_of(e)]});
   return out;
 }
 

@@ -53,23 +53,23 @@ Status Network::register_skill(const SkillSpec& spec) {
   for (int k = 0; k < 3; ++k)
     for (const PvPair& e : *lists[k]) {
       Id p = m.intern_prop(e.proposition), v = m.intern_value(e.value);
+      Id pv = m.intern_pv(p, v);
       auto& l = list[k];
-      if (std::any_of(l.begin(), l.end(), [&](const Entry& x) { return x.prop == p && x.value == v; }))
-        continue;
-      l.push_back(Entry{p, v, m.intern_pv(p, v), 0, m.props[p].sensor_value == v});
+      if (std::any_of(l.begin(), l.end(), [&](const Entry& x) { return x.pv == pv; })) continue;
+      l.push_back(Entry{p, pv, 0, m.props[p].sensor_value == v});
     }
   // Effects: add and delete entries together, distinct.
   for (int k = kAdd; k <= kDel; ++k)
     for (const Entry& e : list[k]) {
       auto& l = list[kEff];
       if (std::none_of(l.begin(), l.end(), [&](const Entry& x) { return x.pv == e.pv; }))
-        l.push_back(Entry{e.prop, e.value, e.pv, 0, e.truth});
+        l.push_back(Entry{e.prop, e.pv, 0, e.truth});
     }
   // Hook every entry onto its proposition's list and count it.
   for (int k = 0; k < 4; ++k)
     for (Entry& e : list[k]) {
       e.pos = static_cast<Id>(m.lists[k].size(e.prop));
-      m.lists[k].push(e.prop, Ref{slot, e.value, static_cast<std::uint32_t>(list[k].size())});
+      m.lists[k].push(e.prop, Ref{slot, m.value_of(e), static_cast<std::uint32_t>(list[k].size())});
       ++counter(m.pvs[e.pv], k);
     }
   ++m.state_version;  // the condition lists grew
@@ -98,6 +98,8 @@ Status Network::register_skill(const SkillSpec& spec) {
   };
   m.false_conds.push_back(untrue(list[kCond]));
   m.true_bits.push_back(m.bits_of_true(list[kCond]));
+  m.state_of.push_back(0.0);  // worked out at the next step: state_version moved
+  m.stale.push_back(0);
   m.open_effects.push_back(untrue(list[kEff]));
   m.executing.push_back(0);
   m.disabled.push_back(0);
@@ -170,6 +172,8 @@ Status Network::amputate(std::string_view name) {
     move_one(m.executable);
     move_one(m.false_conds);
     move_one(m.true_bits);
+    move_one(m.state_of);
+    move_one(m.stale);
     move_one(m.open_effects);
     move_one(m.executing);
     move_one(m.disabled);
@@ -183,6 +187,8 @@ Status Network::amputate(std::string_view name) {
   pop(m.executable);
   pop(m.false_conds);
   pop(m.true_bits);
+  pop(m.state_of);
+  pop(m.stale);
   pop(m.open_effects);
   pop(m.executing);
   pop(m.disabled);

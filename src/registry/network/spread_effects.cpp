@@ -17,8 +17,6 @@ void Network::Impl::spread_effects(bool report) {
   lay_lanes(1);
   Lane& L = lanes[0];
   L.slot_stamp.resize(n, 0);
-  std::vector<Owed>& owed = L.owed;
-  std::vector<Id>& touched = L.touched;
   std::uint32_t* stamp2 = L.slot_stamp.data();
   // Skills with an effect that undoes (p, v): any other value of p.
   auto undoers = [&](Id prop, Id pv) {
@@ -59,8 +57,8 @@ void Network::Impl::spread_effects(bool report) {
       const double base = g.weight * P.delta / u;
       const std::uint32_t st = L.next_stamp();
       for (const Ref& r : E) {
-        if (r.value == g.value || off[r.slot] || owed[r.slot].stamp == st) continue;
-        owed[r.slot].stamp = st;
+        if (r.value == g.value || off[r.slot] || stamp2[r.slot] == st) continue;
+        stamp2[r.slot] = st;
         const double amt = base / r.n;
         in[r.slot] -= amt;
         if (report) emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
@@ -82,12 +80,12 @@ void Network::Impl::spread_effects(bool report) {
           if (is_true(e) || pvs[e.pv].effect == 0) continue;
           const auto E = lists[kEff].at(e.prop);
           const double base = ax / pvs[e.pv].effect;
+          const Id v = value_of(e);
           for (const Ref& r : E) {
-            if (r.value != e.value || r.slot == x || off[r.slot]) continue;
+            if (r.value != v || r.slot == x || off[r.slot]) continue;
             const double amt = base / r.n;
             in[r.slot] += amt;
-            if (report)
-              emit(FlowKind::backward, sx.name, r.slot, amt, props[e.prop].name, values[e.value]);
+            if (report) emit(FlowKind::backward, sx.name, r.slot, amt, props[e.prop].name, values[v]);
           }
           last_visits += E.size();
         }
@@ -97,12 +95,13 @@ void Network::Impl::spread_effects(bool report) {
           if (is_true(e) || pvs[e.pv].cond == 0) continue;
           const auto C = lists[kCond].at(e.prop);
           const double base = ax * fwd / pvs[e.pv].cond;
+          const Id v = value_of(e);
           for (const Ref& r : C) {
-            if (r.value != e.value || r.slot == x || off[r.slot]) continue;
+            if (r.value != v || r.slot == x || off[r.slot]) continue;
             const double amt = base / r.n;
             in[r.slot] += amt;
             if (report)
-              emit(FlowKind::forward, sx.name, r.slot, amt, props[e.prop].name, values[e.value]);
+              emit(FlowKind::forward, sx.name, r.slot, amt, props[e.prop].name, values[v]);
           }
           last_visits += C.size();
         }
@@ -123,8 +122,7 @@ void Network::Impl::spread_effects(bool report) {
 
     // Conflicters: each true condition j of x is owed by every other skill
     // with an effect undoing j (once per j and skill); clamped per pair.
-    const std::uint32_t st = L.next_stamp();
-    touched.clear();
+    L.debts.start(n);
     for (const Entry& e : list(x, kCond)) {
       if (!is_true(e)) continue;
       const std::uint32_t u = undoers(e.prop, e.pv);
@@ -132,23 +130,20 @@ void Network::Impl::spread_effects(bool report) {
       const auto E = lists[kEff].at(e.prop);
       const double base = ax * con / u;
       const std::uint32_t st2 = L.next_stamp();
+      const Id v = value_of(e);
       for (const Ref& r : E) {
         const Id y = r.slot;
-        if (r.value == e.value || y == x || off[y] || stamp2[y] == st2) continue;
+        if (r.value == v || y == x || off[y] || stamp2[y] == st2) continue;
         stamp2[y] = st2;
-        Owed& o = owed[y];
-        if (o.stamp != st) {
-          o = Owed{st, e.prop, 0.0};
-          touched.push_back(y);
-        }
-        o.amount += base / r.n;
+        L.debts.add(y, e.prop, base / r.n);
       }
       last_visits += E.size();
     }
     std::uint64_t eff_bits = 0;
-    if (!touched.empty())
+    const auto debts = L.debts.fold();
+    if (!debts.empty())
       for (const Entry& f : list(x, kEff)) eff_bits |= prop_bit(f.prop);
-    for (Id y : touched) {
+    for (const auto& [y, via, owed] : debts) {
       // Maes' exception: a weaker x does not take from a y with a true
       // condition that one of x's effects would undo (the bits rule most y
       // out without reading y's conditions).
@@ -157,14 +152,14 @@ void Network::Impl::spread_effects(bool report) {
         const auto ex = list(x, kEff);
         bool guarded = std::any_of(cy.begin(), cy.end(), [&](const Entry& c) {
           return is_true(c) && std::any_of(ex.begin(), ex.end(), [&](const Entry& f) {
-                   return f.prop == c.prop && f.value != c.value;
+                   return f.prop == c.prop && f.pv != c.pv;
                  });
         });
         if (guarded) continue;
       }
-      const double amt = std::min(owed[y].amount, a[y]);
+      const double amt = std::min(owed, a[y]);
       in[y] -= amt;
-      if (report) emit(FlowKind::conflicter, sx.name, y, amt, props[owed[y].via].name, {});
+      if (report) emit(FlowKind::conflicter, sx.name, y, amt, props[via].name, {});
     }
   }
 }

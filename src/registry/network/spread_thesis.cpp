@@ -4,11 +4,12 @@
 //
 // The skills of a large network are cut into two lanes (one for a small
 // network), which two threads can run at once. A lane walks its skills
-// and sums what they send into its own arrays: one walk over a skill's conditions
-// does its state input, its backward shares (summed per proposition, as
-// every add entry on it gets the same share) and what it is owed by
-// conflicters. Then the lanes' backward shares are added up, and each skill
-// takes its part of the shares of the propositions it adds. With
+// and sums what they send into its own arrays: one walk over a skill's
+// conditions does its backward shares (summed per proposition, as every
+// add entry on it gets the same share) and what it is owed by conflicters.
+// Then the lanes' backward shares are added up, and each skill takes its
+// state input (kept between steps, see weigh_skill_state) and its part of
+// the shares of the propositions it adds. With
 // Pass::report every flow is also reported, in the order the 1991 log
 // printed them: state, goals, then skill by skill; Pass::count walks as
 // report does and only counts them.
@@ -29,7 +30,6 @@ void Network::Impl::lay_lanes(unsigned K) {
     L.plo = static_cast<Id>(std::uint64_t{np} * t / K);
     L.phi = static_cast<Id>(std::uint64_t{np} * (t + 1) / K);
     L.in.resize(n);
-    L.owed.resize(n);
     L.back.resize(np);
     L.prop_stamp.resize(np, 0);
   }
@@ -89,7 +89,17 @@ void Network::Impl::spread_thesis(Pass pass) {
   }
 
   // The skills' flows, lane by lane: on this thread, or one thread a lane.
-  if (state_weighed != state_version || state_phi != P.phi) weigh_state();
+  if (state_weighed != state_version || state_phi != P.phi) {
+    weigh_state();
+    for (Id x = 0; x < n; ++x) weigh_skill_state(x);
+    std::fill(stale.begin(), stale.end(), 0);
+  } else {
+    for (Id x : stale_slots) {
+      weigh_skill_state(x);
+      stale[x] = 0;
+    }
+  }
+  stale_slots.clear();
   last_visits += state_visits;
   if (T == 1) {
     for (Lane& L : lanes) send_thesis(L, pass);
@@ -111,9 +121,12 @@ void Network::Impl::spread_thesis(Pass pass) {
   }
 }
 
-// Input from the state: phi / #C(p) / #c_x per true condition, given in
-// the lanes' walk; the per-proposition part, phi / #C(p) weighted, is
-// worked out beforehand, and kept while nothing it depends on changes.
+// Input from the state: phi / #C(p) / #c_x per true condition. The
+// per-proposition part, phi / #C(p) weighted, and each skill's sum of it
+// are kept while nothing they depend on changes: a step works them out
+// again for every skill after a change to phi, the sensors, their weights
+// or the condition lists, and otherwise only for the skills whose
+// conditions a sensor event made true or false.
 double Network::Impl::state_part(Id p) const {
   return props[p].sensor_weight * params.phi / static_cast<double>(lists[kCond].size(p));
 }
@@ -128,6 +141,14 @@ void Network::Impl::weigh_state() {
   state_visits = visits;
   state_weighed = state_version;
   state_phi = params.phi;
+}
+
+void Network::Impl::weigh_skill_state(Id x) {
+  const auto cond = list(x, kCond);
+  double state = 0.0;
+  for (const Entry& e : cond)
+    if (e.truth) state += state_in[e.prop];
+  state_of[x] = state != 0.0 ? state / static_cast<double>(cond.size()) : 0.0;
 }
 
 void Network::Impl::send_thesis(Lane& L, Pass pass) {
@@ -158,14 +179,10 @@ void Network::Impl::send_thesis(Lane& L) {
     // A zero-activation x owes nothing, but the 1991 log still printed its
     // conflicter pairs, so they are walked when someone listens.
     const bool owes = sends || Report || Count;
-    const std::uint32_t st = owes ? L.next_stamp() : 0;
-    L.touched.clear();
+    L.debts.start(skills.size());
 
-    const auto cond = list(x, kCond);
-    double state = 0.0;
-    for (const Entry& e : cond) {
+    for (const Entry& e : list(x, kCond)) {
       if (e.truth) {
-        state += state_in[e.prop];
         if constexpr (Count) ++counted;  // the state's flow to this entry
         if (!owes) continue;
         // Conflicters: what this true condition is owed by every skill that
@@ -174,15 +191,8 @@ void Network::Impl::send_thesis(Lane& L) {
         visits += D.size();
         if (D.empty()) continue;
         const double base = ax * con / static_cast<double>(D.size());
-        for (const Ref& r : D) {
-          if (r.slot == x) continue;
-          Owed& o = L.owed[r.slot];
-          if (o.stamp != st) {
-            o = Owed{st, e.prop, 0.0};
-            L.touched.push_back(r.slot);
-          }
-          o.amount += base / r.n;
-        }
+        for (const Ref& r : D)
+          if (r.slot != x) L.debts.add(r.slot, e.prop, base / r.n);
       } else if (sends) {
         // Backward: the same share to every add entry on the proposition,
         // divided by its own skill's #a when handed out.
@@ -195,10 +205,9 @@ void Network::Impl::send_thesis(Lane& L) {
         if constexpr (Report)
           for (const Ref& r : A)
             emit(FlowKind::backward, sx.name, r.slot, base / r.n, props[e.prop].name,
-                 values[e.value]);
+                 values[value_of(e)]);
       }
     }
-    if (state != 0.0) in[x] += state / static_cast<double>(cond.size());
 
     if (sends && executable[x]) {
       // Forward: to every condition entry on the proposition of a false add
@@ -214,7 +223,7 @@ void Network::Impl::send_thesis(Lane& L) {
           const double amt = base / r.n;
           in[r.slot] += amt;
           if constexpr (Report)
-            emit(FlowKind::forward, sx.name, r.slot, amt, props[e.prop].name, values[e.value]);
+            emit(FlowKind::forward, sx.name, r.slot, amt, props[e.prop].name, values[value_of(e)]);
         }
       }
     }
@@ -230,30 +239,30 @@ void Network::Impl::send_thesis(Lane& L) {
       if constexpr (Count) counted += sx.followers.size();
     }
 
-    bool marked = false;
     std::uint64_t del_bits = 0;
-    if (!L.touched.empty())
+    const auto debts = L.debts.fold();
+    if (!debts.empty())
       for (const Entry& e : list(x, kDel)) del_bits |= prop_bit(e.prop);
-    for (Id y : L.touched) {
+    std::uint32_t st = 0;  // stamps x's deleted propositions, once needed
+    for (const auto& [y, via, owed] : debts) {
       // Maes' exception: a weaker x does not take from a y whose true
       // condition sits on a proposition x itself deletes (the bits rule
       // most y out without reading y's conditions). & rather than &&: the
       // comparison alone is a coin toss, the two together are rarely true.
       if ((a[x] < a[y]) & ((true_bits[y] & del_bits) != 0)) {
-        if (!marked) {
+        if (st == 0) {
+          st = L.next_stamp();
           for (const Entry& e : list(x, kDel)) L.prop_stamp[e.prop] = st;
-          marked = true;
         }
         const auto cy = list(y, kCond);
         if (std::any_of(cy.begin(), cy.end(),
                         [&](const Entry& e) { return L.prop_stamp[e.prop] == st && e.truth; }))
           continue;
       }
-      const double amt = std::min(L.owed[y].amount, a[y]);
+      const double amt = std::min(owed, a[y]);
       in[y] -= amt;
       if constexpr (Count) ++counted;
-      if constexpr (Report)
-        emit(FlowKind::conflicter, sx.name, y, amt, props[L.owed[y].via].name, {});
+      if constexpr (Report) emit(FlowKind::conflicter, sx.name, y, amt, props[via].name, {});
     }
   }
   L.visits = visits;
@@ -267,13 +276,14 @@ void Network::Impl::add_up_shares(unsigned t) {
     for (Id p = lanes[t].plo; p < lanes[t].phi; ++p) back[p] += lanes[u].back[p];
 }
 
-// Lane t's skills take what every lane sent them, and their part of the
-// backward share of each proposition they add (lane 0 holds the sums).
+// Lane t's skills take their state input, what every lane sent them, and
+// their part of the backward share of each proposition they add (lane 0
+// holds the sums).
 void Network::Impl::gather_thesis(unsigned t) {
   const Lane& L = lanes[t];
   const double* back = lanes[0].back.data();
   for (Id x = L.lo; x < L.hi; ++x) {
-    double got = 0.0;
+    double got = state_of[x];
     for (const Lane& M : lanes) got += M.in[x];
     const auto add = list(x, kAdd);
     double share = 0.0;

@@ -257,6 +257,47 @@ TEST_CASE("random networks: sensor changes leave every entry's truth as a fresh 
   }
 }
 
+TEST_CASE("random networks: the state input kept between steps is worked out anew's, to the bit") {
+  // a keeps each skill's state input between steps and works it out again
+  // only for the skills whose conditions a sensor event touched; b is made
+  // to work out every skill's at every step (a sensor weight set again to
+  // what it was). Between steps: sensor events, completions, and now and
+  // then an amputation or a registration, which move skills to other slots.
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    INFO("seed " << seed);
+    RandomNet r = random_net(seed, 40, 20);
+    RandomNet extra = random_net(seed + 3000, 10, 20);
+    REQUIRE(!r.sensors.empty());
+    const std::string anchor = r.sensors[0].first;
+    Network a, b;
+    register_all(a, r);
+    register_all(b, r);
+    Script sa(seed), sb(seed);
+    std::mt19937 rng(seed);
+    std::size_t next_extra = 0;
+    for (int t = 0; t < 150; ++t) {
+      for (int i = 0; i < 3; ++i) {
+        sa.between_steps(a, r);
+        sb.between_steps(b, r);
+      }
+      if (t % 20 == 7) {
+        const std::string gone = r.skills[rng() % r.skills.size()].name;
+        REQUIRE(a.amputate(gone).ok() == b.amputate(gone).ok());
+      }
+      if (t % 20 == 13 && next_extra < extra.skills.size()) {
+        auto s = extra.skills[next_extra++];
+        s.name = "late-" + s.name;
+        REQUIRE(a.register_skill(s).ok());
+        REQUIRE(b.register_skill(s).ok());
+      }
+      REQUIRE(b.set_sensor_weight(anchor, 1.0).ok());
+      auto ra = a.step(), rb = b.step();
+      REQUIRE(ra.selected == rb.selected);
+      REQUIRE(levels(a) == levels(b));
+    }
+  }
+}
+
 TEST_CASE("random networks: the step shared by threads gives one thread's numbers, to the bit") {
   struct Quiet : asn::net::Observer {
     bool wants_flows() const override { return false; }

@@ -1,0 +1,85 @@
+// What one skill is owed by its conflicters in one step, summed per
+// conflicter in the order they are first met (the order the 1991 log
+// printed them), each sum clamped once by the caller. Debts are appended
+// as met and folded once, at the end of the skill: most skills meet a
+// handful of conflicters, rarely one twice, so folding scans the short
+// list and reads no other memory; a longer list is folded through a
+// per-slot index, so a skill that meets thousands still pays a constant
+// per debt.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace asn::net {
+
+class Debts {
+ public:
+  struct Debt {
+    std::uint32_t slot;  // who owes
+    std::uint32_t via;   // the proposition it was first met through
+    double amount;
+  };
+
+  // The next skill's debts, in a network of `slots` skills.
+  void start(std::size_t slots) {
+    list_.clear();
+    if (mark_.size() < slots) mark_.resize(slots);
+  }
+
+  void add(std::uint32_t slot, std::uint32_t via, double amount) {
+    list_.push_back({slot, via, amount});
+  }
+
+  // One debt per conflicter, each the sum of its parts in the order added.
+  std::span<const Debt> fold() {
+    if (list_.size() < 2) return list_;
+    std::size_t kept = list_.size() <= kScan ? fold_by_scan() : fold_by_index();
+    list_.resize(kept);
+    return list_;
+  }
+
+ private:
+  static constexpr std::size_t kScan = 16;
+  struct Mark {
+    std::uint32_t stamp = 0, index = 0;
+  };
+
+  std::size_t fold_by_scan() {
+    std::size_t kept = 0;
+    for (const Debt& d : list_) {
+      std::size_t i = 0;
+      while (i < kept && list_[i].slot != d.slot) ++i;
+      if (i < kept)
+        list_[i].amount += d.amount;
+      else
+        list_[kept++] = d;
+    }
+    return kept;
+  }
+
+  std::size_t fold_by_index() {
+    if (++stamp_ == 0) {  // wrapped: no old mark may match the new stamps
+      for (Mark& m : mark_) m.stamp = 0;
+      stamp_ = 1;
+    }
+    std::size_t kept = 0;
+    for (const Debt& d : list_) {
+      Mark& m = mark_[d.slot];
+      if (m.stamp == stamp_) {
+        list_[m.index].amount += d.amount;
+      } else {
+        m = {stamp_, static_cast<std::uint32_t>(kept)};
+        list_[kept++] = d;
+      }
+    }
+    return kept;
+  }
+
+  std::vector<Debt> list_;
+  std::vector<Mark> mark_;
+  std::uint32_t stamp_ = 0;
+};
+
+}  // namespace asn::net

@@ -1,11 +1,12 @@
 // What one skill is owed by its conflicters in one step, summed per
 // conflicter in the order they are first met (the order the 1991 log
 // printed them), each sum clamped once by the caller. Debts are appended
-// as met and folded once, at the end of the skill: most skills meet a
-// handful of conflicters, rarely one twice, so folding scans the short
-// list and reads no other memory; a longer list is folded through a
-// per-slot index, so a skill that meets thousands still pays a constant
-// per debt.
+// as met and folded once, at the end of the skill. Most skills meet a
+// handful of conflicters and none twice: one bit per slot (modulo 64)
+// tells when no slot can have come twice, and then there is nothing to
+// fold. Otherwise a short list is folded by scanning it, which reads no
+// other memory, and a longer one through a per-slot index, so a skill
+// that meets thousands still pays a constant per debt.
 #pragma once
 
 #include <cstdint>
@@ -25,16 +26,20 @@ class Debts {
   // The next skill's debts, in a network of `slots` skills.
   void start(std::size_t slots) {
     list_.clear();
+    seen_ = twice_ = 0;
     if (mark_.size() < slots) mark_.resize(slots);
   }
 
   void add(std::uint32_t slot, std::uint32_t via, double amount) {
+    const std::uint64_t bit = std::uint64_t{1} << (slot & 63);
+    twice_ |= seen_ & bit;
+    seen_ |= bit;
     list_.push_back({slot, via, amount});
   }
 
   // One debt per conflicter, each the sum of its parts in the order added.
   std::span<const Debt> fold() {
-    if (list_.size() < 2) return list_;
+    if (twice_ == 0) return list_;
     std::size_t kept = list_.size() <= kScan ? fold_by_scan() : fold_by_index();
     list_.resize(kept);
     return list_;
@@ -79,6 +84,7 @@ class Debts {
 
   std::vector<Debt> list_;
   std::vector<Mark> mark_;
+  std::uint64_t seen_ = 0, twice_ = 0;  // slots met, and met again, modulo 64
   std::uint32_t stamp_ = 0;
 };
 

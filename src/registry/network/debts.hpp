@@ -23,26 +23,31 @@ class Debts {
     double amount;
   };
 
-  // The next skill's debts, in a network of `slots` skills.
-  void start(std::size_t slots) {
-    list_.clear();
-    seen_ = twice_ = 0;
+  // For a network of `slots` skills (once per step).
+  void size_for(std::size_t slots) {
     if (mark_.size() < slots) mark_.resize(slots);
   }
 
+  // The next skill's debts.
+  void start() {
+    size_ = 0;
+    seen_ = twice_ = 0;
+  }
+
+  // Small enough to be inlined into the step's inner loop; the rare
+  // growth of the list is out of line.
   void add(std::uint32_t slot, std::uint32_t via, double amount) {
     const std::uint64_t bit = std::uint64_t{1} << (slot & 63);
     twice_ |= seen_ & bit;
     seen_ |= bit;
-    list_.push_back({slot, via, amount});
+    if (size_ == list_.size()) grow();
+    list_[size_++] = {slot, via, amount};
   }
 
   // One debt per conflicter, each the sum of its parts in the order added.
   std::span<const Debt> fold() {
-    if (twice_ == 0) return list_;
-    std::size_t kept = list_.size() <= kScan ? fold_by_scan() : fold_by_index();
-    list_.resize(kept);
-    return list_;
+    if (twice_ != 0) size_ = size_ <= kScan ? fold_by_scan() : fold_by_index();
+    return {list_.data(), size_};
   }
 
  private:
@@ -51,9 +56,12 @@ class Debts {
     std::uint32_t stamp = 0, index = 0;
   };
 
+  [[gnu::noinline]] void grow() { list_.resize(list_.empty() ? 16 : 2 * list_.size()); }
+
   std::size_t fold_by_scan() {
     std::size_t kept = 0;
-    for (const Debt& d : list_) {
+    for (std::size_t j = 0; j < size_; ++j) {
+      const Debt d = list_[j];
       std::size_t i = 0;
       while (i < kept && list_[i].slot != d.slot) ++i;
       if (i < kept)
@@ -70,7 +78,8 @@ class Debts {
       stamp_ = 1;
     }
     std::size_t kept = 0;
-    for (const Debt& d : list_) {
+    for (std::size_t j = 0; j < size_; ++j) {
+      const Debt d = list_[j];
       Mark& m = mark_[d.slot];
       if (m.stamp == stamp_) {
         list_[m.index].amount += d.amount;
@@ -82,7 +91,8 @@ class Debts {
     return kept;
   }
 
-  std::vector<Debt> list_;
+  std::vector<Debt> list_;  // room; the first size_ are this skill's
+  std::size_t size_ = 0;
   std::vector<Mark> mark_;
   std::uint64_t seen_ = 0, twice_ = 0;  // slots met, and met again, modulo 64
   std::uint32_t stamp_ = 0;

@@ -17,6 +17,7 @@ void Network::Impl::spread_effects(bool report) {
   lay_lanes(1);
   Lane& L = lanes[0];
   L.slot_stamp.resize(n, 0);
+  L.debts.size_for(n);
   std::uint32_t* stamp2 = L.slot_stamp.data();
   // Skills with an effect that undoes (p, v): any other value of p.
   auto undoers = [&](Id prop, Id pv) {
@@ -122,7 +123,7 @@ void Network::Impl::spread_effects(bool report) {
 
     // Conflicters: each true condition j of x is owed by every other skill
     // with an effect undoing j (once per j and skill); clamped per pair.
-    L.debts.start(n);
+    L.debts.start();
     for (const Entry& e : list(x, kCond)) {
       if (!is_true(e)) continue;
       const std::uint32_t u = undoers(e.prop, e.pv);

@@ -168,6 +168,7 @@ void Network::Impl::send_thesis(Lane& L) {
   double* back = L.back.data();
   std::fill(L.in.begin(), L.in.end(), 0.0);
   std::fill(L.back.begin(), L.back.end(), 0.0);
+  L.debts.size_for(skills.size());
   std::uint64_t visits = 0, counted = 0;
 
   const double fwd = P.phi / P.gamma;
@@ -179,7 +180,7 @@ void Network::Impl::send_thesis(Lane& L) {
     // A zero-activation x owes nothing, but the 1991 log still printed its
     // conflicter pairs, so they are walked when someone listens.
     const bool owes = sends || Report || Count;
-    L.debts.start(skills.size());
+    L.debts.start();
 
     for (const Entry& e : list(x, kCond)) {
       if (e.truth) {

@@ -220,6 +220,7 @@ struct Network::Impl {
   // --- the step (step.cpp, spread_thesis.cpp, spread_effects.cpp) ---
   void mark_executable();
   void clear_flows();  // this step's sums, visits and flow count to zero
+  double settle();     // a(t) from a(t-1) and this step's sums; their total
   void lay_lanes(unsigned count);  // `count` lanes, sized for the network
   void spread_thesis(Pass pass);
   double state_part(Id prop) const;

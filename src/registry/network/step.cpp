@@ -29,6 +29,23 @@ void Network::Impl::mark_executable() {
   for (std::size_t x = 0; x < n; ++x) ex[x] = (fc[x] == 0) & (thesis | (oe[x] > 0));
 }
 
+// a(t) = max(0, a(t-1) + flows), the "before decay" values; returns their
+// sum. A function of its own, on local pointers, so the running sum stays
+// in a register (inside step() it was kept on the stack).
+double Network::Impl::settle() {
+  double* a = act.data();
+  const double* in = inc.data();
+  const std::size_t n = act.size();
+  double sum = 0.0;
+  for (std::size_t x = 0; x < n; ++x) {
+    double v = a[x] + in[x];
+    v = v > 0.0 ? v : 0.0;
+    a[x] = v;
+    sum += v;
+  }
+  return sum;
+}
+
 void Network::Impl::clear_flows() {
   std::fill(inc.begin(), inc.end(), 0.0);
   last_visits = 0;
@@ -72,14 +89,7 @@ StepResult Network::step() {
   }
   m.total_visits += m.last_visits;
 
-  // a(t) = max(0, a(t-1) + flows): the "before decay" values.
-  double sum = 0.0;
-  for (std::size_t x = 0; x < n; ++x) {
-    double a = m.act[x] + m.inc[x];
-    a = a > 0.0 ? a : 0.0;
-    m.act[x] = a;
-    sum += a;
-  }
+  const double sum = m.settle();
   std::vector<SkillLevel> before;
   if (report) {
     before.reserve(n);

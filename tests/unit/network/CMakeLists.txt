@@ -4,7 +4,8 @@ asn_add_test(test-network
   properties_test.cpp
   events_test.cpp
   segments_test.cpp
+  debts_test.cpp
   LIBS asn_network nlohmann_json::nlohmann_json)
-# segments_test.cpp tests a private header of the network library.
+# segments_test.cpp and debts_test.cpp test private headers of the network library.
 target_include_directories(test-network PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/src/registry/network)

@@ -106,7 +106,9 @@ void Network::Impl::reset_stamps_if_needed() {
 }
 
 // A sensor's value changed: every entry on p whose truth flips learns it,
-// and its skill's counts follow, so the step never looks the value up.
+// and its skill's counts follow, so the step never looks the value up; a
+// skill with a condition that flipped has its state input worked out again
+// at the next step (stale_slots).
 void Network::Impl::sense(Id p, Id v) {
   const Id old = props[p].sensor_value;
   props[p].sensor_value = v;

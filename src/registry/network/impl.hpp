@@ -81,6 +81,7 @@ struct alignas(64) Lane {  // a cache line of its own: two lanes never share one
   std::uint32_t stamp_no = 0;
   std::uint64_t visits = 0;
   std::uint64_t flows = 0;  // counted by Pass::count
+  double settled = 0.0;     // its skills' new activations, summed (settle)
   std::uint32_t next_stamp() { return ++stamp_no; }
 };
 
@@ -220,9 +221,12 @@ struct Network::Impl {
   // --- the step (step.cpp, spread_thesis.cpp, spread_effects.cpp) ---
   void mark_executable();
   void clear_flows();  // this step's sums, visits and flow count to zero
-  double settle();     // a(t) from a(t-1) and this step's sums; their total
+  double settle(Id lo, Id hi);  // a(t) from a(t-1) and this step's sums, skills [lo, hi); their total
+  double settled() const;       // the lanes' totals, added in lane order
   void lay_lanes(unsigned count);  // `count` lanes, sized for the network
-  void spread_thesis(Pass pass);
+  // The thesis flows into this step's sums; with `settles`, each lane then
+  // also settles its skills (on its own thread).
+  void spread_thesis(Pass pass, bool settles);
   double state_part(Id prop) const;
   void weigh_state();
   void weigh_skill_state(Id slot);

@@ -35,7 +35,7 @@ void Network::Impl::lay_lanes(unsigned K) {
   }
 }
 
-void Network::Impl::spread_thesis(Pass pass) {
+void Network::Impl::spread_thesis(Pass pass, bool settles) {
   const Params& P = params;
   const bool report = pass == Pass::report, count = pass == Pass::count;
   const Id n = static_cast<Id>(skills.size());
@@ -101,18 +101,24 @@ void Network::Impl::spread_thesis(Pass pass) {
   }
   stale_slots.clear();
   last_visits += state_visits;
+  // A lane's skills are settled by the thread that gathered them: no other
+  // thread reads their sums or writes their activations by then.
+  auto finish = [this, settles](unsigned t) {
+    gather_thesis(t);
+    if (settles) lanes[t].settled = settle(lanes[t].lo, lanes[t].hi);
+  };
   if (T == 1) {
     for (Lane& L : lanes) send_thesis(L, pass);
     for (unsigned t = 0; t < K; ++t) add_up_shares(t);
-    for (unsigned t = 0; t < K; ++t) gather_thesis(t);
+    for (unsigned t = 0; t < K; ++t) finish(t);
   } else {
     if (!crew || crew->size() != T) crew = std::make_unique<Crew>(T);
-    crew->run([this, pass](unsigned t) {
+    crew->run([this, pass, &finish](unsigned t) {
       send_thesis(lanes[t], pass);
       crew->sync();
       add_up_shares(t);
       crew->sync();
-      gather_thesis(t);
+      finish(t);
     });
   }
   for (const Lane& L : lanes) {

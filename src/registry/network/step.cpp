@@ -29,20 +29,27 @@ void Network::Impl::mark_executable() {
   for (std::size_t x = 0; x < n; ++x) ex[x] = (fc[x] == 0) & (thesis | (oe[x] > 0));
 }
 
-// a(t) = max(0, a(t-1) + flows), the "before decay" values; returns their
-// sum. A function of its own, on local pointers, so the running sum stays
-// in a register (inside step() it was kept on the stack).
-double Network::Impl::settle() {
+// a(t) = max(0, a(t-1) + flows), the "before decay" values, for skills
+// [lo, hi); returns their sum. A function of its own, on local pointers, so
+// the running sum stays in a register (inside step() it was kept on the
+// stack). The thesis step settles lane by lane, each lane on its thread,
+// and adds the lanes' sums in lane order (settled), however it ran.
+double Network::Impl::settle(Id lo, Id hi) {
   double* a = act.data();
   const double* in = inc.data();
-  const std::size_t n = act.size();
   double sum = 0.0;
-  for (std::size_t x = 0; x < n; ++x) {
+  for (Id x = lo; x < hi; ++x) {
     double v = a[x] + in[x];
     v = v > 0.0 ? v : 0.0;
     a[x] = v;
     sum += v;
   }
+  return sum;
+}
+
+double Network::Impl::settled() const {
+  double sum = 0.0;
+  for (const Lane& L : lanes) sum += L.settled;
   return sum;
 }
 
@@ -73,41 +80,43 @@ StepResult Network::step() {
   m.clear_flows();
   m.reset_stamps_if_needed();
   m.mark_executable();
+  double sum = 0.0;
   if (m.params.semantics == Semantics::effects) {
     m.spread_effects(flows);
+    sum = m.settle(0, static_cast<Id>(n));
   } else if (flows && limit != 0) {
     // Every observer lists at most `limit` flows: count them first, on
     // every thread; only if some observer will list them, step again
     // reporting each (both give the same numbers to the bit).
-    m.spread_thesis(Pass::count);
+    m.spread_thesis(Pass::count, false);
     if (m.flows <= limit) {
       m.clear_flows();
-      m.spread_thesis(Pass::report);
+      m.spread_thesis(Pass::report, true);
+    } else {
+      for (Lane& L : m.lanes) L.settled = m.settle(L.lo, L.hi);
     }
+    sum = m.settled();
   } else {
-    m.spread_thesis(flows ? Pass::report : Pass::silent);
+    m.spread_thesis(flows ? Pass::report : Pass::silent, true);
+    sum = m.settled();
   }
   m.total_visits += m.last_visits;
 
-  const double sum = m.settle();
   std::vector<SkillLevel> before;
   if (report) {
     before.reserve(n);
     for (Id x : m.slots_in_order()) before.push_back({m.skills[x].name, m.act[x]});
   }
 
-  // Decay keeps the total at n * pi once it exceeds it.
+  // Decay keeps the total at n * pi once it exceeds it. Selection: the most
+  // active eligible skill at or above the threshold; ties go to the
+  // earliest registered. One pass does both.
   const double target = static_cast<double>(n) * m.params.pi;
   const bool decayed = sum > target;
-  if (decayed) {
-    const double f = target / sum;
-    for (std::size_t x = 0; x < n; ++x) m.act[x] *= f;
-  }
-
-  // Selection: the most active eligible skill at or above the threshold;
-  // ties go to the earliest registered.
+  const double f = decayed ? target / sum : 1.0;
   Id best = kNone;
   for (Id x = 0; x < n; ++x) {
+    if (decayed) m.act[x] *= f;
     if (!m.executable[x] || m.executing[x] || m.disabled[x] || m.act[x] < m.threshold) continue;
     if (best == kNone || m.act[x] > m.act[best] ||
         (m.act[x] == m.act[best] && m.skills[x].id < m.skills[best].id))

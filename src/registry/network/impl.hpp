@@ -221,8 +221,9 @@ struct Network::Impl {
   // --- the step (step.cpp, spread_thesis.cpp, spread_effects.cpp) ---
   void mark_executable();
   void clear_flows();  // this step's sums, visits and flow count to zero
-  double settle(Id lo, Id hi);  // a(t) from a(t-1) and this step's sums, skills [lo, hi); their total
-  double settled() const;       // the lanes' totals, added in lane order
+  // a(t) from a(t-1) and this step's sums, for skills [lo, hi); their total.
+  double settle(Id lo, Id hi);
+  double settled() const;  // the lanes' totals, added in lane order
   void lay_lanes(unsigned count);  // `count` lanes, sized for the network
   // The thesis flows into this step's sums; with `settles`, each lane then
   // also settles its skills (on its own thread).

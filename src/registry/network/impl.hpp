@@ -223,7 +223,8 @@ struct Network::Impl {
   void clear_flows();  // this step's sums, visits and flow count to zero
   // a(t) from a(t-1) and this step's sums, for skills [lo, hi); their total.
   double settle(Id lo, Id hi);
-  double settled() const;  // the lanes' totals, added in lane order
+  void settle_lane(unsigned t);  // lane t's skills, their total kept in the lane
+  double settled() const;        // the lanes' totals, added in lane order
   void lay_lanes(unsigned count);  // `count` lanes, sized for the network
   // The thesis flows into this step's sums; with `settles`, each lane then
   // also settles its skills (on its own thread).

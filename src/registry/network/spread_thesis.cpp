@@ -105,7 +105,7 @@ void Network::Impl::spread_thesis(Pass pass, bool settles) {
   // thread reads their sums or writes their activations by then.
   auto finish = [this, settles](unsigned t) {
     gather_thesis(t);
-    if (settles) lanes[t].settled = settle(lanes[t].lo, lanes[t].hi);
+    if (settles) settle_lane(t);
   };
   if (T == 1) {
     for (Lane& L : lanes) send_thesis(L, pass);

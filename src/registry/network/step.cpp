@@ -47,6 +47,11 @@ double Network::Impl::settle(Id lo, Id hi) {
   return sum;
 }
 
+void Network::Impl::settle_lane(unsigned t) {
+  Lane& L = lanes[t];
+  L.settled = settle(L.lo, L.hi);
+}
+
 double Network::Impl::settled() const {
   double sum = 0.0;
   for (const Lane& L : lanes) sum += L.settled;
@@ -93,7 +98,7 @@ StepResult Network::step() {
       m.clear_flows();
       m.spread_thesis(Pass::report, true);
     } else {
-      for (Lane& L : m.lanes) L.settled = m.settle(L.lo, L.hi);
+      for (unsigned t = 0; t < m.lanes.size(); ++t) m.settle_lane(t);
     }
     sum = m.settled();
   } else {

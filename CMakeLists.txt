@@ -15,6 +15,11 @@ option(ASN_BUILD_TESTS "Build the test suite" ON)
 option(ASN_BUILD_BENCH "Build the benchmark programs (with the tests)" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 at -O3 (the Release build) warns falsely that libstdc++'s own string
+  # concatenation overlaps (GCC bug 105329, fixed in GCC 13).
+  add_compile_options(-Wno-restrict)
+endif()
 if(ASN_SANITIZE)
   # -O1 as the sanitizers recommend, and line tables only (-g1): all a report needs, and the
   # sanitizer build (every test included) compiles in half the time of -O2 -g.

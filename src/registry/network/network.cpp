@@ -3,12 +3,9 @@
 #include <cmath>
 
 #include "impl.hpp"
+#include "quoted.hpp"
 
 namespace asn::net {
-
-namespace {
-std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
-}  // namespace
 
 Network::Network(Params params) : impl_(std::make_unique<Impl>()) {
   impl_->self = this;

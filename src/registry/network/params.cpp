@@ -5,6 +5,8 @@
 #include <cmath>
 #include <system_error>
 
+#include "quoted.hpp"
+
 namespace asn::net {
 
 std::string_view to_string(Semantics s) {
@@ -56,7 +58,7 @@ Result<double> parse_number(std::string_view text) {
   if (b != e && *b == '+') ++b;  // from_chars refuses a leading '+'
   auto r = std::from_chars(b, e, v);
   if (text.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(v))
-    return Result<double>::fail("\"" + std::string(text) + "\" is not a finite number");
+    return Result<double>::fail(quoted(text) + " is not a finite number");
   return Result<double>::success(v);
 }
 

@@ -4,12 +4,11 @@
 #include <cmath>
 
 #include "impl.hpp"
+#include "quoted.hpp"
 
 namespace asn::net {
 
 namespace {
-
-std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
 // The pv counter a list kind feeds.
 std::uint32_t& counter(PvCounts& c, int kind) {

@@ -17,7 +17,7 @@ option(ASN_BUILD_BENCH "Build the benchmark programs (with the tests)" ON)
 add_compile_options(-Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 at -O3 (the Release build) warns falsely that libstdc++'s own string
-  # concatenation overlaps (GCC bug 105329, fixed in GCC 13).
+  # concatenation overlaps (GCC bug 105329, fixed in later releases).
   add_compile_options(-Wno-restrict)
 endif()
 if(ASN_SANITIZE)

@@ -34,16 +34,26 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
   int status = 0;
   const char* p = text.c_str();
   const char* end = p + text.size();
+  // The line of a place in the text, counted on from the last place asked
+  // about (places only move forward), so a long script is read in time
+  // proportional to its length.
+  const char* counted = p;
+  int counted_line = 1;
+  auto line_of = [&](const char* at) {
+    counted_line += static_cast<int>(std::count(counted, at, '\n'));
+    counted = at;
+    return counted_line;
+  };
   while (p < end) {
     Tcl_Parse parse;
-    int line = 1 + static_cast<int>(std::count(text.c_str(), p, '\n'));
+    int line = line_of(p);
     if (Tcl_ParseCommand(parser, p, static_cast<int>(end - p), 0, &parse) != TCL_OK) {
       std::fprintf(err, "%s:%d: %s\n", opt.file.c_str(), line, Tcl_GetStringResult(parser));
       status = 1;
       break;  // the rest of the file cannot be split into commands
     }
     if (parse.numWords > 0) {
-      line = 1 + static_cast<int>(std::count(text.c_str(), parse.commandStart, '\n'));
+      line = line_of(parse.commandStart);
       std::string cmd(parse.commandStart, parse.commandSize);
       while (!cmd.empty() && (cmd.back() == '\n' || cmd.back() == ';' || cmd.back() == ' ' ||
                               cmd.back() == '\t' || cmd.back() == '\r')) {

@@ -48,6 +48,35 @@ TEST_CASE("a failing line stops the script with file:line and exit status 1") {
   CHECK(step_records(dir / "logs/y.jsonl").size() == 3);
 }
 
+TEST_CASE("each failure names the line its command starts on") {
+  TempDir dir;
+  std::string script = dir.file("lines.tcl",
+                                "ASNR-register-sensor a T\n"          // 1
+                                "# a comment\n"                        // 2
+                                "ASNR-register-skill s {{a T}} \\\n"  // 3
+                                "    {{b T}}\n"                        // 4
+                                "ASNR-frobnicate one\n"                // 5
+                                "ASNR-register-skill t {\n"            // 6
+                                "  {a T}\n"                            // 7
+                                "} {{c T}}; ASNR-frobnicate two\n"     // 8
+                                "\n"                                   // 9
+                                "ASNR-frobnicate three\n"              // 10
+                                "ASNR-spread-for 2\n");                // 11
+  std::string err;
+  int rc = asn::test::run_to_completion(
+      {asnr_bin(), "--script", script, "--log-dir", dir / "logs", "--keep-going"}, &err);
+  INFO(err);
+  CHECK(rc == 1);
+  CHECK(err.find("lines.tcl:5: invalid command name \"ASNR-frobnicate\"") != std::string::npos);
+  CHECK(err.find("lines.tcl:8: invalid command name \"ASNR-frobnicate\"") != std::string::npos);
+  CHECK(err.find("lines.tcl:10: invalid command name \"ASNR-frobnicate\"") != std::string::npos);
+  std::size_t failures = 0;
+  for (auto at = err.find("lines.tcl:"); at != std::string::npos; at = err.find("lines.tcl:", at + 1))
+    ++failures;
+  CHECK(failures == 3);
+  CHECK(step_records(dir / "logs/lines.jsonl").size() == 2);
+}
+
 TEST_CASE("a script is safe: no exec, open, source or proc, and runaway loops stop") {
   TempDir dir;
   for (const char* cmd : {"exec ls", "open /etc/passwd", "source /etc/passwd", "proc p {} {}",

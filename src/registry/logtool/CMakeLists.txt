@@ -13,6 +13,7 @@ add_executable(asn-log
   main.cpp
   cli.cpp
   run_reader.cpp
+  json_builder.cpp
   mirror.cpp
   flow_kinds.cpp
   output.cpp

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "cli.hpp"
@@ -58,13 +60,22 @@ struct Comparer {
       return;
     }
     if (a.is_object()) {
-      for (const auto& [k, v] : a.items()) {
-        auto it = b.find(k);
-        if (it == b.end()) note(path + "." + k, show(v) + " vs (absent)");
-        else compare(v, *it, path + "." + k);
+      // Keys looked up through an index: ordered_json's own find is a linear
+      // search, the square of a step record's skills.
+      const auto& ma = a.get_ref<const Json::object_t&>();
+      const auto& mb = b.get_ref<const Json::object_t&>();
+      std::unordered_map<std::string_view, const Json*> in_a, in_b;
+      in_a.reserve(ma.size());
+      in_b.reserve(mb.size());
+      for (const auto& [k, v] : ma) in_a.emplace(k, &v);
+      for (const auto& [k, v] : mb) in_b.emplace(k, &v);
+      for (const auto& [k, v] : ma) {
+        auto it = in_b.find(k);
+        if (it == in_b.end()) note(path + "." + k, show(v) + " vs (absent)");
+        else compare(v, *it->second, path + "." + k);
       }
-      for (const auto& [k, v] : b.items())
-        if (!a.contains(k)) note(path + "." + k, "(absent) vs " + show(v));
+      for (const auto& [k, v] : mb)
+        if (!in_a.contains(k)) note(path + "." + k, "(absent) vs " + show(v));
     } else if (a.is_array()) {
       std::size_t n = std::min(a.size(), b.size());
       for (std::size_t i = 0; i < n; ++i) compare(a[i], b[i], path + "[" + std::to_string(i) + "]");

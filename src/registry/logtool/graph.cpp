@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "cli.hpp"
@@ -58,10 +59,6 @@ std::string skill_id(const std::string& n) { return q("skill:" + esc(n)); }
 std::string sensor_id(const std::string& p) { return q("sensor:" + esc(p)); }
 std::string goal_id(const std::string& p, const std::string& v) { return q("goal:" + esc(p) + "=" + esc(v)); }
 
-bool names(const PvList& l, const std::string& p) {
-  return std::any_of(l.begin(), l.end(), [&](const auto& e) { return e.proposition == p; });
-}
-
 // One drawn link between two skills, with every proposition it goes through.
 struct Link {
   std::set<std::string> via;
@@ -69,38 +66,61 @@ struct Link {
 enum class LinkKind { successor, conflicter };
 using LinkMap = std::map<std::tuple<std::string, std::string, LinkKind>, Link>;
 
+// The skills with an entry on each proposition (or exact pv) in one of their
+// lists, so the links cost in proportion to their number rather than to the
+// square of the skills.
+using Index = std::unordered_map<std::string, std::vector<const SkillInfo*>>;
+
+std::string pv_key(const asn::net::PvPair& e) { return e.proposition + '\0' + e.value; }
+
 // algorithm.md B: links go through the proposition only, self-links allowed
 // for successors; no skill inhibits itself.
 void links_thesis(const std::vector<SkillInfo>& skills, LinkMap& out) {
-  for (const auto& x : skills)
-    for (const auto& y : skills) {
-      for (const auto& a : x.add)
-        if (names(y.condition, a.proposition))
-          out[{x.name, y.name, LinkKind::successor}].via.insert(a.proposition);
-      if (x.name == y.name) continue;
-      for (const auto& c : x.condition)
-        if (names(y.del, c.proposition))
-          out[{x.name, y.name, LinkKind::conflicter}].via.insert(c.proposition);
-    }
+  Index needs, deletes;
+  for (const auto& y : skills) {
+    for (const auto& c : y.condition) needs[c.proposition].push_back(&y);
+    for (const auto& d : y.del) deletes[d.proposition].push_back(&y);
+  }
+  auto on = [](const Index& index, const std::string& key) -> const std::vector<const SkillInfo*>& {
+    static const std::vector<const SkillInfo*> none;
+    auto it = index.find(key);
+    return it == index.end() ? none : it->second;
+  };
+  for (const auto& x : skills) {
+    for (const auto& a : x.add)
+      for (const SkillInfo* y : on(needs, a.proposition))
+        out[{x.name, y->name, LinkKind::successor}].via.insert(a.proposition);
+    for (const auto& c : x.condition)
+      for (const SkillInfo* y : on(deletes, c.proposition))
+        if (y != &x) out[{x.name, y->name, LinkKind::conflicter}].via.insert(c.proposition);
+  }
 }
 
 // algorithm.md C: add and delete entries are effects p := v, matched by
 // exact pv; never a link to oneself.
 void links_effects(const std::vector<SkillInfo>& skills, LinkMap& out) {
+  Index needs, changes;  // conditions by exact pv; effects by proposition
+  for (const auto& y : skills) {
+    for (const auto& c : y.condition) needs[pv_key(c)].push_back(&y);
+    for (const PvList* l : {&y.add, &y.del})
+      for (const auto& e : *l) changes[e.proposition].push_back(&y);
+  }
   for (const auto& x : skills) {
-    PvList effects = x.add;
-    effects.insert(effects.end(), x.del.begin(), x.del.end());
-    for (const auto& y : skills) {
-      if (x.name == y.name) continue;
-      for (const auto& e : effects)
-        for (const auto& c : y.condition)
-          if (e == c) out[{x.name, y.name, LinkKind::successor}].via.insert(e.proposition);
-      PvList ye = y.add;
-      ye.insert(ye.end(), y.del.begin(), y.del.end());
-      for (const auto& c : x.condition)
-        for (const auto& e : ye)
-          if (e.proposition == c.proposition && e.value != c.value)
-            out[{x.name, y.name, LinkKind::conflicter}].via.insert(c.proposition);
+    for (const PvList* l : {&x.add, &x.del})
+      for (const auto& e : *l)
+        if (auto it = needs.find(pv_key(e)); it != needs.end())
+          for (const SkillInfo* y : it->second)
+            if (y != &x) out[{x.name, y->name, LinkKind::successor}].via.insert(e.proposition);
+    for (const auto& c : x.condition) {
+      auto it = changes.find(c.proposition);
+      if (it == changes.end()) continue;
+      for (const SkillInfo* y : it->second) {
+        if (y == &x) continue;
+        for (const PvList* l : {&y->add, &y->del})
+          for (const auto& e : *l)
+            if (e.proposition == c.proposition && e.value != c.value)
+              out[{x.name, y->name, LinkKind::conflicter}].via.insert(c.proposition);
+      }
     }
   }
 }

@@ -75,6 +75,9 @@ Survey survey(const std::string& path) {
   return sv;
 }
 
+// The largest picture cairo draws, in pixels each way.
+constexpr int kCairoMax = 32767;
+
 // Rows of the event panel, bottom to top.
 enum Row { kCompleted = 1, kSensor = 2, kDisabled = 3 };
 
@@ -103,6 +106,17 @@ int cmd_plot(const Words& words) {
       if (std::find(skills.begin(), skills.end(), s) == skills.end()) skills.push_back(s);
     }
   }
+  // The picture grows with the legend: one line per skill, outside the plot.
+  std::size_t longest = 9;
+  for (const auto& k : skills) longest = std::max(longest, k.size());
+  int key_px = static_cast<int>(longest) * 7 + 60;
+  int width = 900 + key_px;
+  int height = std::max<std::size_t>(560, 180 + 17 * (skills.size() + 2));
+  double right = 1.0 - static_cast<double>(key_px) / width;
+  if (format == Format::png && height > kCairoMax)
+    throw Failure(path + ": " + std::to_string(skills.size()) + " skills are more than one PNG holds (" +
+                  std::to_string((kCairoMax - 180) / 17 - 2) +
+                  "): name the ones to plot with --skill S, or write .svg");
   check_writable(out);
   std::map<std::string, std::size_t, std::less<>> column;  // skill -> index in `skills`
   for (std::size_t i = 0; i < skills.size(); ++i) column[skills[i]] = i;
@@ -150,13 +164,6 @@ int cmd_plot(const Words& words) {
   sel.close();
   ev.close();
 
-  // The picture grows with the legend: one line per skill, outside the plot.
-  std::size_t longest = 9;
-  for (const auto& k : skills) longest = std::max(longest, k.size());
-  int key_px = static_cast<int>(longest) * 7 + 60;
-  int width = 900 + key_px;
-  int height = std::max<int>(560, 180 + 17 * static_cast<int>(skills.size() + 2));
-  double right = 1.0 - static_cast<double>(key_px) / width;
   double split = 170.0 / height;  // the event panel's share of the height
 
   std::ofstream gp(tmp.file("plot.gp"));

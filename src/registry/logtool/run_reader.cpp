@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <unordered_set>
 
 #include "cli.hpp"
+#include "json_builder.hpp"
 
 namespace asn::logtool {
 
@@ -44,18 +46,9 @@ bool RunReader::next(Record& rec) {
     bool truncated = in_.eof();  // the last line had no newline
     if (!buf_.empty() && buf_.back() == '\r') buf_.pop_back();
     if (buf_.find_first_not_of(" \t") == std::string::npos) continue;
-    try {
-      if (skip_flows_) {
-        auto drop_flows = [](int depth, Json::parse_event_t ev, Json& parsed) {
-          return !(depth == 1 && ev == Json::parse_event_t::key && parsed == "flows");
-        };
-        rec.json = Json::parse(buf_, drop_flows);
-      } else {
-        rec.json = Json::parse(buf_);
-      }
-    } catch (const Json::parse_error& e) {
+    if (std::string error; !build_json(buf_, skip_flows_, rec.json, error)) {
       complain(line_no_, (truncated ? "truncated record (the file ends mid-line): " : "") +
-                             parse_message(e.what()));
+                             parse_message(error.c_str()));
       continue;
     }
     const Json& j = rec.json;
@@ -89,9 +82,13 @@ std::string text_of(const Json& j, const char* key) {
 static std::string levels(const Json& j, const char* field, std::vector<Level>& out) {
   out.clear();
   if (!j.is_object()) return std::string("\"") + field + "\" is not an object of skill levels";
-  for (const auto& [name, v] : j.items()) {
+  std::unordered_set<std::string_view> seen;
+  seen.reserve(j.size());
+  for (const auto& [name, v] : j.get_ref<const Json::object_t&>()) {
     if (!v.is_number())
       return std::string("\"") + field + "\" level of skill '" + name + "' is not a number";
+    if (!seen.insert(name).second)
+      return std::string("\"") + field + "\" lists skill '" + name + "' twice";
     out.push_back({name, v.get<double>()});
   }
   return {};

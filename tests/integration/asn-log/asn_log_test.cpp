@@ -485,3 +485,78 @@ TEST_CASE("a step over the registry's log-flow-limit: flows says so, steps print
   CHECK(run("asn-log", {"graph", trace, "--step", "1", "-o", dir.file("g.dot")}).status == 0);
   CHECK(run("asn-log", {"plot", trace, "-o", dir.file("p.svg")}).status == 0);
 }
+
+namespace {
+
+// The skill-to-skill links of a DOT graph, one "from -> to [label=...," each.
+std::vector<std::string> skill_links(const std::string& dot) {
+  std::vector<std::string> out;
+  for (const auto& l : lines(dot))
+    if (l.rfind("  \"skill:", 0) == 0 && contains(l, " -> \"skill:"))
+      out.push_back(l.substr(2, l.find(", ") - 2) + (contains(l, "style=dashed") ? " inhibits" : ""));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("graph draws exactly the links each semantics makes") {
+  Scratch dir;
+  const std::string skills =
+      "ASNR-register-sensor q T\n"
+      "ASNR-register-skill a {{q T}} {{p T}} {{r T}}\n"
+      "ASNR-register-skill b {{p T} {r T}} {{s T}}\n"
+      "ASNR-register-skill c {{p F}} {{q T}}\n"
+      "ASNR-spread-for 1\n";
+  write_file(dir.file("thesis.tcl"), skills);
+  write_file(dir.file("effects.tcl"), "ASNR-set semantics effects\n" + skills);
+  for (const char* run_name : {"thesis", "effects"})
+    REQUIRE(run("asnr", {"--script", dir.file(std::string(run_name) + ".tcl"), "--log-dir", dir.path}).status == 0);
+
+  // Thesis: through the proposition, whatever the value; a adds p, which b
+  // and c need; c adds q, which a needs; a deletes r, which b needs.
+  REQUIRE(run("asn-log", {"graph", dir.file("thesis.jsonl"), "-o", dir.file("t.dot")}).status == 0);
+  CHECK(skill_links(read_file(dir.file("t.dot"))) ==
+        std::vector<std::string>{R"("skill:a" -> "skill:b" [label="p")", R"("skill:a" -> "skill:c" [label="p")",
+                                 R"("skill:b" -> "skill:a" [label="r" inhibits)", R"("skill:c" -> "skill:a" [label="q")"});
+
+  // Effects: by exact pv; a's effects p := T and r := T are b's conditions,
+  // c's q := T is a's; c needs p F, which a's p := T undoes.
+  REQUIRE(run("asn-log", {"graph", dir.file("effects.jsonl"), "-o", dir.file("e.dot")}).status == 0);
+  CHECK(skill_links(read_file(dir.file("e.dot"))) ==
+        std::vector<std::string>{R"("skill:a" -> "skill:b" [label="p\nr")", R"("skill:c" -> "skill:a" [label="q")",
+                                 R"("skill:c" -> "skill:a" [label="p" inhibits)"});
+}
+
+TEST_CASE("a step record listing a skill twice is refused, the rest still read") {
+  Scratch dir;
+  std::string bad = dir.file("twice.jsonl");
+  write_file(bad,
+             "{\"type\":\"step\",\"step\":1,\"before\":{\"a\":1,\"b\":2,\"a\":3},\"after\":null,"
+             "\"selected\":null,\"threshold\":45}\n"
+             "{\"type\":\"step\",\"step\":2,\"before\":{\"a\":1,\"b\":2},\"after\":null,"
+             "\"selected\":\"b\",\"threshold\":45}\n");
+  Outcome r = run("asn-log", {"steps", bad});
+  CHECK(r.status == 1);
+  CHECK(contains(r.err, bad + ":1: step record: \"before\" lists skill 'a' twice"));
+  CHECK(lines(r.err).size() == 1);
+  CHECK(contains(r.out, "**** Time Step [2]:"));
+  CHECK(!contains(r.out, "**** Time Step [1]:"));
+}
+
+TEST_CASE("plot refuses a PNG too tall for its legend and says how to draw one") {
+  Scratch dir;
+  write_file(dir.file("wide.tcl"),
+             "ASNR-register-sensor p T\n"
+             "for {set i 0} {$i < 2000} {incr i} {ASNR-register-skill s$i {{p T}} {{q T}}}\n"
+             "ASNR-spread-for 2\n");
+  REQUIRE(run("asnr", {"--script", dir.file("wide.tcl"), "--log-dir", dir.path}).status == 0);
+  Outcome r = run("asn-log", {"plot", dir.file("wide.jsonl"), "-o", dir.file("w.png")});
+  CHECK(r.status == 1);
+  CHECK(contains(r.err, "2000 skills are more than one PNG holds (1914)"));
+  CHECK(contains(r.err, "--skill S"));
+  Outcome some = run("asn-log", {"plot", dir.file("wide.jsonl"), "-o", dir.file("w.png"), "--skill", "s7",
+                                 "--skill", "s1999"});
+  INFO(some.err);
+  CHECK(some.status == 0);
+  CHECK(png_of(read_file(dir.file("w.png"))).signature);
+}

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <stdexcept>
 
 namespace asn::test {
@@ -93,16 +94,25 @@ void ChildProcess::signal(int sig) {
   if (status_ < 0) kill(pid_, sig);
 }
 
-int run_to_completion(const std::vector<std::string>& argv_in, std::string* err) {
+int run_to_completion(const std::vector<std::string>& argv_in, std::string* err, std::string* out) {
   std::vector<std::string> argv = argv_in;
   int p[2];
   if (pipe(p) != 0) return -1;
+  // stdout to an unlinked file, read back at the end: two pipes read one
+  // after the other could each wait for the other to be drained.
+  int out_fd = -1;
+  if (out) {
+    char name[] = "/tmp/asn-test-out-XXXXXX";
+    out_fd = mkstemp(name);
+    if (out_fd < 0) return -1;
+    unlink(name);
+  }
   pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) {
     dup2(p[1], 2);
-    int null = open("/dev/null", O_WRONLY);
-    if (null >= 0) dup2(null, 1);
+    int sink = out_fd >= 0 ? out_fd : open("/dev/null", O_WRONLY);
+    if (sink >= 0) dup2(sink, 1);
     close(p[0]);
     close(p[1]);
     auto args = c_argv(argv);
@@ -118,6 +128,12 @@ int run_to_completion(const std::vector<std::string>& argv_in, std::string* err)
   int st = 0;
   waitpid(pid, &st, 0);
   if (err) *err = text;
+  if (out) {
+    out->clear();
+    lseek(out_fd, 0, SEEK_SET);
+    while ((n = read(out_fd, buf, sizeof buf)) > 0) out->append(buf, static_cast<std::size_t>(n));
+    close(out_fd);
+  }
   return decode(st);
 }
 

@@ -60,6 +60,10 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
         cmd.pop_back();
       }
       Outcome out = reg.evaluate(Caller{}, cmd);
+      // What a command answers (ASNR-get's value, ASNR-show-network's
+      // listing, the step ASNR-spread-for reached) is the script's output;
+      // the bare acknowledgement of a command that only acts is not.
+      if (out.ok && !out.text.empty() && out.text != "ok") std::printf("%s\n", out.text.c_str());
       if (!out.ok) {
         std::fprintf(err, "%s:%d: %s\n", opt.file.c_str(), line, out.text.c_str());
         status = 1;

@@ -48,6 +48,25 @@ TEST_CASE("a failing line stops the script with file:line and exit status 1") {
   CHECK(step_records(dir / "logs/y.jsonl").size() == 3);
 }
 
+TEST_CASE("what a script's commands answer is printed on stdout, in order; acknowledgements are not") {
+  TempDir dir;
+  std::string script = dir.file("ask.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-skill s {{a T}} {{b T}} -max-invocations 4\n"
+                                "ASNR-set theta 30\n"
+                                "ASNR-get theta\n"
+                                "ASNR-spread-for 2\n"
+                                "ASNR-show-agent s\n");
+  std::string err, out;
+  int rc = asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out);
+  INFO(err);
+  CHECK(rc == 0);
+  CHECK(out.rfind("30\n2\nskill <s> activation = ", 0) == 0);
+  CHECK(out.find("max-invocations = 4") != std::string::npos);
+  CHECK(out.find("condition list: {a T}") != std::string::npos);
+  CHECK(out.find("ok") == std::string::npos);
+}
+
 TEST_CASE("each failure names the line its command starts on") {
   TempDir dir;
   std::string script = dir.file("lines.tcl",

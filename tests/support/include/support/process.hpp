@@ -34,7 +34,9 @@ class ChildProcess {
   int status_ = -1;
 };
 
-// Runs argv to completion; returns the exit status, with stderr in *err.
-int run_to_completion(const std::vector<std::string>& argv, std::string* err = nullptr);
+// Runs argv to completion; returns the exit status, with stderr in *err
+// and stdout in *out (discarded when out is null).
+int run_to_completion(const std::vector<std::string>& argv, std::string* err = nullptr,
+                      std::string* out = nullptr);
 
 }  // namespace asn::test

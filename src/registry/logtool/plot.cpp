@@ -75,8 +75,13 @@ Survey survey(const std::string& path) {
   return sv;
 }
 
-// The largest picture cairo draws, in pixels each way.
-constexpr int kCairoMax = 32767;
+// The picture grows with the legend, one line per skill (and two more)
+// outside the plot; cairo draws nothing taller than kCairoMax pixels.
+constexpr std::size_t kCairoMax = 32767, kAroundLegend = 180, kLegendLine = 17;
+constexpr std::size_t kMostInPng = (kCairoMax - kAroundLegend) / kLegendLine - 2;
+int picture_height(std::size_t skills) {
+  return static_cast<int>(std::max<std::size_t>(560, kAroundLegend + kLegendLine * (skills + 2)));
+}
 
 // Rows of the event panel, bottom to top.
 enum Row { kCompleted = 1, kSensor = 2, kDisabled = 3 };
@@ -86,7 +91,8 @@ enum Row { kCompleted = 1, kSensor = 2, kDisabled = 3 };
 int cmd_plot(const Words& words) {
   Args args = parse_args(words, {{"-o", true}, {"--skill", true}});
   if (args.help) {
-    std::cout << kHelp;
+    std::cout << kHelp << "A PNG holds the legend of at most " << kMostInPng
+              << " skills; for more, name some or write .svg.\n";
     return kOk;
   }
   expect_positional(args, 1, "RUN");
@@ -106,17 +112,16 @@ int cmd_plot(const Words& words) {
       if (std::find(skills.begin(), skills.end(), s) == skills.end()) skills.push_back(s);
     }
   }
-  // The picture grows with the legend: one line per skill, outside the plot.
+  if (format == Format::png && skills.size() > kMostInPng)
+    throw Failure(path + ": " + std::to_string(skills.size()) +
+                  " skills are more than one PNG holds (" + std::to_string(kMostInPng) +
+                  "): name the ones to plot with --skill S, or write .svg");
   std::size_t longest = 9;
   for (const auto& k : skills) longest = std::max(longest, k.size());
   int key_px = static_cast<int>(longest) * 7 + 60;
   int width = 900 + key_px;
-  int height = std::max<std::size_t>(560, 180 + 17 * (skills.size() + 2));
+  int height = picture_height(skills.size());
   double right = 1.0 - static_cast<double>(key_px) / width;
-  if (format == Format::png && height > kCairoMax)
-    throw Failure(path + ": " + std::to_string(skills.size()) + " skills are more than one PNG holds (" +
-                  std::to_string((kCairoMax - 180) / 17 - 2) +
-                  "): name the ones to plot with --skill S, or write .svg");
   check_writable(out);
   std::map<std::string, std::size_t, std::less<>> column;  // skill -> index in `skills`
   for (std::size_t i = 0; i < skills.size(); ++i) column[skills[i]] = i;

@@ -554,6 +554,7 @@ TEST_CASE("plot refuses a PNG too tall for its legend and says how to draw one")
   CHECK(r.status == 1);
   CHECK(contains(r.err, "2000 skills are more than one PNG holds (1914)"));
   CHECK(contains(r.err, "--skill S"));
+  CHECK(contains(run("asn-log", {"plot", "--help"}).out, "at most 1914 skills"));
   Outcome some = run("asn-log", {"plot", dir.file("wide.jsonl"), "-o", dir.file("w.png"), "--skill", "s7",
                                  "--skill", "s1999"});
   INFO(some.err);

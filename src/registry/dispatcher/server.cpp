@@ -250,8 +250,10 @@ void Server::reply(std::uint64_t id, const Frame& request, const std::string& te
   registry_.flush_logs();  // the log holds everything before the answer
   Frame r = appcom::make_reply(request, text, error);
   r.flags |= appcom::kString;
-  if (r.payload.size() > it->second.conn->max_payload()) {
-    r = appcom::make_reply(request, "answer too large for one frame", true);
+  if (const std::size_t limit = it->second.conn->max_payload(); r.payload.size() > limit) {
+    const std::string why = "answer too large for one frame (" + std::to_string(r.payload.size()) +
+                            " bytes, at most " + std::to_string(limit) + ")";
+    r = appcom::make_reply(request, why, true);
     r.flags |= appcom::kString;
   }
   std::error_code ec = it->second.conn->send(r);

@@ -242,3 +242,25 @@ TEST_CASE("random bytes or an oversized frame close that connection only") {
   std::string plog = reg.dir.slurp("asnr.log");
   CHECK(plog.find("closing connection") != std::string::npos);
 }
+
+TEST_CASE("an answer too large for one frame is refused with its size, and the registry goes on") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  // Some 200 bytes of listing per skill: 6,000 skills are more than 1 MiB.
+  for (std::uint32_t k = 0; k < 6000; ++k)
+    REQUIRE(c.request(10 + k, "ASNR-register-skill skill-with-a-long-name-" + std::to_string(k) +
+                                  " {{some-condition-" + std::to_string(k) + " T}} {{some-result-" +
+                                  std::to_string(k) + " T}} {{some-other-" + std::to_string(k) + " T}}")
+                .ok);
+  Reply big = c.request(1, "ASNR-show-network");
+  CHECK(!big.ok);
+  CHECK(!big.timed_out);
+  CHECK(big.text.find("answer too large for one frame (") != std::string::npos);
+  CHECK(big.text.find(" bytes, at most 1048576)") != std::string::npos);
+  Reply theta = c.request(1, "ASNR-get theta");
+  CHECK(theta.ok);
+  CHECK(theta.text == "45");
+  std::string log = reg.dir.slurp("logs/dude.log");
+  CHECK(log.find("network: n = 6000") != std::string::npos);
+}

@@ -66,10 +66,20 @@ struct Link {
 enum class LinkKind { successor, conflicter };
 using LinkMap = std::map<std::tuple<std::string, std::string, LinkKind>, Link>;
 
-// The skills with an entry on each proposition (or exact pv) in one of their
-// lists, so the links cost in proportion to their number rather than to the
-// square of the skills.
-using Index = std::unordered_map<std::string, std::vector<const SkillInfo*>>;
+// Entries by proposition (or exact pv): which skill has one there, and its
+// value, so the links cost in proportion to their number rather than to
+// the square of the skills.
+struct Holder {
+  const SkillInfo* skill;
+  const std::string* value;
+};
+using Index = std::unordered_map<std::string, std::vector<Holder>>;
+
+const std::vector<Holder>& holders(const Index& index, const std::string& key) {
+  static const std::vector<Holder> none;
+  auto it = index.find(key);
+  return it == index.end() ? none : it->second;
+}
 
 std::string pv_key(const asn::net::PvPair& e) { return e.proposition + '\0' + e.value; }
 
@@ -78,21 +88,17 @@ std::string pv_key(const asn::net::PvPair& e) { return e.proposition + '\0' + e.
 void links_thesis(const std::vector<SkillInfo>& skills, LinkMap& out) {
   Index needs, deletes;
   for (const auto& y : skills) {
-    for (const auto& c : y.condition) needs[c.proposition].push_back(&y);
-    for (const auto& d : y.del) deletes[d.proposition].push_back(&y);
+    for (const auto& c : y.condition) needs[c.proposition].push_back({&y, &c.value});
+    for (const auto& d : y.del) deletes[d.proposition].push_back({&y, &d.value});
   }
-  auto on = [](const Index& index, const std::string& key) -> const std::vector<const SkillInfo*>& {
-    static const std::vector<const SkillInfo*> none;
-    auto it = index.find(key);
-    return it == index.end() ? none : it->second;
-  };
   for (const auto& x : skills) {
     for (const auto& a : x.add)
-      for (const SkillInfo* y : on(needs, a.proposition))
-        out[{x.name, y->name, LinkKind::successor}].via.insert(a.proposition);
+      for (const Holder& y : holders(needs, a.proposition))
+        out[{x.name, y.skill->name, LinkKind::successor}].via.insert(a.proposition);
     for (const auto& c : x.condition)
-      for (const SkillInfo* y : on(deletes, c.proposition))
-        if (y != &x) out[{x.name, y->name, LinkKind::conflicter}].via.insert(c.proposition);
+      for (const Holder& y : holders(deletes, c.proposition))
+        if (y.skill != &x)
+          out[{x.name, y.skill->name, LinkKind::conflicter}].via.insert(c.proposition);
   }
 }
 
@@ -101,27 +107,20 @@ void links_thesis(const std::vector<SkillInfo>& skills, LinkMap& out) {
 void links_effects(const std::vector<SkillInfo>& skills, LinkMap& out) {
   Index needs, changes;  // conditions by exact pv; effects by proposition
   for (const auto& y : skills) {
-    for (const auto& c : y.condition) needs[pv_key(c)].push_back(&y);
+    for (const auto& c : y.condition) needs[pv_key(c)].push_back({&y, &c.value});
     for (const PvList* l : {&y.add, &y.del})
-      for (const auto& e : *l) changes[e.proposition].push_back(&y);
+      for (const auto& e : *l) changes[e.proposition].push_back({&y, &e.value});
   }
   for (const auto& x : skills) {
     for (const PvList* l : {&x.add, &x.del})
       for (const auto& e : *l)
-        if (auto it = needs.find(pv_key(e)); it != needs.end())
-          for (const SkillInfo* y : it->second)
-            if (y != &x) out[{x.name, y->name, LinkKind::successor}].via.insert(e.proposition);
-    for (const auto& c : x.condition) {
-      auto it = changes.find(c.proposition);
-      if (it == changes.end()) continue;
-      for (const SkillInfo* y : it->second) {
-        if (y == &x) continue;
-        for (const PvList* l : {&y->add, &y->del})
-          for (const auto& e : *l)
-            if (e.proposition == c.proposition && e.value != c.value)
-              out[{x.name, y->name, LinkKind::conflicter}].via.insert(c.proposition);
-      }
-    }
+        for (const Holder& y : holders(needs, pv_key(e)))
+          if (y.skill != &x)
+            out[{x.name, y.skill->name, LinkKind::successor}].via.insert(e.proposition);
+    for (const auto& c : x.condition)
+      for (const Holder& y : holders(changes, c.proposition))
+        if (y.skill != &x && *y.value != c.value)
+          out[{x.name, y.skill->name, LinkKind::conflicter}].via.insert(c.proposition);
   }
 }
 

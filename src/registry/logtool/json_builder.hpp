@@ -1,7 +1,7 @@
 // One JSONL line into a Json value, built from the parser's events.
 // ordered_json's own parser looks for an earlier copy of every key it adds,
 // so an object of n keys costs n^2: a step record of a 20,000-skill network
-// took a second. This builder appends each key in the order written and
+// took about half a second. This builder appends each key in the order written and
 // keeps a key written twice twice (the registry writes each once;
 // parse_step refuses a skill listed twice). With skip_flows, the record's
 // top-level "flows" is dropped unbuilt.

@@ -108,7 +108,11 @@ int run_to_completion(const std::vector<std::string>& argv_in, std::string* err,
     unlink(name);
   }
   pid_t pid = fork();
-  if (pid < 0) return -1;
+  if (pid < 0) {
+    for (int fd : {p[0], p[1], out_fd})
+      if (fd >= 0) close(fd);
+    return -1;
+  }
   if (pid == 0) {
     dup2(p[1], 2);
     int sink = out_fd >= 0 ? out_fd : open("/dev/null", O_WRONLY);

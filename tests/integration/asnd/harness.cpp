@@ -18,6 +18,7 @@
 #include "appcom/connection.hpp"
 #include "appcom/endpoint.hpp"
 #include "asnd/request.hpp"
+#include "support/agent_client.hpp"
 
 extern char** environ;
 
@@ -249,7 +250,36 @@ bool running(pid_t pid) {
 
 std::string bin(const std::string& program) { return std::string(ASN_BIN_DIR) + "/" + program; }
 
-Asnd::Asnd(const std::vector<std::string>& extra_args, bool use_stand_in) : stand_in(use_stand_in), extra(extra_args) {
+// The program a process runs (its argv[0]), "" if it is gone.
+static std::string program_of(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline");
+  std::string first;
+  std::getline(in, first, '\0');
+  return first;
+}
+
+// The "spawning registry NAME[ on HOST] (pid N): COMMAND" lines of asnd's
+// log, for one name (or every name when name is empty).
+static std::vector<Spawn> spawns_in(const std::string& log, const std::string& name) {
+  std::vector<Spawn> out;
+  std::istringstream in(log);
+  const std::string mark = "info: spawning registry ";
+  for (std::string line; std::getline(in, line);) {
+    auto at = line.find(mark);
+    if (at == std::string::npos) continue;
+    std::istringstream words(line.substr(at + mark.size()));
+    std::string who;
+    words >> who;
+    if (!name.empty() && who != name) continue;
+    auto pid_at = line.find("(pid ", at);
+    auto colon = line.find("): ", pid_at);
+    if (pid_at == std::string::npos || colon == std::string::npos) continue;
+    out.push_back({static_cast<pid_t>(std::stol(line.substr(pid_at + 5, colon - pid_at - 5))), line.substr(colon + 3)});
+  }
+  return out;
+}
+
+Asnd::Asnd(const std::vector<std::string>& extra_args, Registries kind) : registries(kind), extra(extra_args) {
   logs = dir.path + "/logs";
   start(extra, "127.0.0.1:0");
 }
@@ -257,10 +287,8 @@ Asnd::Asnd(const std::vector<std::string>& extra_args, bool use_stand_in) : stan
 void Asnd::start(const std::vector<std::string>& more, const std::string& listen) {
   std::vector<std::string> argv = {bin("asnd"), "--foreground", "--listen", listen, "--log", dir.path + "/asnd.log",
                                    "--log-dir", logs};
-  if (stand_in) {
-    argv.push_back("--asnr");
-    argv.push_back(bin("asnd-stand-in-registry"));
-  }
+  argv.push_back("--asnr");
+  argv.push_back(bin(registries == Registries::real ? "asnr" : "asnd-faulty-registry"));
   argv.insert(argv.end(), more.begin(), more.end());
   proc = std::make_unique<Process>(argv, std::map<std::string, std::string>{}, dir.path + "/asnd.stderr");
   REQUIRE(proc->read_line(address));
@@ -303,24 +331,28 @@ Asnd::~Asnd() {
     INFO(dir.read("asnd.stderr"));
     CHECK(status == 0);
   }
-  std::error_code ec;
-  for (auto& entry : fs::directory_iterator(logs, ec)) {
-    if (entry.path().extension() != ".spawns") continue;
-    for (pid_t pid : spawned_pids(entry.path().stem().string())) kill(pid, SIGKILL);
-  }
+  // And any it started that never registered (if that pid is still the program it started).
+  for (const Spawn& s : spawns_in(dir.read("asnd.log"), ""))
+    if (running(s.pid) && s.command.rfind(program_of(s.pid) + " ", 0) == 0) kill(s.pid, SIGKILL);
 }
 
-std::vector<std::string> Asnd::spawns(const std::string& name) const {
-  std::ifstream in(logs + "/" + name + ".spawns");
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
+std::vector<Spawn> Asnd::spawns(const std::string& name) const { return spawns_in(log(), name); }
 
 std::vector<pid_t> Asnd::spawned_pids(const std::string& name) const {
   std::vector<pid_t> pids;
-  for (const std::string& line : spawns(name)) pids.push_back(static_cast<pid_t>(std::stol(line)));
+  for (const Spawn& s : spawns(name)) pids.push_back(s.pid);
   return pids;
+}
+
+void Asnd::check_is_registry(const std::vector<std::string>& host_port, const std::string& name) const {
+  REQUIRE(host_port.size() == 2);
+  asn::test::AgentClient agent(host_port[0], static_cast<std::uint16_t>(std::stoi(host_port[1])));
+  const std::string probe = "reached-" + std::to_string(getpid()) + "-" + std::to_string(++probes_);
+  asn::test::Reply r = agent.request(1, "ASNR-register-sensor " + probe + " T");
+  INFO(r.text);
+  REQUIRE(r.ok);
+  // The registry flushes its log before it answers.
+  CHECK(dir.read("logs/" + name + ".log").find(probe) != std::string::npos);
 }
 
 }  // namespace asnd_test

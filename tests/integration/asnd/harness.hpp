@@ -67,26 +67,45 @@ bool running(pid_t pid);         // alive and not a zombie
 
 std::string bin(const std::string& program);  // ASN_BIN_DIR/program
 
-// asnd in the foreground at 127.0.0.1:0, with the stand-in registry (or the
-// real asnr) as its asnr, its log and the registries' ASN_LOG_DIR in a temp
-// dir. Stops every registry it lists, then itself, when it goes.
+// Which program asnd spawns as its registries.
+enum class Registries {
+  real,    // asnr
+  faulty,  // asnd-faulty-registry: its name picks how it fails
+};
+
+// One registry process asnd started, as its log tells it.
+struct Spawn {
+  pid_t pid = -1;
+  std::string command;  // the command line, as asnd logged it
+};
+
+// asnd in the foreground at 127.0.0.1:0, its log and the registries'
+// ASN_LOG_DIR in a temp dir. Stops every registry it lists or started, then
+// itself, when it goes.
 struct Asnd {
   TempDir dir;
   std::string logs;  // the registries' ASN_LOG_DIR
   std::unique_ptr<Process> proc;
   std::string address;
 
-  explicit Asnd(const std::vector<std::string>& extra = {}, bool stand_in = true);
+  explicit Asnd(const std::vector<std::string>& extra = {}, Registries registries = Registries::real);
   ~Asnd();
   // Starts (again) with the same directories; listen overrides --listen.
   void start(const std::vector<std::string>& extra, const std::string& listen);
   std::string log() const { return dir.read("asnd.log"); }
-  // The lines the stand-in registry named `name` wrote, one per start.
-  std::vector<std::string> spawns(const std::string& name) const;
+  // The registries named `name` that asnd started, in order ("spawning
+  // registry" lines of its log).
+  std::vector<Spawn> spawns(const std::string& name) const;
   std::vector<pid_t> spawned_pids(const std::string& name) const;
+  // Fails the test unless host:port is the real registry `name`: an agent
+  // registered there appears in that registry's own log.
+  void check_is_registry(const std::vector<std::string>& host_port, const std::string& name) const;
 
-  bool stand_in;
+  Registries registries;
   std::vector<std::string> extra;
+
+ private:
+  mutable int probes_ = 0;
 };
 
 }  // namespace asnd_test

@@ -1,6 +1,7 @@
-// Spawning through a configured template, with a stand-in for ssh: a script
-// that records the host it was asked to reach, then runs the rest of its
-// arguments on this machine, as ssh would run them on the other one.
+// Spawning the real asnr through a configured template. What the template
+// runs in ssh's place is a script that records the host it was asked to
+// reach, then runs the rest of its arguments on this machine, as ssh would
+// run them on the other one (this machine has no second host to reach).
 #include <catch2/catch.hpp>
 
 #include "harness.hpp"
@@ -9,9 +10,9 @@ using namespace asnd_test;
 
 namespace {
 
-const char* kFakeSsh =
+const char* kSshHere =
     "#!/bin/sh\n"
-    "# fake-ssh HOST COMMAND ARG...: what ssh would do, here.\n"
+    "# ssh-here HOST COMMAND ARG...: what ssh would do, here.\n"
     "echo \"$1\" >> \"$ASN_LOG_DIR/hosts\"\n"
     "shift\n"
     "exec \"$@\"\n";
@@ -20,7 +21,7 @@ const char* kFakeSsh =
 
 TEST_CASE("registries the config file places on another host are spawned through its template") {
   TempDir scratch;
-  std::string ssh = scratch.write("fake-ssh", kFakeSsh, true);
+  std::string ssh = scratch.write("ssh-here", kSshHere, true);
   std::string conf = scratch.write("dudes.conf",
                                    "registry far-* on render-3   # the dudes on the farm\n"
                                    "registry other on render-9\n"
@@ -34,11 +35,12 @@ TEST_CASE("registries the config file places on another host are spawned through
   REQUIRE_FALSE(reply.has(appcom::kError));
   auto at = split(reply.payload);
   REQUIRE(at.size() == 2);
-  CHECK(ask(at[0] + ":" + at[1], "hello").payload == "stand-in far-1");
+  d.check_is_registry(at, "far-1");
   TempDir& logs_dir = d.dir;
   CHECK(logs_dir.read("logs/hosts") == "render-3\n");
   REQUIRE(d.spawns("far-1").size() == 1);
-  CHECK(d.spawns("far-1")[0].find("--name far-1 --daemon " + d.address + " --listen 127.0.0.1:0") != std::string::npos);
+  CHECK(d.spawns("far-1")[0].command ==
+        ssh + " render-3 " + bin("asnr") + " --name far-1 --daemon " + d.address + " --listen 127.0.0.1:0");
   CHECK(d.log().find("spawning registry far-1 on render-3") != std::string::npos);
   CHECK(d.log().find(ssh + " render-3 ") != std::string::npos);
 

@@ -1,5 +1,5 @@
-// asnd locating and spawning registries: real asnd, real stand-in registry
-// processes, real sockets.
+// asnd locating and spawning registries: real asnd, the real asnr (and, for
+// the faults the real one does not have, asnd-faulty-registry), real sockets.
 #include <signal.h>
 #include <sys/socket.h>
 
@@ -53,15 +53,14 @@ TEST_CASE("the first request spawns the registry, the second reaches the same on
   REQUIRE(d.spawns("dtrt").size() == 1);
 
   // The relayed address is the registry itself.
-  CHECK(ask(first[0] + ":" + first[1], "hello").payload == "stand-in dtrt");
+  d.check_is_registry(first, "dtrt");
 
   auto rows = list_registries(d.address);
   REQUIRE(rows.size() == 1);
   CHECK(rows[0] == std::vector<std::string>{"dtrt", "127.0.0.1", first[1], std::to_string(d.spawned_pids("dtrt")[0])});
 
   // The fixed argument vector, with asnd's own address to call back.
-  CHECK(d.spawns("dtrt")[0].find(" --name dtrt --daemon " + d.address + " --listen 127.0.0.1:0") !=
-        std::string::npos);
+  CHECK(d.spawns("dtrt")[0].command == bin("asnr") + " --name dtrt --daemon " + d.address + " --listen 127.0.0.1:0");
   std::string log = d.log();
   CHECK(log.find("spawning registry dtrt") != std::string::npos);
   CHECK(log.find("registry dtrt registered") != std::string::npos);
@@ -81,7 +80,7 @@ TEST_CASE("a registry killed with SIGKILL is noticed and respawned on the next r
   REQUIRE(pids.size() == 2);
   CHECK(pids[1] != old);
   CHECK(again != first);
-  CHECK(ask(again[0] + ":" + again[1], "hello").payload == "stand-in cat");
+  d.check_is_registry(again, "cat");
   auto rows = list_registries(d.address);
   REQUIRE(rows.size() == 1);
   CHECK(rows[0][3] == std::to_string(pids[1]));
@@ -133,7 +132,7 @@ TEST_CASE("simultaneous first requests for a new registry spawn exactly one") {
 }
 
 TEST_CASE("a registry that exits before calling back fails every waiting request with the reason") {
-  Asnd d;
+  Asnd d({}, Registries::faulty);
   Process a({bin("asnd-ask"), d.address, "ASND-registry-info fail-1"});
   std::string msg = error_of(d.address, "ASND-registry-info fail-1");
   CHECK(msg.find("asnd: registry fail-1 did not call back within 10 s (spawned: ") == 0);
@@ -153,9 +152,7 @@ TEST_CASE("a registry that exits before calling back fails every waiting request
 }
 
 TEST_CASE("a registry that never calls back is stopped at the spawn timeout") {
-  // Long enough for the stand-in to start and note its pid even as a sanitizer build on a
-  // loaded machine (at 0.5 s it was sometimes stopped before it had).
-  Asnd d({"--spawn-timeout", "2"});
+  Asnd d({"--spawn-timeout", "2"}, Registries::faulty);
   std::string msg = error_of(d.address, "ASND-registry-info hang-1");
   CHECK(msg.find("asnd: registry hang-1 did not call back within 2 s (spawned: ") == 0);
   CHECK(msg.find("still running; asnd stopped it)") != std::string::npos);
@@ -174,7 +171,7 @@ TEST_CASE("a registry executable that cannot be run is reported") {
 }
 
 TEST_CASE("a registry that stops answering ASNR-info is taken for dead and replaced") {
-  Asnd d({"--info-timeout", "0.5"});
+  Asnd d({"--info-timeout", "0.5"}, Registries::faulty);
   auto first = locate(d.address, "mute-1");  // relayed from the call-back itself
   pid_t old = d.spawned_pids("mute-1").at(0);
   auto second = locate(d.address, "mute-1");  // ASNR-info unanswered: a new one
@@ -186,7 +183,7 @@ TEST_CASE("a registry that stops answering ASNR-info is taken for dead and repla
 }
 
 TEST_CASE("a registry listening on every address is relayed at its channel's address") {
-  Asnd d;
+  Asnd d({}, Registries::faulty);
   auto first = locate(d.address, "wild-1");
   CHECK(first[0] == "127.0.0.1");
   auto second = locate(d.address, "wild-1");  // through ASNR-info this time
@@ -206,8 +203,8 @@ TEST_CASE("registry names that are not plain identifiers are refused") {
   }
   // 64 characters is still a name.
   locate(d.address, std::string(64, 'b'));
-  std::error_code ec;
-  CHECK_FALSE(std::filesystem::exists(d.logs + "/" + too_long + ".spawns", ec));
+  CHECK(d.spawns(too_long).empty());
+  CHECK(d.spawns(std::string(64, 'b')).size() == 1);
 }
 
 TEST_CASE("requests with wrong arguments, unknown requests and non-Tcl text get error replies") {
@@ -292,12 +289,13 @@ TEST_CASE("a second registry under a live name is refused") {
 
 TEST_CASE("a registry asnd did not start is learnt when it registers") {
   Asnd d;
-  Process reg({bin("asnd-stand-in-registry"), "--name", "byhand", "--daemon", d.address, "--listen", "127.0.0.1:0"},
+  Process reg({bin("asnr"), "--name", "byhand", "--daemon", d.address, "--listen", "127.0.0.1:0"},
               {{"ASN_LOG_DIR", d.logs}});
   CHECK(eventually([&] { return listed(d.address, "byhand"); }));
   auto at = locate(d.address, "byhand");
-  CHECK(ask(at[0] + ":" + at[1], "hello").payload == "stand-in byhand");
-  CHECK(d.spawns("byhand").size() == 1);  // its own start, no spawn by asnd
+  d.check_is_registry(at, "byhand");
+  CHECK(d.spawns("byhand").empty());  // started by hand, not by asnd
+  CHECK(list_registries(d.address).at(0).at(3) == std::to_string(reg.pid()));
   CHECK(d.log().find("(not started by this asnd)") != std::string::npos);
 }
 

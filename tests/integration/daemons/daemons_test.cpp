@@ -137,7 +137,7 @@ void check_against_thesis(const Asnd& d, const std::string& name, const json& ex
 }
 
 void run_example(const std::string& example) {
-  Asnd d({}, false);
+  Asnd d;
   const json ex = asnr_test::thesis_logs()["examples"][example];
   {
     auto c = connect_through(d, example);
@@ -162,7 +162,7 @@ TEST_CASE("Dude Take 1 over the network reproduces the thesis' selections and va
 TEST_CASE("Dude Take 2 over the network reproduces the thesis' selections and values") { run_example("dude-take2"); }
 
 TEST_CASE("Dude Take 3: a skill that stops answering is disabled and amputated, one registered mid-run is used") {
-  Asnd d({}, false);
+  Asnd d;
   const json ex = asnr_test::thesis_logs()["examples"]["dude-take3"];
   auto c = connect_through(d, "dude-take3");
   Drive drive(ex, *c);
@@ -175,7 +175,7 @@ TEST_CASE("Dude Take 3: a skill that stops answering is disabled and amputated, 
 }
 
 TEST_CASE("a registry killed mid-run is respawned by asnd for the next agent, which starts afresh") {
-  Asnd d({}, false);
+  Asnd d;
   auto c = connect_through(d, "cat");
   ok(*c, kControl, "ASNR-register-unregistered-agent");
   ok(*c, 2, "ASNR-register-sensor tap-on-foot F");
@@ -193,7 +193,7 @@ TEST_CASE("a registry killed mid-run is respawned by asnd for the next agent, wh
 }
 
 TEST_CASE("bad input on every port gets errors and both daemons keep serving the other agents") {
-  Asnd d({}, false);
+  Asnd d;
   auto good = connect_through(d, "dude");
   ok(*good, kControl, "ASNR-register-unregistered-agent");
   ok(*good, 2, "ASNR-register-sensor door-is-open F");

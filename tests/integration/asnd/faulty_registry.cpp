@@ -1,21 +1,21 @@
-// A registry as asnd sees one: a real process that asnd spawns with the
-// registry's command line, which listens, calls asnd back with
+// A registry that goes wrong in the ways the real asnr does not, so the asnd
+// tests reach asnd's paths for them: a real process that asnd spawns with
+// the registry's command line, which listens, calls asnd back with
 // ASND-register-registry, answers ASNR-info and ASNR-shutdown on the channel,
-// and registers again whenever the channel breaks (as a registry does when
-// asnd restarts). Agents that connect get "stand-in NAME" to any request.
+// and registers again whenever the channel breaks. Every working path of
+// asnd is tested with the real asnr; this program only adds the faults.
 //
-// Its name picks its behaviour, so one asnd can exercise every path:
+// Its name picks its fault, so one asnd can exercise every path:
 //   fail-*   exits with status 1 before calling back
 //   hang-*   never calls back
 //   mute-*   calls back, then never answers ASNR-info
-//   wild-*   reports 0.0.0.0 as its host
-// Each start appends "PID ARG..." to $ASN_LOG_DIR/NAME.spawns.
+//   wild-*   reports 0.0.0.0 as its host (which the real asnr, listening on
+//            every address, never does: it reports its channel's address)
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <thread>
@@ -29,12 +29,11 @@ using namespace std::chrono_literals;
 
 bool starts(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
-struct StandIn {
+struct FaultyRegistry {
   std::string name;
   appcom::Endpoint daemon;
   std::unique_ptr<appcom::Listener> listener;
   std::unique_ptr<appcom::Connection> channel;
-  std::vector<std::unique_ptr<appcom::Connection>> agents;
   std::chrono::steady_clock::time_point lost = std::chrono::steady_clock::now();
 
   // Connects and registers; false if asnd is not there (yet).
@@ -49,7 +48,7 @@ struct StandIn {
                   std::to_string(getpid());
     if (c->request(req, reply, 5s)) return false;
     if (reply.has(appcom::kError)) {
-      std::fprintf(stderr, "stand-in %s: refused: %s\n", name.c_str(), reply.payload.c_str());
+      std::fprintf(stderr, "faulty-registry %s: refused: %s\n", name.c_str(), reply.payload.c_str());
       std::exit(3);
     }
     channel = std::move(c);
@@ -74,7 +73,7 @@ struct StandIn {
       channel->flush(2s);
       std::exit(0);
     } else if (f.has(appcom::kReplyExpected)) {
-      channel->send(appcom::make_reply(f, "stand-in: unknown command", true));
+      channel->send(appcom::make_reply(f, "faulty-registry: unknown command", true));
     }
   }
 
@@ -96,23 +95,7 @@ struct StandIn {
         for (auto& f : frames) on_channel_frame(f);
         if (ec) loop.stop();
       });
-      loop.watch(listener->fd(), appcom::EventLoop::kReadable, [&](int, int) {
-        std::error_code ec;
-        while (auto c = listener->accept(ec)) agents.push_back(std::move(c));
-        loop.stop();  // rebuild the watch list with the new agent
-      });
-      for (auto& a : agents) {
-        appcom::Connection* c = a.get();
-        loop.watch(c->fd(), appcom::EventLoop::kReadable, [&loop, c, this](int, int) {
-          std::vector<appcom::Frame> frames;
-          auto ec = c->on_readable(frames);
-          for (auto& f : frames)
-            if (f.has(appcom::kReplyExpected)) c->send(appcom::make_reply(f, "stand-in " + name));
-          if (ec) loop.stop();
-        });
-      }
       loop.run();
-      std::erase_if(agents, [](auto& a) { return a->closed(); });
       if (channel && channel->closed()) lost = std::chrono::steady_clock::now();
     }
   }
@@ -121,7 +104,7 @@ struct StandIn {
 }  // namespace
 
 int main(int argc, char** argv) {
-  StandIn s;
+  FaultyRegistry s;
   std::string daemon, listen = "127.0.0.1:0";
   for (int i = 1; i + 1 < argc; i += 2) {
     std::string a = argv[i];
@@ -129,20 +112,14 @@ int main(int argc, char** argv) {
     else if (a == "--daemon") daemon = argv[i + 1];
     else if (a == "--listen") listen = argv[i + 1];
   }
-  if (const char* dir = std::getenv("ASN_LOG_DIR")) {
-    std::ofstream out(std::string(dir) + "/" + s.name + ".spawns", std::ios::app);
-    out << getpid();
-    for (int i = 1; i < argc; ++i) out << ' ' << argv[i];
-    out << '\n';
-  }
   std::string err;
   appcom::Endpoint at;
   if (s.name.empty() || !appcom::parse_endpoint(daemon, s.daemon, err) || !appcom::parse_endpoint(listen, at, err)) {
-    std::fprintf(stderr, "usage: stand-in-registry --name NAME --daemon HOST:PORT --listen HOST:PORT\n");
+    std::fprintf(stderr, "usage: asnd-faulty-registry --name NAME --daemon HOST:PORT --listen HOST:PORT\n");
     return 2;
   }
   if (starts(s.name, "fail-")) {
-    std::fprintf(stderr, "stand-in %s: failing on purpose\n", s.name.c_str());
+    std::fprintf(stderr, "faulty-registry %s: failing on purpose\n", s.name.c_str());
     return 1;
   }
   if (starts(s.name, "hang-")) {
@@ -151,7 +128,7 @@ int main(int argc, char** argv) {
   std::error_code ec;
   s.listener = appcom::Listener::listen(at.host, at.port, ec, &err);
   if (!s.listener) {
-    std::fprintf(stderr, "stand-in %s: %s\n", s.name.c_str(), err.c_str());
+    std::fprintf(stderr, "faulty-registry %s: %s\n", s.name.c_str(), err.c_str());
     return 1;
   }
   s.run();

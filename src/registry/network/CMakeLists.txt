@@ -7,6 +7,7 @@ add_library(asn_network STATIC
   observer.cpp
   params.cpp
   queries.cpp
+  replay.cpp
   skills.cpp
   spread_effects.cpp
   spread_thesis.cpp

@@ -3,6 +3,7 @@ asn_add_test(test-network
   effects_test.cpp
   properties_test.cpp
   events_test.cpp
+  replay_test.cpp
   segments_test.cpp
   debts_test.cpp
   LIBS asn_network nlohmann_json::nlohmann_json)

@@ -173,6 +173,13 @@ class Network {
   std::string describe_sensor(std::string_view proposition) const;
   Result<std::string> describe_agent(std::string_view name) const;
 
+  // Tells `o` about the network as it is now, as the events that would
+  // build it: every parameter, the sensors with their current values, the
+  // goals, the skills (disabled ones then disabled), weights other than 1,
+  // the follower links. Activations, the threshold and the step are not
+  // events; the next step reports them.
+  void replay(Observer& o) const;
+
   struct Impl;
 
  private:

@@ -86,6 +86,24 @@ std::string Mirror::apply(const Record& rec) {
     if (!(why = need(j, "to", to)).empty()) return why;
     auto w = j.find("weight");
     st = net_.add_follower(from, to, w != j.end() && w->is_number() ? w->get<double>() : 1.0);
+  } else if (t == "weight") {
+    std::string kind, name;
+    if (!(why = need(j, "kind", kind)).empty()) return why;
+    if (!(why = need(j, "name", name)).empty()) return why;
+    auto w = j.find("weight");
+    if (w == j.end() || !w->is_number()) return "weight record has no number \"weight\"";
+    if (kind == "sensor") {
+      st = net_.set_sensor_weight(name, w->get<double>());
+    } else if (kind == "skill") {
+      st = net_.set_skill_weight(name, w->get<double>());
+    } else if (kind == "goal") {
+      // A goal is named "proposition value".
+      auto space = name.rfind(' ');
+      if (space == std::string::npos) return "a goal's weight record names no \"proposition value\"";
+      st = net_.set_goal_weight(name.substr(0, space), name.substr(space + 1), w->get<double>());
+    } else {
+      return "weight record of unknown kind \"" + kind + "\"";
+    }
   } else if (t == "param") {
     std::string name;
     if (!(why = need(j, "name", name)).empty()) return why;

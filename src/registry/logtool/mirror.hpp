@@ -1,6 +1,6 @@
 // The network a trace describes, rebuilt from its event records into a real
 // asn::net::Network (never stepped): registrations, amputations, sensor
-// values, goals, followers, parameters, disabled flags. Observers attached
+// values, goals, followers, weights, parameters, disabled flags. Observers attached
 // to it (the text log) hear each event exactly as during the run.
 #pragma once
 

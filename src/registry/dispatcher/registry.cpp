@@ -3,6 +3,8 @@
 #include <tcl.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -36,6 +38,21 @@ Registry::~Registry() {
   if (jsonl_file_) std::fclose(jsonl_file_);
 }
 
+// Opens one log file for writing (truncated); in a server, with its own
+// 64 KiB buffer.
+std::FILE* Registry::open_log_file(const std::string& path, std::vector<char>& buf) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f && !script_mode()) {
+    // The server flushes before every message it sends, after every step
+    // and at every check for disabled agents (flush_logs), so whoever hears
+    // from the registry can read everything logged before it, at one
+    // write(2) per flush instead of one per line.
+    buf.resize(1 << 16);
+    std::setvbuf(f, buf.data(), _IOFBF, buf.size());
+  }
+  return f;
+}
+
 bool Registry::open_logs(const std::string& dir, std::string& err) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -43,32 +60,69 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
     err = "cannot create log directory " + dir + ": " + ec.message();
     return false;
   }
-  std::string base = (std::filesystem::path(dir) / name_).string();
-  text_file_ = std::fopen((base + ".log").c_str(), "w");
-  jsonl_file_ = std::fopen((base + ".jsonl").c_str(), "w");
+  log_base_ = (std::filesystem::path(dir) / name_).string();
+  text_file_ = open_log_file(log_base_ + ".log", text_buf_);
+  jsonl_file_ = open_log_file(log_base_ + ".jsonl", jsonl_buf_);
   if (!text_file_ || !jsonl_file_) {
-    err = "cannot open " + base + (text_file_ ? ".jsonl" : ".log") + " for writing";
+    err = "cannot open " + log_base_ + (text_file_ ? ".jsonl" : ".log") + " for writing";
     return false;
   }
   text_ = std::make_unique<asn::logs::TextLog>(text_file_);
   jsonl_ = std::make_unique<asn::logs::JsonlLog>(jsonl_file_);
   jsonl_sink_ = std::make_unique<asn::logs::Sink>(jsonl_file_);
   if (!script_mode()) {
-    // The server flushes before every message it sends, after every step
-    // and at every check for disabled agents (flush_logs), so whoever hears
-    // from the registry can read everything logged before it, at one
-    // write(2) per flush instead of one per line.
     text_->flush_each_line(false);
     jsonl_->flush_each_line(false);
     jsonl_sink_->flush_each_line(false);
-    text_buf_.resize(1 << 16);
-    jsonl_buf_.resize(1 << 16);
-    std::setvbuf(text_file_, text_buf_.data(), _IOFBF, text_buf_.size());
-    std::setvbuf(jsonl_file_, jsonl_buf_.data(), _IOFBF, jsonl_buf_.size());
   }
   set_flow_limit(tunables_.log_flow_limit);
   set_logging(tunables_.logging);
   return true;
+}
+
+std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
+  const std::string path = log_base_ + (jsonl ? ".jsonl" : ".log");
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+  std::vector<char> buf;
+  std::FILE* f = ec ? nullptr : open_log_file(path, buf);
+  if (!f) {
+    why = ec ? ec.message() : std::strerror(errno);
+    return nullptr;
+  }
+  // Swap the writer while it is detached from the network.
+  const Logging was = attached_;
+  set_logging(Logging::off);
+  const std::string header = "the log file was removed while the registry ran; this one begins at step " +
+                             std::to_string(net_.steps()) + " with the network as it is now";
+  if (jsonl) {
+    std::fclose(jsonl_file_);
+    jsonl_file_ = f;
+    jsonl_buf_.swap(buf);
+    jsonl_ = std::make_unique<asn::logs::JsonlLog>(jsonl_file_);
+    jsonl_sink_ = std::make_unique<asn::logs::Sink>(jsonl_file_);
+    jsonl_->flush_each_line(false);
+    jsonl_sink_->flush_each_line(false);
+    std::string line = "{\"type\":\"reopened\",\"step\":";
+    asn::logs::append_uint(line, net_.steps());
+    line += ",\"threshold\":";
+    asn::logs::append_json_number(line, net_.threshold());
+    line += json_field("note", header) + "}\n";
+    jsonl_sink_->lines(line);
+    net_.replay(*jsonl_);
+  } else {
+    std::fclose(text_file_);
+    text_file_ = f;
+    text_buf_.swap(buf);
+    text_ = std::make_unique<asn::logs::TextLog>(text_file_);
+    text_->flush_each_line(false);
+    text_->reopened(header, net_.threshold());
+    net_.replay(*text_);
+  }
+  set_flow_limit(tunables_.log_flow_limit);
+  set_logging(was);
+  flush_logs();
+  return f;
 }
 
 void Registry::flush_logs() {

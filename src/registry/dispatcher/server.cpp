@@ -39,8 +39,8 @@ bool Server::listen(const appcom::Endpoint& at, std::string& err) {
 bool Server::open_logs(const std::string& dir, std::string& err) {
   if (!registry_.open_logs(dir, err)) return false;
   std::string base = dir + "/" + registry_.name();
-  log_watch_.add(base + ".log", registry_.text_file());
-  log_watch_.add(base + ".jsonl", registry_.jsonl_file());
+  log_watch_.add(base + ".log", registry_.text_file(), [this](std::string& why) { return registry_.reopen_log(false, why); });
+  log_watch_.add(base + ".jsonl", registry_.jsonl_file(), [this](std::string& why) { return registry_.reopen_log(true, why); });
   return true;
 }
 
@@ -77,7 +77,17 @@ std::uint64_t Server::add_peer(std::unique_ptr<appcom::Connection> conn, bool da
   return id;
 }
 
+void Server::check_logs() {
+  for (const LogWatch::Finding& f : log_watch_.check(registry_.steps())) {
+    if (f.fault) plog_.error(f.text);
+    else plog_.warn(f.text);
+  }
+}
+
 void Server::accept_all() {
+  // A new agent may be a new run, after its user cleared the log directory:
+  // whatever it registers belongs in a log that is there.
+  check_logs();
   for (;;) {
     std::error_code ec;
     auto conn = listener_->accept(ec);
@@ -422,7 +432,7 @@ void Server::run(const volatile bool& stop_requested) {
     // 3. the disabled agents, when due
     if (now >= next_check_) {
       registry_.check_disabled(now);
-      for (const std::string& fault : log_watch_.check(registry_.steps())) plog_.error(fault);
+      check_logs();
       registry_.flush_logs();  // what happened while idle reaches the disk too
       next_check_ = now + std::chrono::duration_cast<Clock::duration>(
                               std::chrono::duration<double>(registry_.tunables().ping_interval));

@@ -127,6 +127,14 @@ void TextLog::command(std::string_view t) {
 
 void TextLog::note(std::string_view t) { text(t); }
 
+void TextLog::reopened(std::string_view note, double threshold) {
+  std::string line(note);
+  line += " (threshold ";
+  append_f(line, threshold);
+  line += "):";
+  text(line);
+}
+
 void TextLog::on_step_begin(const asn::net::Network&, std::uint64_t step) {
   step_.clear();  // its memory was judged at the end of the last step
   step_ += "**** Time Step [";

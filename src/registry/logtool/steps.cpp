@@ -53,6 +53,9 @@ class StepPrinter {
     const Json& j = rec.json;
     if (rec.type == "command") {
       text_.command(text_of(j, "command"));
+    } else if (rec.type == "reopened") {
+      auto th = j.find("threshold");
+      text_.reopened(text_of(j, "note"), th != j.end() && th->is_number() ? th->get<double>() : 0.0);
     } else if (rec.type == "completed") {
       auto num = [&](const char* k) {
         auto it = j.find(k);

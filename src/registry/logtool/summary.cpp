@@ -61,6 +61,10 @@ class Story {
   std::string pending_params_;  // "gamma 70, phi 20, ..." set before the first step
   std::uint64_t steps_ = 0, first_step_ = 0, last_step_ = 0, selections_ = 0, commands_ = 0;
   double threshold_ = 45.0;  // the threshold in force for the next step
+  // A log opened again mid-run gives the threshold in force; the theta it
+  // then lists is the reset value, not a change of the threshold.
+  std::optional<double> reopened_threshold_;
+  std::string start_ = "start";  // when the first registrations happened, as printed
   bool started_ = false;
 };
 
@@ -81,13 +85,13 @@ std::string after(std::uint64_t step) {
 }
 
 void Story::flush_registrations() {
-  if (!pending_params_.empty()) line("start", "parameters " + pending_params_);
+  if (!pending_params_.empty()) line(start_, "parameters " + pending_params_);
   pending_params_.clear();
   if (!pending_sensors_ && !pending_goals_ && !pending_skills_) return;
   auto count = [](std::uint64_t n, const char* what) {
     return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
   };
-  line("start", "registered " + count(pending_sensors_, "sensor") + ", " +
+  line(start_, "registered " + count(pending_sensors_, "sensor") + ", " +
                     count(pending_goals_, "goal") + ", " + count(pending_skills_, "skill"));
   pending_sensors_ = pending_goals_ = pending_skills_ = 0;
 }
@@ -134,6 +138,13 @@ void Story::record(const Record& rec) {
   }
   if (t == "command") {
     ++commands_;
+    return;
+  }
+  if (t == "reopened") {
+    auto th = j.find("threshold");
+    if (th != j.end() && th->is_number()) reopened_threshold_ = th->get<double>();
+    line(when, "the log begins here: " + text_of(j, "note"));
+    start_ = when;
     return;
   }
   if (t == "param" && !started_) {
@@ -189,6 +200,8 @@ void Story::record(const Record& rec) {
 
 void Story::step(const StepRecord& s) {
   if (!started_) flush_registrations();
+  if (reopened_threshold_) threshold_ = *reopened_threshold_;
+  reopened_threshold_.reset();
   started_ = true;
   if (!steps_) first_step_ = s.step;
   ++steps_;

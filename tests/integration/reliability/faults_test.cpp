@@ -6,6 +6,10 @@
 
 #include <signal.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
 #include "rel.hpp"
 #include "support/agent_client.hpp"
 
@@ -167,25 +171,116 @@ std::size_t count(const std::string& text, const std::string& what) {
 
 }  // namespace
 
-TEST_CASE("the log directory removed while running: reported once, spreading goes on") {
-  rel::Asnr reg;
-  AgentClient c("127.0.0.1", reg.port);
+namespace {
+
+// The JSONL lines of a file, parsed.
+std::vector<nlohmann::json> records(const std::string& text) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+// A small network with a parameter, a weight and a follower link set, spread for 3 steps.
+void build(AgentClient& c) {
   REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
   REQUIRE(c.request(1, "ASNR-set ping-interval 0.05").ok);
+  REQUIRE(c.request(1, "ASNR-set gamma 60").ok);
   REQUIRE(c.request(2, "ASNR-register-sensor door T").ok);
+  REQUIRE(c.request(3, "ASNR-register-goal done T").ok);
+  REQUIRE(c.request(4, "ASNR-register-skill s1 {{door T}} {{open T}}").ok);
+  REQUIRE(c.request(5, "ASNR-register-skill s2 {{open T}} {{done T}} {{door T}}").ok);
+  REQUIRE(c.request(1, "ASNR-add-follower s1 s2 0.5").ok);
+  REQUIRE(c.request(1, "ASNR-set-weight skill s2 2").ok);
   REQUIRE(c.request(1, "ASNR-spread-for 3").ok);
+}
+
+}  // namespace
+
+TEST_CASE("the log directory removed while running: the logs begin again with the network, spreading goes on") {
+  rel::Asnr reg;
+  AgentClient c("127.0.0.1", reg.port);
+  build(c);
   std::filesystem::remove_all(reg.dir / "logs");
   CHECK(rel::eventually([&] {
     c.request(1, "ASNR-spread-for 1");
-    return reg.plog().find("dude.jsonl was removed (or its directory was)") != std::string::npos;
+    return reg.plog().find("dude.jsonl was removed (or its directory was); it is open again") != std::string::npos;
   }));
-  CHECK(c.request(1, "ASNR-spread-for 5").ok);
   CHECK(c.request(2, "ASNR-update-sensor-value {door F}").ok);
+  CHECK(c.request(1, "ASNR-spread-for 5").ok);
   c.pump(std::chrono::milliseconds(300));  // several more checks
   std::string log = reg.plog();
   CHECK(count(log, "dude.log was removed") == 1);
   CHECK(count(log, "dude.jsonl was removed") == 1);
+  CHECK(log.find("went to the removed file and is lost") != std::string::npos);
+
+  // The new trace reads on its own: the network as it was, then the steps.
+  auto trace = records(reg.dir.slurp("logs/dude.jsonl"));
+  REQUIRE(trace.size() > 10);
+  CHECK(trace[0]["type"] == "reopened");
+  std::uint64_t from = trace[0]["step"].get<std::uint64_t>();
+  CHECK(from >= 3);
+  auto has = [&](const nlohmann::json& want) {
+    for (const auto& r : trace) {
+      bool all = true;
+      for (auto& [k, v] : want.items()) all = all && r.contains(k) && r[k] == v;
+      if (all) return true;
+    }
+    return false;
+  };
+  CHECK(has({{"type", "param"}, {"name", "gamma"}, {"value", 60}}));
+  CHECK(has({{"type", "register"}, {"agent", "sensor"}, {"proposition", "door"}, {"value", "T"}}));
+  CHECK(has({{"type", "register"}, {"agent", "goal"}, {"proposition", "done"}, {"value", "T"}}));
+  CHECK(has({{"type", "register"}, {"agent", "skill"}, {"name", "s2"},
+             {"delete", nlohmann::json::array({nlohmann::json::array({"door", "T"})})}}));
+  CHECK(has({{"type", "follower"}, {"from", "s1"}, {"to", "s2"}, {"weight", 0.5}}));
+  CHECK(has({{"type", "weight"}, {"kind", "skill"}, {"name", "s2"}, {"weight", 2}}));
+  CHECK(has({{"type", "sensor"}, {"proposition", "door"}, {"value", "F"}}));
+  std::uint64_t last = 0;
+  for (const auto& r : trace) {
+    CHECK(r["step"].get<std::uint64_t>() >= from);
+    if (r["type"] == "step") {
+      CHECK(r["step"].get<std::uint64_t>() == (last ? last + 1 : from + 1));
+      last = r["step"].get<std::uint64_t>();
+      CHECK(r["before"].size() == 2);
+    }
+  }
+  CHECK(last >= from + 5);
+  std::string text = reg.dir.slurp("logs/dude.log");
+  CHECK(text.rfind("the log file was removed while the registry ran; this one begins at step ", 0) == 0);
+  CHECK(text.find("registered skill <s1>.") != std::string::npos);
+  auto first_step = text.find("**** Time Step [" + std::to_string(from + 1) + "]:");
+  REQUIRE(first_step != std::string::npos);
+  // The trace's beginning, printed by asn-log, is the text log's, line for line.
+  std::string out, err;
+  REQUIRE(asn::test::run_to_completion({rel::bin("asn-log"), "steps", reg.dir / "logs/dude.jsonl"}, &err, &out) == 0);
+  CHECK(out.substr(0, out.find("**** Time Step [")) == text.substr(0, first_step));
+}
+
+TEST_CASE("a removed log that cannot be opened again: reported once, tried at every check, spreading goes on") {
+  rel::Asnr reg;
+  AgentClient c("127.0.0.1", reg.port);
+  build(c);
+  std::filesystem::remove_all(reg.dir / "logs");
+  { std::ofstream(reg.dir / "logs") << "a file where the log directory was\n"; }
+  CHECK(rel::eventually([&] {
+    c.request(1, "ASNR-spread-for 1");
+    return reg.plog().find("dude.jsonl was removed (or its directory was) and cannot be opened again") !=
+           std::string::npos;
+  }));
+  CHECK(c.request(1, "ASNR-spread-for 5").ok);
+  c.pump(std::chrono::milliseconds(300));
+  std::string log = reg.plog();
+  CHECK(count(log, "dude.log was removed") == 1);
+  CHECK(count(log, "dude.jsonl was removed") == 1);
   CHECK(log.find("what is logged goes to the removed file and is lost") != std::string::npos);
+  // Once the way is clear, the next check opens the logs again.
+  std::filesystem::remove(reg.dir / "logs");
+  CHECK(rel::eventually([&] {
+    c.request(1, "ASNR-spread-for 1");
+    return reg.plog().find("dude.jsonl was removed (or its directory was); it is open again") != std::string::npos;
+  }));
+  CHECK(records(reg.dir.slurp("logs/dude.jsonl")).at(0)["type"] == "reopened");
 }
 
 TEST_CASE("a full disk under the logs: reported once, spreading goes on") {

@@ -61,6 +61,11 @@ class Registry {
   // Creates dir if missing and opens NAME.log and NAME.jsonl there
   // (truncated: one run per file).
   bool open_logs(const std::string& dir, std::string& err);
+  // The text log (or the JSONL trace) was removed under the running
+  // registry: opens a new file at its path (creating the directory again)
+  // and begins it with a note and the network as it is now (Network::replay),
+  // so it reads on its own. Returns the new file, or null with why.
+  std::FILE* reopen_log(bool jsonl, std::string& why);
   // Writes out what the logs hold in their buffers (the server calls it
   // before every message it sends, after every step and at every check
   // for disabled agents).
@@ -159,6 +164,9 @@ class Registry {
   Tcl_Interp* master_ = nullptr;
   std::map<Role, Tcl_Interp*> interps_;
 
+  std::FILE* open_log_file(const std::string& path, std::vector<char>& buf);
+
+  std::string log_base_;  // DIR/NAME, the logs' paths without .log / .jsonl
   std::FILE* text_file_ = nullptr;
   std::FILE* jsonl_file_ = nullptr;
   std::unique_ptr<asn::logs::TextLog> text_;

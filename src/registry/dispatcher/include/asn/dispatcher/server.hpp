@@ -72,6 +72,7 @@ class Server : public Outbox {
     appcom::Frame request;
   };
 
+  void check_logs();  // the log watch, its findings into the process log
   void accept_all();
   void refuse(std::unique_ptr<appcom::Connection> conn);
   void drop_stalled(Clock::time_point now);

@@ -33,6 +33,9 @@ class TextLog : public asn::net::Observer {
   // Lines the dispatcher writes itself.
   void command(std::string_view text);  // "Evaluating command: <text>"
   void note(std::string_view text);     // any other line, as given
+  // The first line of a log opened again mid-run: "<note> (threshold %f):"
+  // (the JSONL trace's "reopened" record holds the note and the threshold).
+  void reopened(std::string_view note, double threshold);
   // In place of a step's flow lines when it had `count` flows, more than
   // `limit` (what asn-log writes for a trace's "flows_omitted").
   void flows_omitted(std::uint64_t count, std::uint64_t limit);

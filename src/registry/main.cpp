@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   }
   if (opt.help) {
     std::fputs(asn::reg::kUsage, stdout);
+    std::fputs(asn::reg::kHelp, stdout);
     return 0;
   }
   if (opt.version) {

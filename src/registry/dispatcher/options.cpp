@@ -13,6 +13,38 @@ const char kUsage[] =
     "       asnr --script FILE [--name NAME] [--keep-going] [--log-dir DIR] [--log FILE]\n"
     "       asnr --help | --version\n";
 
+const char kHelp[] =
+    "\n"
+    "The Build-a-Dude registry: holds one skill network (one dude), registers its\n"
+    "sensor, goal, skill and control agents, spreads activation step by step, tells\n"
+    "the selected skill to execute, and logs every step. Normally started by asnd.\n"
+    "\n"
+    "  --name NAME            the registry's name; its logs are NAME.log and NAME.jsonl\n"
+    "  --listen HOST:PORT     where agents connect (default 127.0.0.1:0, a free port);\n"
+    "                         'asnr NAME listening on HOST:PORT' is printed once it listens\n"
+    "  --daemon HOST:PORT     the asnd to register with (and to register with again\n"
+    "                         whenever that connection breaks)\n"
+    "  --log-dir DIR          where the logs go (default $ASN_LOG_DIR, else ./asn-logs;\n"
+    "                         created if missing)\n"
+    "  --log FILE             the process log, with wall-clock times (default stderr)\n"
+    "  --max-connections N    connections held at once (default 1024, lowered to fit\n"
+    "                         the descriptor limit); more are closed with a log line\n"
+    "  --frame-timeout SECS   drop a peer that leaves a frame unfinished this long\n"
+    "                         (default 10)\n"
+    "  --secret-file FILE     a shared secret (mode 0600 or 0400) every connection must\n"
+    "                         prove it holds; required to listen beyond loopback\n"
+    "  --script FILE          no network: evaluate FILE's registry-side commands in\n"
+    "                         order, print what they answer, write the same logs\n"
+    "                         (NAME defaults to FILE's base name without extension)\n"
+    "  --keep-going           (with --script) report a failing command and go on\n"
+    "  --help                 show this text\n"
+    "  --version              show the version\n"
+    "\n"
+    "Exit status: 0 ok; 1 a runtime failure or (with --script) a failing command,\n"
+    "reported as FILE:LINE: message; 2 a usage error. SIGINT and SIGTERM stop it cleanly.\n"
+    "The commands agents send (ASNR-register-skill, ASNR-spread-for, ASNR-set, ...)\n"
+    "are listed in docs/asnr.md.\n";
+
 bool parse_options(int argc, char** argv, Options& out, std::string& err) {
   const char* env = std::getenv("ASN_LOG_DIR");
   out.log_dir = env && *env ? env : "./asn-logs";

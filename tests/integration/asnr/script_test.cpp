@@ -124,7 +124,15 @@ TEST_CASE("usage errors exit with status 2") {
   CHECK(asn::test::run_to_completion({asnr_bin()}) == 2);
   CHECK(asn::test::run_to_completion({asnr_bin(), "--name", "x", "--listen", "nowhere"}) == 2);
   CHECK(asn::test::run_to_completion({asnr_bin(), "--frob"}) == 2);
-  CHECK(asn::test::run_to_completion({asnr_bin(), "--help"}) == 0);
+  std::string out;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--help"}, nullptr, &out) == 0);
+  // Every option the parser takes is described.
+  for (const char* option : {"--name", "--listen", "--daemon", "--log-dir", "--log ", "--max-connections",
+                             "--frame-timeout", "--secret-file", "--script", "--keep-going", "--help", "--version"}) {
+    INFO(option);
+    CHECK(out.find(std::string("\n  ") + option) != std::string::npos);
+  }
+  CHECK(out.find("Exit status: 0 ok; 1 ") != std::string::npos);
 }
 
 TEST_CASE("log-flow-limit: a step over it lists no flow in either log, and says how many") {

@@ -28,5 +28,6 @@ struct Options {
 bool parse_options(int argc, char** argv, Options& out, std::string& err);
 
 extern const char kUsage[];
+extern const char kHelp[];  // what --help adds after kUsage
 
 }  // namespace asn::reg

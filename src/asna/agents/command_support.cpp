@@ -78,8 +78,9 @@ int agent_request(Tcl_Interp* interp, Agent& a, Tcl_Obj* command,
 
 int require_role(Tcl_Interp* interp, const Agent& a, Role r, const char* command) {
     if (a.role == r) return TCL_OK;
-    return fail(interp, std::string(command) + ": " + a.handle + " is a " + role_name(a.role) +
-                            " agent, not a " + role_name(r) + " agent");
+    auto a_or_an = [](const char* word) { return std::string(word[0] == 'u' ? "an " : "a ") + word; };
+    return fail(interp, std::string(command) + ": " + a.handle + " is " + a_or_an(role_name(a.role)) +
+                            " agent, not " + a_or_an(role_name(r)) + " agent");
 }
 
 }  // namespace asna

@@ -52,7 +52,7 @@ TEST_CASE("Agents register through the daemon and share one connection per regis
     // A registry error becomes a Tcl error with the registry's reason.
     CHECK_THAT(s.error("ASNA-send $u {ASNR-set gamma -1}"), Catch::StartsWith("registry dude: "));
     CHECK_THAT(s.error("ASNA-set-sensor $u T"),
-               Catch::Contains("agent1 is a unregistered agent, not a sensor agent"));
+               Catch::Contains("agent1 is an unregistered agent, not a sensor agent"));
     // The history has what was sent and answered.
     CHECK_THAT(s.eval("ASNA-history $v"), Catch::Contains("sent agent3 {ASNR-update-sensor-value {door-is-open T}}"));
     CHECK_THAT(s.eval("ASNA-history $k"), Catch::Contains("received agent4 {ASNA-execute 1}"));

@@ -41,12 +41,16 @@ bool is_local_address(const std::string& host) {
 
 namespace {
 
+// asnd beside asna's own executable, the real file (a symlink to asna, on
+// PATH say, does not count: asnd is beside the file it points to).
 std::string daemon_program() {
-    const char* self = Tcl_GetNameOfExecutable();
-    std::filesystem::path dir = self != nullptr && *self != 0
-                                    ? std::filesystem::path(self).parent_path()
-                                    : std::filesystem::current_path();
-    return (dir / "asnd").string();
+    std::error_code ec;
+    std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) {
+        const char* name = Tcl_GetNameOfExecutable();
+        self = name != nullptr && *name != 0 ? std::filesystem::path(name) : std::filesystem::current_path() / "asna";
+    }
+    return (self.parent_path() / "asnd").string();
 }
 
 }  // namespace

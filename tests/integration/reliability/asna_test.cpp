@@ -312,3 +312,30 @@ puts "steps [ASNA-send $u {ASNR-spread-for 1}]"
   if (reg > 0) kill(reg, SIGTERM);
   if (daemon_pid > 0) kill(daemon_pid, SIGTERM);
 }
+
+TEST_CASE("asna run through a symlink starts the asnd beside its real executable") {
+  // A user who links asna onto PATH: asnd is beside the file the link points to, not the link.
+  rel::TempDir run;
+  std::filesystem::create_directory(run / "bin");
+  std::filesystem::create_symlink(rel::bin("asna"), run / "bin/asna");
+  const std::uint16_t port = free_port();
+  EnvVar daemon("ASN_DAEMON", daemon_address(port).c_str());
+  EnvVar logs("ASN_LOG_DIR", (run / "logs").c_str());
+  ChildProcess p({run / "bin/asna", run.write("script.tcl", kPrelude + R"(
+set u [ASNA-become-unregistered-agent {*}$at dude]
+puts "steps [ASNA-send $u {ASNR-spread-for 1}]"
+)")},
+                 run / "asna.err");
+  CHECK(p.read_line() == "steps 1");
+  CHECK(p.wait() == 0);
+  INFO(run.slurp("asna.err"));
+  const int daemon_pid = pid_with_command_line({"--listen", daemon_address(port)});
+  REQUIRE(daemon_pid > 0);
+  std::error_code ec;
+  CHECK(std::filesystem::read_symlink("/proc/" + std::to_string(daemon_pid) + "/exe", ec) ==
+        std::filesystem::canonical(rel::bin("asnd")));
+  const int reg = registry_pid(port, "dude");
+  CHECK(reg > 0);
+  if (reg > 0) kill(reg, SIGTERM);
+  kill(daemon_pid, SIGTERM);
+}

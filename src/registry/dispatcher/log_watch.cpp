@@ -52,15 +52,15 @@ std::vector<LogWatch::Finding> LogWatch::check(std::uint64_t step) {
       w.write_failed = false;
       w.removed = false;
       identify(w);
-      out.push_back({false, "the log " + w.path + " was removed (or its directory was); it is open again, from step " +
+      out.push_back({false, "the log " + w.path + " was removed or renamed (or its directory was); it is open again, from step " +
                     std::to_string(step) + ", beginning with the network as it is now (what was logged after step " +
-                    std::to_string(w.seen) + " went to the removed file and is lost)"});
+                    std::to_string(w.seen) + " went to the old file, and is lost if that was removed)"});
       w.seen = step;
     } else if (!w.removed) {
       w.removed = true;
-      out.push_back({true, "the log " + w.path + " was removed (or its directory was) and cannot be opened again" +
+      out.push_back({true, "the log " + w.path + " was removed or renamed (or its directory was) and cannot be opened again" +
                     (why.empty() ? std::string() : ": " + why) + "; " + from +
-                    " what is logged goes to the removed file and is lost (the registry keeps spreading, and"
+                    " what is logged goes to the old file, and is lost if that was removed (the registry keeps spreading, and"
                     " tries to open it again at every check)"});
     }
   }

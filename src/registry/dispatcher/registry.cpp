@@ -93,7 +93,7 @@ std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
   // Swap the writer while it is detached from the network.
   const Logging was = attached_;
   set_logging(Logging::off);
-  const std::string header = "the log file was removed while the registry ran; this one begins at step " +
+  const std::string header = "the log file was removed or renamed while the registry ran; this one begins at step " +
                              std::to_string(net_.steps()) + " with the network as it is now";
   if (jsonl) {
     std::fclose(jsonl_file_);

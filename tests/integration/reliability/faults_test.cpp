@@ -204,15 +204,15 @@ TEST_CASE("the log directory removed while running: the logs begin again with th
   std::filesystem::remove_all(reg.dir / "logs");
   CHECK(rel::eventually([&] {
     c.request(1, "ASNR-spread-for 1");
-    return reg.plog().find("dude.jsonl was removed (or its directory was); it is open again") != std::string::npos;
+    return reg.plog().find("dude.jsonl was removed or renamed (or its directory was); it is open again") != std::string::npos;
   }));
   CHECK(c.request(2, "ASNR-update-sensor-value {door F}").ok);
   CHECK(c.request(1, "ASNR-spread-for 5").ok);
   c.pump(std::chrono::milliseconds(300));  // several more checks
   std::string log = reg.plog();
-  CHECK(count(log, "dude.log was removed") == 1);
-  CHECK(count(log, "dude.jsonl was removed") == 1);
-  CHECK(log.find("went to the removed file and is lost") != std::string::npos);
+  CHECK(count(log, "dude.log was removed or renamed") == 1);
+  CHECK(count(log, "dude.jsonl was removed or renamed") == 1);
+  CHECK(log.find("went to the old file, and is lost if that was removed") != std::string::npos);
 
   // The new trace reads on its own: the network as it was, then the steps.
   auto trace = records(reg.dir.slurp("logs/dude.jsonl"));
@@ -247,7 +247,7 @@ TEST_CASE("the log directory removed while running: the logs begin again with th
   }
   CHECK(last >= from + 5);
   std::string text = reg.dir.slurp("logs/dude.log");
-  CHECK(text.rfind("the log file was removed while the registry ran; this one begins at step ", 0) == 0);
+  CHECK(text.rfind("the log file was removed or renamed while the registry ran; this one begins at step ", 0) == 0);
   CHECK(text.find("registered skill <s1>.") != std::string::npos);
   auto first_step = text.find("**** Time Step [" + std::to_string(from + 1) + "]:");
   REQUIRE(first_step != std::string::npos);
@@ -265,22 +265,44 @@ TEST_CASE("a removed log that cannot be opened again: reported once, tried at ev
   { std::ofstream(reg.dir / "logs") << "a file where the log directory was\n"; }
   CHECK(rel::eventually([&] {
     c.request(1, "ASNR-spread-for 1");
-    return reg.plog().find("dude.jsonl was removed (or its directory was) and cannot be opened again") !=
+    return reg.plog().find("dude.jsonl was removed or renamed (or its directory was) and cannot be opened again") !=
            std::string::npos;
   }));
   CHECK(c.request(1, "ASNR-spread-for 5").ok);
   c.pump(std::chrono::milliseconds(300));
   std::string log = reg.plog();
-  CHECK(count(log, "dude.log was removed") == 1);
-  CHECK(count(log, "dude.jsonl was removed") == 1);
-  CHECK(log.find("what is logged goes to the removed file and is lost") != std::string::npos);
+  CHECK(count(log, "dude.log was removed or renamed") == 1);
+  CHECK(count(log, "dude.jsonl was removed or renamed") == 1);
+  CHECK(log.find("what is logged goes to the old file, and is lost if that was removed") != std::string::npos);
   // Once the way is clear, the next check opens the logs again.
   std::filesystem::remove(reg.dir / "logs");
   CHECK(rel::eventually([&] {
     c.request(1, "ASNR-spread-for 1");
-    return reg.plog().find("dude.jsonl was removed (or its directory was); it is open again") != std::string::npos;
+    return reg.plog().find("dude.jsonl was removed or renamed (or its directory was); it is open again") != std::string::npos;
   }));
   CHECK(records(reg.dir.slurp("logs/dude.jsonl")).at(0)["type"] == "reopened");
+}
+
+TEST_CASE("a log renamed while running (rotated): the old file keeps what it had, a new one begins at the path") {
+  rel::Asnr reg;
+  AgentClient c("127.0.0.1", reg.port);
+  build(c);
+  std::filesystem::rename(reg.dir / "logs/dude.jsonl", reg.dir / "logs/dude.jsonl.1");
+  CHECK(rel::eventually([&] {
+    c.request(1, "ASNR-spread-for 1");
+    return reg.plog().find("dude.jsonl was removed or renamed (or its directory was); it is open again") !=
+           std::string::npos;
+  }));
+  CHECK(c.request(1, "ASNR-spread-for 2").ok);
+  auto old_steps = 0, new_steps = 0;
+  for (const auto& r : records(reg.dir.slurp("logs/dude.jsonl.1"))) old_steps += r["type"] == "step";
+  auto now = records(reg.dir.slurp("logs/dude.jsonl"));
+  for (const auto& r : now) new_steps += r["type"] == "step";
+  CHECK(old_steps >= 3);  // the steps before the rename, and any before the check
+  CHECK(now.at(0)["type"] == "reopened");
+  CHECK(new_steps >= 2);
+  // Every step is in one of the two files, none in both.
+  CHECK(static_cast<std::uint64_t>(old_steps + new_steps) == std::stoull(c.request(1, "ASNR-get step").text));
 }
 
 TEST_CASE("a full disk under the logs: reported once, spreading goes on") {

@@ -53,6 +53,35 @@ std::FILE* Registry::open_log_file(const std::string& path, std::vector<char>& b
   return f;
 }
 
+namespace {
+
+bool holds_something(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::file_size(path, ec) > 0 && !ec;
+}
+
+}  // namespace
+
+std::string Registry::keep_earlier_logs() {
+  const std::string log = log_base_ + ".log", jsonl = log_base_ + ".jsonl";
+  if (!holds_something(log) && !holds_something(jsonl)) return {};
+  std::error_code ec;
+  for (unsigned n = 1; n < 100000; ++n) {
+    const std::string suffix = "." + std::to_string(n);
+    if (std::filesystem::exists(log + suffix, ec) || std::filesystem::exists(jsonl + suffix, ec)) continue;
+    std::string kept;
+    for (const std::string& path : {log, jsonl}) {
+      if (!std::filesystem::exists(path, ec)) continue;
+      std::filesystem::rename(path, path + suffix, ec);
+      if (ec) return "cannot keep the earlier run's log " + path + " (" + ec.message() + "): it is overwritten";
+      kept += (kept.empty() ? "" : " and ") + path + suffix;
+    }
+    return "an earlier run of registry " + name_ + " left its logs here: kept as " + kept;
+  }
+  return "an earlier run of registry " + name_ + " left its logs here, and " + log + ".1 to .99999 are taken: "
+         "they are overwritten";
+}
+
 bool Registry::open_logs(const std::string& dir, std::string& err) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -61,6 +90,12 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
     return false;
   }
   log_base_ = (std::filesystem::path(dir) / name_).string();
+  // A script is an experiment run again and again: its logs are its output,
+  // overwritten. A served registry may follow one that crashed: keep its logs.
+  if (!script_mode()) {
+    const std::string kept = keep_earlier_logs();
+    if (!kept.empty() && plog_) plog_->info(kept);
+  }
   text_file_ = open_log_file(log_base_ + ".log", text_buf_);
   jsonl_file_ = open_log_file(log_base_ + ".jsonl", jsonl_buf_);
   if (!text_file_ || !jsonl_file_) {

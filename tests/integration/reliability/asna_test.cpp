@@ -138,6 +138,7 @@ set g [ASNA-become-goal {*}$at dude door-is-open T]
 set k [ASNA-become-skill {*}$at dude open-door {{door-is-open F}} {{door-is-open T}} -max-invocations 3 \
            -body {main [list lappend ::ran $step]}]
 set old [ASNA-send $u ASNR-info]
+ASNA-send $u {ASNR-spread-for 2}
 puts "ready"; flush stdout
 # The registry is killed now. Commands wait while asna reconnects; one already sent fails.
 await {![catch {ASNA-send $u ASNR-info} ::now] && $::now ne $::old}
@@ -176,6 +177,13 @@ puts "registered [llength [ASNA-send $u ASNR-list-agents]]"
                    "-max-invocations 3\"") != std::string::npos);
   CHECK(jsonl.find("\"command\":\"ASNR-update-sensor-value {door-is-open F}\"") != std::string::npos);
   CHECK(jsonl.find("{\"type\":\"execute\",\"step\":1,\"skill\":\"open-door\"}") != std::string::npos);
+  CHECK(jsonl.find("\"type\":\"step\",\"step\":2,") == std::string::npos);
+  // The killed registry's logs are kept beside, not overwritten.
+  const std::string kept = d.dir.slurp("logs/dude.jsonl.1");
+  CHECK(kept.find("\"type\":\"step\",\"step\":2,") != std::string::npos);
+  CHECK(d.dir.slurp("logs/dude.log.1").find("**** Time Step [2]:") != std::string::npos);
+  CHECK(d.log().find("an earlier run of registry dude left its logs here: kept as " + (d.dir / "logs/dude.log.1") +
+                     " and " + (d.dir / "logs/dude.jsonl.1")) != std::string::npos);
   if (new_pid > 0) kill(new_pid, SIGTERM);
 }
 

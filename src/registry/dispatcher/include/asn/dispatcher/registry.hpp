@@ -58,8 +58,9 @@ class Registry {
 
   const std::string& name() const { return name_; }
 
-  // Creates dir if missing and opens NAME.log and NAME.jsonl there
-  // (truncated: one run per file).
+  // Creates dir if missing and opens NAME.log and NAME.jsonl there, one
+  // run per file: a script's are overwritten; a served registry first keeps
+  // the ones an earlier registry of its name left (keep_earlier_logs).
   bool open_logs(const std::string& dir, std::string& err);
   // The text log (or the JSONL trace) was removed under the running
   // registry: opens a new file at its path (creating the directory again)
@@ -165,6 +166,10 @@ class Registry {
   std::map<Role, Tcl_Interp*> interps_;
 
   std::FILE* open_log_file(const std::string& path, std::vector<char>& buf);
+  // Renames the logs an earlier registry of this name left at the logs'
+  // paths to NAME.log.N / NAME.jsonl.N (N the first number free for both);
+  // returns what it did, for the process log ("" if there was nothing).
+  std::string keep_earlier_logs();
 
   std::string log_base_;  // DIR/NAME, the logs' paths without .log / .jsonl
   std::FILE* text_file_ = nullptr;

@@ -255,6 +255,12 @@ TEST_CASE("the log directory removed while running: the logs begin again with th
   std::string out, err;
   REQUIRE(asn::test::run_to_completion({rel::bin("asn-log"), "steps", reg.dir / "logs/dude.jsonl"}, &err, &out) == 0);
   CHECK(out.substr(0, out.find("**** Time Step [")) == text.substr(0, first_step));
+  // summary says where the log begins, and counts the replayed network as its start.
+  REQUIRE(asn::test::run_to_completion({rel::bin("asn-log"), "summary", reg.dir / "logs/dude.jsonl"}, &err, &out) == 0);
+  std::string at = "after " + std::to_string(from);
+  at += std::string(at.size() < 10 ? 10 - at.size() : 0, ' ') + " ";  // as summary pads it
+  CHECK(out.find(at + "the log begins here: the log file was removed") != std::string::npos);
+  CHECK(out.find(at + "registered 1 sensor, 1 goal, 2 skills") != std::string::npos);
 }
 
 TEST_CASE("a removed log that cannot be opened again: reported once, tried at every check, spreading goes on") {

@@ -195,12 +195,10 @@ proc world::run-until {uagent proposition value budget} {
     return 1
 }
 
-# Where the registry writes its logs (its daemon's ASN_LOG_DIR, by default ./asn-logs).
+# Where the registry writes its logs, as it says itself (its daemon's ASN_LOG_DIR, whatever
+# this script's own environment holds).
 proc world::log-files {registry} {
-    set dir asn-logs
-    if {[info exists ::env(ASN_LOG_DIR)] && $::env(ASN_LOG_DIR) ne ""} {set dir $::env(ASN_LOG_DIR)}
-    set dir [file normalize $dir]
-    return "$dir/$registry.log and $dir/$registry.jsonl"
+    join [ASNA-send $world::control {ASNR-get log-files}] " and "
 }
 
 # The chosen skills in order, e.g. "locate-door put-down-glass stand-up".

@@ -34,6 +34,8 @@ int SetCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
     reg.record("tunable", json_field("name", name) + json_field("value", value));
     return cmd_result(interp, value);
   }
+  if (name == "log-files")
+    return cmd_error(interp, objv[0], "log-files cannot be set: the logs are where --log-dir (or ASN_LOG_DIR) put them");
   if (!reg.net().get(name).ok()) {
     return cmd_error(interp, objv[0], "unknown parameter \"" + name + "\": should be one of" +
                                           all_names());
@@ -51,10 +53,17 @@ int GetCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   }
   std::string name = Tcl_GetString(objv[1]), out;
   if (get_tunable(reg.tunables(), name, out)) return cmd_result(interp, out);
+  if (name == "log-files") {
+    Tcl_Obj* paths = Tcl_NewListObj(0, nullptr);
+    for (const std::string& p : reg.log_paths())
+      Tcl_ListObjAppendElement(interp, paths, Tcl_NewStringObj(p.c_str(), static_cast<int>(p.size())));
+    Tcl_SetObjResult(interp, paths);
+    return TCL_OK;
+  }
   auto r = reg.net().get(name);
   if (!r.ok()) {
     return cmd_error(interp, objv[0], "unknown parameter \"" + name + "\": should be one of" +
-                                          all_names() + " threshold n step");
+                                          all_names() + " threshold n step log-files");
   }
   return cmd_result(interp, *r.value);
 }

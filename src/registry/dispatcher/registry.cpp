@@ -115,6 +115,14 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
   return true;
 }
 
+std::vector<std::string> Registry::log_paths() const {
+  if (log_base_.empty()) return {};
+  std::error_code ec;
+  std::string base = std::filesystem::absolute(log_base_, ec).lexically_normal().string();
+  if (ec) base = log_base_;
+  return {base + ".log", base + ".jsonl"};
+}
+
 std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
   const std::string path = log_base_ + (jsonl ? ".jsonl" : ".log");
   std::error_code ec;

@@ -67,6 +67,23 @@ TEST_CASE("what a script's commands answer is printed on stdout, in order; ackno
   CHECK(out.find("ok") == std::string::npos);
 }
 
+TEST_CASE("ASNR-get log-files names the logs where the registry writes them, absolute; it cannot be set") {
+  TempDir dir;
+  std::filesystem::create_directory(dir.path / "run");
+  std::string script = dir.file("where.tcl", "ASNR-get log-files\nASNR-set log-files elsewhere\n");
+  std::string err, out;
+  // A relative --log-dir, resolved against the registry's own folder.
+  int rc = asn::test::run_to_completion(
+      {"/bin/sh", "-c", "cd \"$1\" && exec \"$2\" --script \"$3\" --log-dir ./logs/../logs", "sh",
+       (dir.path / "run").string(), asnr_bin(), script},
+      &err, &out);
+  CHECK(rc == 1);
+  const std::string base = std::filesystem::canonical(dir.path / "run").string() + "/logs/where";
+  CHECK(out == base + ".log " + base + ".jsonl\n");
+  CHECK(err.find("where.tcl:2: ASNR-set: log-files cannot be set") != std::string::npos);
+  CHECK(std::filesystem::exists(base + ".jsonl"));
+}
+
 TEST_CASE("each failure names the line its command starts on") {
   TempDir dir;
   std::string script = dir.file("lines.tcl",

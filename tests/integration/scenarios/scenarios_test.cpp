@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -105,7 +106,9 @@ TEST_CASE("Dude Take 1 opens the door in the thesis' order and with its values")
     INFO(r.out);
     REQUIRE(r.status == 0);
     CHECK_THAT(r.out, Catch::Contains("door-is-open T after 23 steps"));
-    CHECK_THAT(r.out, Catch::Contains("dude-take1.jsonl"));
+    // Where the registry really writes, whatever asna's own environment says.
+    const std::string dir = std::filesystem::canonical(d.log_dir()).string();
+    CHECK_THAT(r.out, Catch::Contains("logs: " + dir + "/dude-take1.log and " + dir + "/dude-take1.jsonl"));
     const std::string jsonl = d.log("dude-take1.jsonl");
     CHECK(selections(jsonl) ==
           std::vector<std::string>{"locate-door", "put-down-glass", "stand-up", "walk-to-door", "open-door"});

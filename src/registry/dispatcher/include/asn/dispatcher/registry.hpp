@@ -72,6 +72,10 @@ class Registry {
   // for disabled agents).
   void flush_logs();
 
+  // Where the logs are written: {DIR/NAME.log DIR/NAME.jsonl}, absolute
+  // (empty before open_logs).
+  std::vector<std::string> log_paths() const;
+
   // The open log files (null before open_logs), for watching them.
   std::FILE* text_file() const { return text_file_; }
   std::FILE* jsonl_file() const { return jsonl_file_; }

@@ -137,6 +137,16 @@ TEST_CASE("the same script twice gives byte-identical JSONL") {
   CHECK(a == b);
 }
 
+TEST_CASE("a script that cannot be read is refused with the reason, exit status 1") {
+  TempDir dir;
+  std::string err;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", dir / "missing.tcl", "--log-dir", dir / "logs"}, &err) == 1);
+  CHECK(err.find("asnr: cannot read script " + (dir / "missing.tcl") + ": No such file or directory") != std::string::npos);
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", dir.path.string(), "--log-dir", dir / "logs"}, &err) == 1);
+  CHECK(err.find("asnr: cannot read script " + dir.path.string() + ": it is a directory") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.path / "logs"));  // nothing was run, nothing logged
+}
+
 TEST_CASE("usage errors exit with status 2") {
   CHECK(asn::test::run_to_completion({asnr_bin()}) == 2);
   CHECK(asn::test::run_to_completion({asnr_bin(), "--name", "x", "--listen", "nowhere"}) == 2);

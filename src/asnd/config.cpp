@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -137,6 +138,11 @@ bool parse_config(const std::string& text, const std::string& source, Config& ou
 }
 
 bool load_config(const std::string& path, Config& out, std::string& err) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {  // it would open, and read as an empty file
+    err = "cannot read config file " + path + ": it is a directory";
+    return false;
+  }
   std::ifstream in(path);
   if (!in) {
     err = "cannot read config file " + path + ": " + std::strerror(errno);

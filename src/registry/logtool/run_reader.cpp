@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <unordered_set>
 
@@ -14,8 +15,8 @@ namespace asn::logtool {
 std::string resolve_run(std::string_view run) {
   std::string s(run);
   if (s.ends_with(".jsonl") || s.find('/') != std::string::npos) return s;
-  std::ifstream probe(s);
-  if (probe) return s;
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(s, ec)) return s;
   const char* dir = std::getenv("ASN_LOG_DIR");
   std::string base = dir && *dir ? dir : "./asn-logs";
   return base + "/" + s + ".jsonl";
@@ -23,6 +24,10 @@ std::string resolve_run(std::string_view run) {
 
 RunReader::RunReader(std::string path, bool skip_flows)
     : path_(std::move(path)), in_(path_, std::ios::binary), skip_flows_(skip_flows) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path_, ec))  // it would open, and read as an empty run
+    throw Failure("cannot open " + path_ + ": it is a directory, not a run (a .jsonl file, or a name in "
+                  "$ASN_LOG_DIR, default ./asn-logs)");
   if (!in_) throw Failure("cannot open " + path_ + ": no such run (a .jsonl file, or a name in "
                           "$ASN_LOG_DIR, default ./asn-logs)");
 }

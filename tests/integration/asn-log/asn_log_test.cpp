@@ -456,6 +456,11 @@ TEST_CASE("usage errors exit 2, --help and --version answer") {
   Outcome missing = run("asn-log", {"summary", "no-such-run"});
   CHECK(missing.status == 1);
   CHECK(contains(missing.err, "no-such-run.jsonl"));
+  // A folder would open and read as an empty run.
+  Scratch dir;
+  Outcome folder = run("asn-log", {"summary", dir.path + "/"});
+  CHECK(folder.status == 1);
+  CHECK(contains(folder.err, "cannot open " + dir.path + "/: it is a directory, not a run"));
 }
 
 TEST_CASE("a step over the registry's log-flow-limit: flows says so, steps prints the line, the rest works") {

@@ -89,4 +89,8 @@ TEST_CASE("a bad configuration file stops asnd with the file and line") {
   Outcome missing = run({bin("asnd"), "--foreground", "--config", dir.path + "/nope.conf"});
   CHECK(missing.status == 2);
   CHECK(missing.err.find("asnd: cannot read config file " + dir.path + "/nope.conf") == 0);
+  // A folder would open and read as an empty file.
+  Outcome folder = run({bin("asnd"), "--foreground", "--listen", "127.0.0.1:0", "--config", dir.path});
+  CHECK(folder.status == 2);
+  CHECK(folder.err.find("asnd: cannot read config file " + dir.path + ": it is a directory") == 0);
 }

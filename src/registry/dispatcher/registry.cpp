@@ -138,10 +138,15 @@ std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
   set_logging(Logging::off);
   const std::string header = "the log file was removed or renamed while the registry ran; this one begins at step " +
                              std::to_string(net_.steps()) + " with the network as it is now";
+  // The new file and its buffer in place of the old ones (closed first: the
+  // old buffer serves the old file to its end).
+  auto take = [&](std::FILE*& file, std::vector<char>& file_buf) {
+    std::fclose(file);
+    file = f;
+    file_buf.swap(buf);
+  };
   if (jsonl) {
-    std::fclose(jsonl_file_);
-    jsonl_file_ = f;
-    jsonl_buf_.swap(buf);
+    take(jsonl_file_, jsonl_buf_);
     jsonl_ = std::make_unique<asn::logs::JsonlLog>(jsonl_file_);
     jsonl_sink_ = std::make_unique<asn::logs::Sink>(jsonl_file_);
     jsonl_->flush_each_line(false);
@@ -154,9 +159,7 @@ std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
     jsonl_sink_->lines(line);
     net_.replay(*jsonl_);
   } else {
-    std::fclose(text_file_);
-    text_file_ = f;
-    text_buf_.swap(buf);
+    take(text_file_, text_buf_);
     text_ = std::make_unique<asn::logs::TextLog>(text_file_);
     text_->flush_each_line(false);
     text_->reopened(header, net_.threshold());

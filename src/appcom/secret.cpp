@@ -1,4 +1,5 @@
 #include "appcom/secret.hpp"
+#include "appcom/text_file.hpp"
 
 #include <openssl/crypto.h>
 #include <openssl/evp.h>
@@ -8,8 +9,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 
 #include "appcom/connection.hpp"
 #include "appcom/errors.hpp"
@@ -49,10 +48,9 @@ bool load_secret(const std::string& path, std::string& secret, std::string& err)
           ": it must be readable by its owner only (chmod 600 " + path + ")";
     return false;
   }
-  std::ifstream in(path, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  if (!in.good() && !in.eof()) {
-    err = "cannot read secret file " + path;
+  std::string text, why;
+  if (!read_text_file(path, text, why)) {
+    err = "cannot read secret file " + path + ": " + why;
     return false;
   }
   if (!text.empty() && text.back() == '\n') text.pop_back();

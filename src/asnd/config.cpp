@@ -5,12 +5,10 @@
 
 #include <fnmatch.h>
 
-#include <cerrno>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "appcom/text_file.hpp"
 #include "asnd/names.hpp"
 
 namespace asnd {
@@ -138,19 +136,12 @@ bool parse_config(const std::string& text, const std::string& source, Config& ou
 }
 
 bool load_config(const std::string& path, Config& out, std::string& err) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {  // it would open, and read as an empty file
-    err = "cannot read config file " + path + ": it is a directory";
+  std::string text, why;
+  if (!appcom::read_text_file(path, text, why)) {
+    err = "cannot read config file " + path + ": " + why;
     return false;
   }
-  std::ifstream in(path);
-  if (!in) {
-    err = "cannot read config file " + path + ": " + std::strerror(errno);
-    return false;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_config(text.str(), path, out, err);
+  return parse_config(text, path, out, err);
 }
 
 std::vector<std::string> expand_template(const std::vector<std::string>& tmpl, const SpawnVars& v) {

@@ -3,40 +3,23 @@
 #include <tcl.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "appcom/log.hpp"
+#include "appcom/text_file.hpp"
 #include "asn/dispatcher/registry.hpp"
 
 namespace asn::reg {
 
 int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
-  // A folder opens as a stream and reads as nothing: refused, not run as an empty script.
-  std::error_code ec;
-  if (std::filesystem::is_directory(opt.file, ec)) {
-    std::fprintf(err, "asnr: cannot read script %s: it is a directory\n", opt.file.c_str());
+  std::string text, why;
+  if (!appcom::read_text_file(opt.file, text, why)) {
+    std::fprintf(err, "asnr: cannot read script %s: %s\n", opt.file.c_str(), why.c_str());
     return 1;
   }
-  std::ifstream in(opt.file, std::ios::binary);
-  if (!in) {
-    std::fprintf(err, "asnr: cannot read script %s: %s\n", opt.file.c_str(), std::strerror(errno));
-    return 1;
-  }
-  std::stringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) {
-    std::fprintf(err, "asnr: cannot read script %s: %s\n", opt.file.c_str(), std::strerror(errno));
-    return 1;
-  }
-  const std::string text = buf.str();
   std::string name = opt.name.empty() ? std::filesystem::path(opt.file).stem().string() : opt.name;
 
   Registry reg(name, nullptr, &plog);
-  std::string why;
   if (!reg.open_logs(opt.log_dir, why)) {
     std::fprintf(err, "asnr: %s\n", why.c_str());
     return 1;

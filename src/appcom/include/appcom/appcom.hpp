@@ -11,3 +11,4 @@
 #include "appcom/log.hpp"
 #include "appcom/parser.hpp"
 #include "appcom/secret.hpp"
+#include "appcom/text_file.hpp"

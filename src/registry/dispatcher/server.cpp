@@ -38,9 +38,9 @@ bool Server::listen(const appcom::Endpoint& at, std::string& err) {
 
 bool Server::open_logs(const std::string& dir, std::string& err) {
   if (!registry_.open_logs(dir, err)) return false;
-  std::string base = dir + "/" + registry_.name();
-  log_watch_.add(base + ".log", registry_.text_file(), [this](std::string& why) { return registry_.reopen_log(false, why); });
-  log_watch_.add(base + ".jsonl", registry_.jsonl_file(), [this](std::string& why) { return registry_.reopen_log(true, why); });
+  const std::vector<std::string> paths = registry_.log_paths();  // .log, then .jsonl
+  log_watch_.add(paths[0], registry_.text_file(), [this](std::string& why) { return registry_.reopen_log(false, why); });
+  log_watch_.add(paths[1], registry_.jsonl_file(), [this](std::string& why) { return registry_.reopen_log(true, why); });
   return true;
 }
 

@@ -158,7 +158,8 @@ TEST_CASE("a registry that never calls back is stopped at the spawn timeout") {
   CHECK(msg.find("still running; asnd stopped it)") != std::string::npos);
   pid_t pid = d.spawned_pids("hang-1").at(0);
   CHECK(eventually([&] { return !process_exists(pid); }));
-  CHECK(d.log().find("started for registry hang-1) ended: killed by signal 15") != std::string::npos);
+  // asnd writes this line just after it reaps the process, so it may come a moment later.
+  CHECK(eventually([&] { return d.log().find("started for registry hang-1) ended: killed by signal 15") != std::string::npos; }));
 }
 
 TEST_CASE("a registry executable that cannot be run is reported") {

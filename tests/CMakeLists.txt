@@ -33,6 +33,7 @@ function(asn_add_test name)
 endfunction()
 
 add_subdirectory(support)
+add_subdirectory(reference)
 
 # Each component's tests live in their own folder with their own CMakeLists.txt.
 set(kinds unit integration fuzz)

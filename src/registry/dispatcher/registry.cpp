@@ -43,10 +43,11 @@ Registry::~Registry() {
 std::FILE* Registry::open_log_file(const std::string& path, std::vector<char>& buf) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f && !script_mode()) {
-    // The server flushes before every message it sends, after every step
-    // and at every check for disabled agents (flush_logs), so whoever hears
-    // from the registry can read everything logged before it, at one
-    // write(2) per flush instead of one per line.
+    // The server flushes before every message it sends and at the end of
+    // every turn of its loop (flush_logs), so whoever hears from the
+    // registry can read everything logged before it, and nothing waits in
+    // the buffer while the registry sleeps, at one write(2) per flush
+    // instead of one per line.
     buf.resize(1 << 16);
     std::setvbuf(f, buf.data(), _IOFBF, buf.size());
   }

@@ -421,7 +421,6 @@ void Server::run(const volatile bool& stop_requested) {
     now = Clock::now();
     if (registry_.wants_step() && now >= next_step_) {
       registry_.step();
-      registry_.flush_logs();  // one write per step, never one per line
       double rate = registry_.tunables().rate;
       next_step_ = rate > 0 ? now + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(1.0 / rate))
@@ -433,11 +432,13 @@ void Server::run(const volatile bool& stop_requested) {
     if (now >= next_check_) {
       registry_.check_disabled(now);
       check_logs();
-      registry_.flush_logs();  // what happened while idle reaches the disk too
       next_check_ = now + std::chrono::duration_cast<Clock::duration>(
                               std::chrono::duration<double>(registry_.tunables().ping_interval));
     }
     reap();
+    // Whatever this turn logged reaches the files before the loop sleeps:
+    // one write per turn (a turn runs at most one step), never one per line.
+    registry_.flush_logs();
   }
   answer_deferred(true);
   for (auto& [id, p] : peers_) {

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstring>
 #include <random>
+#include <thread>
 
 #include "support/agent_client.hpp"
 #include "support/process.hpp"
@@ -188,6 +189,30 @@ TEST_CASE("an agent whose connection closes is amputated at once, a silent one i
   CHECK(log.find("agent <walk-to-door> has not responded to a message sent") != std::string::npos);
   CHECK(log.find("seconds ago - marking it disabled") != std::string::npos);
   CHECK(log.find("amputating agent <walk-to-door>") != std::string::npos);
+}
+
+TEST_CASE("what an idle registry logs reaches its files at once, with no message or check to follow") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-interval 3600").ok);
+  // The check that the default interval scheduled at start (2 s) passes;
+  // after it, the next is an hour away.
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  {
+    AgentClient other("127.0.0.1", reg.port);
+    REQUIRE(other.request(7, "ASNR-register-sensor a T").ok);
+  }
+  // The sensor's connection closed; the registry amputates it and sends
+  // nothing to anyone. Only the files are read from here on.
+  bool in_trace = false, in_log = false;
+  for (int i = 0; i < 300 && !(in_trace && in_log); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    in_trace = reg.dir.slurp("logs/dude.jsonl").find("\"type\":\"amputated-agent\"") != std::string::npos;
+    in_log = reg.dir.slurp("logs/dude.log").find("amputating agent <a>") != std::string::npos;
+  }
+  CHECK(in_trace);
+  CHECK(in_log);
 }
 
 TEST_CASE("10,000 agents on one connection while another connection is answered") {

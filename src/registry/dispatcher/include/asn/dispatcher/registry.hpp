@@ -68,8 +68,8 @@ class Registry {
   // so it reads on its own. Returns the new file, or null with why.
   std::FILE* reopen_log(bool jsonl, std::string& why);
   // Writes out what the logs hold in their buffers (the server calls it
-  // before every message it sends, after every step and at every check
-  // for disabled agents).
+  // before every message it sends and at the end of every turn of its
+  // loop, so nothing waits in a buffer while it sleeps).
   void flush_logs();
 
   // Where the logs are written: {DIR/NAME.log DIR/NAME.jsonl}, absolute

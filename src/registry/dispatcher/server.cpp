@@ -390,6 +390,14 @@ void Server::keep_daemon_channel(Clock::time_point now) {
   daemon_failure_logged_ = false;
 }
 
+// Worked out from the interval in force, so a new ping-interval counts
+// from the last check at once (a long one set by mistake and then
+// shortened does not keep the registry waiting).
+Clock::time_point Server::next_check() const {
+  return last_check_ + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(registry_.tunables().ping_interval));
+}
+
 std::chrono::milliseconds Server::wait_time(Clock::time_point now) const {
   using std::chrono::milliseconds;
   auto until = [now](Clock::time_point t) {
@@ -398,15 +406,14 @@ std::chrono::milliseconds Server::wait_time(Clock::time_point now) const {
   milliseconds wait(200);  // also how soon a stop request is seen
   if (!inbox_.empty()) return milliseconds(0);
   if (registry_.wants_step()) wait = std::min(wait, until(next_step_));
-  wait = std::min(wait, until(next_check_));
+  wait = std::min(wait, until(next_check()));
   if (daemon_ && daemon_peer_ == 0) wait = std::min(wait, until(daemon_retry_));
   return wait;
 }
 
 void Server::run(const volatile bool& stop_requested) {
   auto now = Clock::now();
-  next_check_ = now + std::chrono::duration_cast<Clock::duration>(
-                          std::chrono::duration<double>(registry_.tunables().ping_interval));
+  last_check_ = now;
   while (!stopping_ && !stop_requested) {
     now = Clock::now();
     keep_daemon_channel(now);
@@ -429,11 +436,10 @@ void Server::run(const volatile bool& stop_requested) {
     }
     if (!registry_.spreading()) answer_deferred(true);
     // 3. the disabled agents, when due
-    if (now >= next_check_) {
+    if (now >= next_check()) {
       registry_.check_disabled(now);
       check_logs();
-      next_check_ = now + std::chrono::duration_cast<Clock::duration>(
-                              std::chrono::duration<double>(registry_.tunables().ping_interval));
+      last_check_ = now;
     }
     reap();
     // Whatever this turn logged reaches the files before the loop sleeps:

@@ -191,6 +191,22 @@ TEST_CASE("an agent whose connection closes is amputated at once, a silent one i
   CHECK(log.find("amputating agent <walk-to-door>") != std::string::npos);
 }
 
+TEST_CASE("a ping-interval shortened after a long one counts from the last check at once") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-interval 3600").ok);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // past the check scheduled at start
+  REQUIRE(c.request(1, "ASNR-set ping-interval 0.05").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-timeout 0.2").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-misses 2").ok);
+  REQUIRE(c.request(2, "ASNR-register-skill walk-to-door {{a T}} {{b T}}").ok);
+  c.mute(2);
+  // Disabled and amputated by the short interval, not an hour from now.
+  CHECK(c.wait_for([](const asn::test::Message& m) { return m.tag == 2 && m.payload.rfind("ASNA-amputated", 0) == 0; },
+                   std::chrono::seconds(60)));
+}
+
 TEST_CASE("what an idle registry logs reaches its files at once, with no message or check to follow") {
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);

@@ -390,9 +390,15 @@ void Server::keep_daemon_channel(Clock::time_point now) {
   daemon_failure_logged_ = false;
 }
 
-// Worked out from the interval in force, so a new ping-interval counts
-// from the last check at once (a long one set by mistake and then
-// shortened does not keep the registry waiting).
+// Both worked out from the value in force, so a new rate or ping-interval
+// counts from the last step or check at once (a long one set by mistake
+// and then shortened does not keep the registry waiting).
+Clock::time_point Server::next_step() const {
+  const double rate = registry_.tunables().rate;
+  if (rate <= 0) return last_step_;  // as fast as possible
+  return last_step_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate));
+}
+
 Clock::time_point Server::next_check() const {
   return last_check_ + std::chrono::duration_cast<Clock::duration>(
                            std::chrono::duration<double>(registry_.tunables().ping_interval));
@@ -405,7 +411,7 @@ std::chrono::milliseconds Server::wait_time(Clock::time_point now) const {
   };
   milliseconds wait(200);  // also how soon a stop request is seen
   if (!inbox_.empty()) return milliseconds(0);
-  if (registry_.wants_step()) wait = std::min(wait, until(next_step_));
+  if (registry_.wants_step()) wait = std::min(wait, until(next_step()));
   wait = std::min(wait, until(next_check()));
   if (daemon_ && daemon_peer_ == 0) wait = std::min(wait, until(daemon_retry_));
   return wait;
@@ -426,12 +432,9 @@ void Server::run(const volatile bool& stop_requested) {
     answer_deferred(false);
     // 2. one step, if spreading is on and it is due
     now = Clock::now();
-    if (registry_.wants_step() && now >= next_step_) {
+    if (registry_.wants_step() && now >= next_step()) {
       registry_.step();
-      double rate = registry_.tunables().rate;
-      next_step_ = rate > 0 ? now + std::chrono::duration_cast<Clock::duration>(
-                                        std::chrono::duration<double>(1.0 / rate))
-                            : now;
+      last_step_ = now;
       answer_deferred(false);
     }
     if (!registry_.spreading()) answer_deferred(true);

@@ -191,6 +191,24 @@ TEST_CASE("an agent whose connection closes is amputated at once, a silent one i
   CHECK(log.find("amputating agent <walk-to-door>") != std::string::npos);
 }
 
+TEST_CASE("a rate raised while spreading counts from the last step at once") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(2, "ASNR-register-skill s {{a T}} {{b T}}").ok);
+  REQUIRE(c.request(1, "ASNR-set rate 0.001").ok);  // one step every 1,000 s
+  REQUIRE(c.request(1, "ASNR-start-spreading").ok);
+  REQUIRE(c.request(1, "ASNR-set rate 50").ok);
+  // Three steps at 50 a second, not in three quarters of an hour.
+  int step = 0;
+  for (int i = 0; i < 600 && step < 3; ++i) {
+    step = std::stoi(c.request(1, "ASNR-get step").text);
+    if (step < 3) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  CHECK(step >= 3);
+  REQUIRE(c.request(1, "ASNR-stop-spreading").ok);
+}
+
 TEST_CASE("a ping-interval shortened after a long one counts from the last check at once") {
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);

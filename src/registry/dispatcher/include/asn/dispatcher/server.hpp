@@ -85,6 +85,7 @@ class Server : public Outbox {
   void sync_masks();
   void keep_daemon_channel(Clock::time_point now);
   std::chrono::milliseconds wait_time(Clock::time_point now) const;
+  Clock::time_point next_step() const;   // when spreading next takes a step
   Clock::time_point next_check() const;  // when disabled agents are next checked
   std::uint64_t add_peer(std::unique_ptr<appcom::Connection> conn, bool daemon);
 
@@ -113,7 +114,7 @@ class Server : public Outbox {
   Clock::time_point refused_logged_{};
   Clock::time_point next_stall_check_{};
 
-  Clock::time_point next_step_{};
+  Clock::time_point last_step_{};   // of a step taken while spreading
   Clock::time_point last_check_{};  // of disabled agents (and of the logs)
 };
 

@@ -64,9 +64,9 @@ proc world::install {} {
 }
 
 # Connects the world to a registry that has not run yet, as a control agent that gets every
-# step's tick, and puts the registry in lockstep. Registries outlive the scripts that use them,
-# so when an earlier run left steps behind in registry `name`, the world takes name-2, name-3,
-# ... instead. Returns the registry's name; the world's agent is in world::control.
+# step's tick, and puts the registry in lockstep. A registry begins a new run once its last agent
+# has left, so `name` is fresh unless another script is using it; then the world takes name-2,
+# name-3, ... instead. Returns the registry's name; the world's agent is in world::control.
 proc world::connect {host port name} {
     variable control
     for {set i 1} {$i < 100} {incr i} {

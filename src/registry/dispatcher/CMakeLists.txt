@@ -14,6 +14,7 @@ add_library(asn_dispatcher STATIC
   pv_list.cpp
   registry.cpp
   registry_loop.cpp
+  registry_runs.cpp
   safe_interp.cpp
   script.cpp
   server.cpp

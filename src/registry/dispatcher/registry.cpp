@@ -224,6 +224,7 @@ Tcl_Interp* Registry::role_interp(Role r) {
 }
 
 Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
+  if (run_ended_ && caller.role == Role::newcomer) begin_run();
   caller_ = caller;
   reply_step_ = 0;
   std::string text(script);

@@ -131,6 +131,7 @@ void Registry::amputate_agent(std::uint64_t id, const std::string& reason) {
     outbox_->send(*a, "ASNA-amputated {" + reason + "}", false);
   }
   forget_agent(*a);
+  if (agents_.empty() && !script_mode()) end_run();
 }
 
 void Registry::forget_agent(Agent& a) {

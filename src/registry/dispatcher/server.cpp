@@ -38,10 +38,18 @@ bool Server::listen(const appcom::Endpoint& at, std::string& err) {
 
 bool Server::open_logs(const std::string& dir, std::string& err) {
   if (!registry_.open_logs(dir, err)) return false;
+  watch_logs();
+  return true;
+}
+
+// The watch holds the registry's log files; a new run opens new ones.
+void Server::watch_logs() {
+  log_watch_ = LogWatch();
+  watched_run_ = registry_.run();
   const std::vector<std::string> paths = registry_.log_paths();  // .log, then .jsonl
+  if (paths.empty()) return;
   log_watch_.add(paths[0], registry_.text_file(), [this](std::string& why) { return registry_.reopen_log(false, why); });
   log_watch_.add(paths[1], registry_.jsonl_file(), [this](std::string& why) { return registry_.reopen_log(true, why); });
-  return true;
 }
 
 std::string Server::info() const {
@@ -78,6 +86,9 @@ std::uint64_t Server::add_peer(std::unique_ptr<appcom::Connection> conn, bool da
 }
 
 void Server::check_logs() {
+  // An ended run's logs are done with: the next run opens its own.
+  if (registry_.run_ended()) return;
+  if (watched_run_ != registry_.run()) watch_logs();
   for (const LogWatch::Finding& f : log_watch_.check(registry_.steps())) {
     if (f.fault) plog_.error(f.text);
     else plog_.warn(f.text);

@@ -189,6 +189,8 @@ void Story::record(const Record& rec) {
     std::string value = v == j.end() ? "?" : v->is_string() ? v->get<std::string>() : v->dump();
     if (name == "theta" && v != j.end() && v->is_number()) threshold_ = v->get<double>();
     line(when, "set " + name + " to " + value);
+  } else if (t == "run-ended") {
+    line(when, "the run ends: " + text_of(j, "reason"));
   } else if (t == "follower") {
     line(when, "follower " + text_of(j, "from") + " -> " + text_of(j, "to"));
   } else if (t == "weight") {

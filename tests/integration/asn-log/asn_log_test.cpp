@@ -388,6 +388,27 @@ TEST_CASE("diff finds a planted divergence and calls identical runs identical") 
   CHECK(run("asn-log", {"diff", a, dir.file("missing.jsonl")}).status == 2);
 }
 
+TEST_CASE("summary says where a run ended because its last agent left") {
+  Scratch dir;
+  auto all = lines(read_file(make_trace("dude-take1", dir)));
+  std::string last_step;
+  for (const auto& l : all)
+    if (l.rfind("{\"type\":\"step\",", 0) == 0) last_step = l;
+  REQUIRE(!last_step.empty());
+  const std::string n = last_step.substr(23, last_step.find(',', 23) - 23);
+  std::string text;
+  for (const auto& l : all) text += l + "\n";
+  text += "{\"type\":\"run-ended\",\"step\":" + n + ",\"reason\":\"the last agent has left\"}\n";
+  const std::string ended = dir.file("ended.jsonl");
+  write_file(ended, text);
+  Outcome r = run("asn-log", {"summary", ended});
+  CHECK(r.status == 0);
+  std::vector<std::string> said;  // the words of the line that tells it
+  for (const auto& l : lines(r.out))
+    if (contains(l, "the run ends")) said = words(l);
+  CHECK(said == std::vector<std::string>{"after", n, "the", "run", "ends:", "the", "last", "agent", "has", "left"});
+}
+
 TEST_CASE("a malformed or truncated line is reported with its line number, and the rest still works") {
   Scratch dir;
   std::string good = make_trace("dude-take2", dir);

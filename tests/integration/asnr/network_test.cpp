@@ -8,6 +8,7 @@
 
 #include <csignal>
 #include <cstring>
+#include <filesystem>
 #include <random>
 #include <thread>
 
@@ -189,6 +190,87 @@ TEST_CASE("an agent whose connection closes is amputated at once, a silent one i
   CHECK(log.find("agent <walk-to-door> has not responded to a message sent") != std::string::npos);
   CHECK(log.find("seconds ago - marking it disabled") != std::string::npos);
   CHECK(log.find("amputating agent <walk-to-door>") != std::string::npos);
+}
+
+// Polls a log until it holds `text` (at most 30 s).
+bool log_gets(const TempDir& dir, const std::string& file, const std::string& text) {
+  for (int i = 0; i < 300; ++i) {
+    if (dir.slurp(file).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
+}
+
+TEST_CASE("a run ends when its last agent leaves, and the next agent begins a new one with new logs") {
+  Registry reg;
+  {
+    AgentClient a("127.0.0.1", reg.port);
+    REQUIRE(a.request(1, "ASNR-register-unregistered-agent").ok);
+    REQUIRE(a.request(1, "ASNR-set gamma 80").ok);
+    REQUIRE(a.request(1, "ASNR-set rate 100").ok);
+    REQUIRE(a.request(1, "set x 5").ok);
+    REQUIRE(a.request(2, "ASNR-register-sensor p T").ok);
+    REQUIRE(a.request(3, "ASNR-register-skill s {{p T}} {{q T}}").ok);
+    REQUIRE(a.request(1, "ASNR-spread-for 3").text == "3");
+    {
+      // An agent that comes and goes while others stay ends nothing.
+      AgentClient b("127.0.0.1", reg.port);
+      REQUIRE(b.request(9, "ASNR-register-sensor r F").ok);
+    }
+    REQUIRE(log_gets(reg.dir, "logs/dude.log", "amputating agent <r>"));
+    CHECK(a.request(1, "ASNR-get step").text == "3");
+    CHECK(a.request(1, "ASNR-get gamma").text == "80");
+  }
+  REQUIRE(log_gets(reg.dir, "logs/dude.log", "the last agent has left: run 1 ends at step 3"));
+  CHECK(reg.dir.slurp("logs/dude.jsonl").find("{\"type\":\"run-ended\",\"step\":3,\"reason\":\"the last agent has left\"}") !=
+        std::string::npos);
+
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  // A new network, with the defaults: no step, no skill, no parameter of run 1.
+  CHECK(c.request(1, "ASNR-get step").text == "0");
+  CHECK(c.request(1, "ASNR-get gamma").text == "70");
+  CHECK(c.request(1, "ASNR-get theta").text == "45");
+  CHECK(c.request(1, "ASNR-get rate").text == "0");
+  CHECK(c.request(1, "ASNR-get n").text == "0");
+  const Reply x = c.request(1, "set x");
+  CHECK_FALSE(x.ok);
+  CHECK(x.text.find("can't read \"x\"") != std::string::npos);
+  REQUIRE(c.request(2, "ASNR-register-sensor p F").ok);
+  REQUIRE(c.request(3, "ASNR-register-skill t {{p F}} {{q T}}").ok);
+  REQUIRE(c.request(1, "ASNR-spread-for 2").text == "2");
+  // Run 1's logs were kept beside the new ones, which hold run 2 alone.
+  const std::string old_trace = reg.dir.slurp("logs/dude.jsonl.1"), trace = reg.dir.slurp("logs/dude.jsonl");
+  CHECK(old_trace.find("\"type\":\"step\",\"step\":3,") != std::string::npos);
+  CHECK(old_trace.find("run-ended") != std::string::npos);
+  CHECK(reg.dir.slurp("logs/dude.log.1").find("skill <s>") != std::string::npos);
+  CHECK(trace.find("\"type\":\"step\",\"step\":2,") != std::string::npos);
+  CHECK(trace.find("\"step\":3") == std::string::npos);
+  CHECK(trace.find("\"s\"") == std::string::npos);
+  CHECK(trace.find("\"t\"") != std::string::npos);
+  CHECK(reg.dir.slurp("logs/dude.log").find("skill <s>") == std::string::npos);
+  CHECK(c.request(1, "ASNR-get log-files").text.find(reg.dir / "logs/dude.log") != std::string::npos);
+}
+
+TEST_CASE("logs cleared between two runs: the new run writes new logs, and nothing of the old run") {
+  Registry reg;
+  {
+    AgentClient a("127.0.0.1", reg.port);
+    REQUIRE(a.request(1, "ASNR-register-unregistered-agent").ok);
+    REQUIRE(a.request(2, "ASNR-register-skill s {{p T}} {{q T}}").ok);
+    REQUIRE(a.request(1, "ASNR-spread-for 2").text == "2");
+  }
+  REQUIRE(log_gets(reg.dir, "logs/dude.log", "the last agent has left"));
+  std::filesystem::remove_all(reg.dir / "logs");
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-spread-for 1").text == "1");
+  const std::string log = reg.dir.slurp("logs/dude.log");
+  CHECK(log.find("ASNR-register-unregistered-agent") != std::string::npos);
+  CHECK(log.find("removed or renamed") == std::string::npos);
+  CHECK(log.find("skill <s>") == std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(reg.dir / "logs/dude.log.1"));
+  CHECK_FALSE(std::filesystem::exists(reg.dir / "logs/dude.jsonl.1"));
 }
 
 TEST_CASE("a rate raised while spreading counts from the last step at once") {

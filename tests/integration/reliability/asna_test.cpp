@@ -262,12 +262,13 @@ if {[catch {
                                 "asna with --secret-file FILE");
     CHECK(p->wait() == 0);
   }
-  // The daemons kept running: the same registry serves the next asna, given the option.
+  // The daemons kept running: the same registry serves the next asna, given the option
+  // (in a run of its own: the first asna's agents left with it).
   {
     rel::TempDir run;
     EnvVar s("ASN_SECRET_FILE", nullptr);
     auto p = asna(run, script, {"--secret-file", secret});
-    CHECK(p->read_line() == "steps 4 3");
+    CHECK(p->read_line() == "steps 2 3");
     CHECK(p->wait() == 0);
   }
   CHECK(registry_pid(d.port, "dude", kSecret) == pid);

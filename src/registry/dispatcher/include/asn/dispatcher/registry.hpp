@@ -128,6 +128,12 @@ class Registry {
   // Both logs list a step's flows only up to this many (0: all).
   void set_flow_limit(std::uint64_t limit);
 
+  // A served registry's runs (registry_runs.cpp): the run ends when its
+  // last agent leaves, and the next newcomer begins a new one with a fresh
+  // network, tunables and logs. Numbered from 1.
+  std::uint64_t run() const { return run_; }
+  bool run_ended() const { return run_ended_; }
+
   // Log lines the commands write themselves.
   void note(const std::string& text);           // text log + process log
   // {"type":TYPE,"step":N<fields>}; fields is "" or starts with a comma.
@@ -140,6 +146,8 @@ class Registry {
   void send_ticks(std::uint64_t step);
   void expect(Agent& a, std::uint32_t seq, bool step_message);
   void forget_agent(Agent& a);
+  void end_run();
+  void begin_run();
 
   std::string name_;
   Outbox* outbox_;
@@ -165,6 +173,8 @@ class Registry {
 
   bool spreading_ = false;
   std::uint64_t spread_until_ = 0;
+  std::uint64_t run_ = 1;
+  bool run_ended_ = false;
 
   Tcl_Interp* master_ = nullptr;
   std::map<Role, Tcl_Interp*> interps_;

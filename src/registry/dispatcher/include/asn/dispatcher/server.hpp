@@ -73,6 +73,7 @@ class Server : public Outbox {
   };
 
   void check_logs();  // the log watch, its findings into the process log
+  void watch_logs();  // (again) the registry's log files, of its current run
   void accept_all();
   void refuse(std::unique_ptr<appcom::Connection> conn);
   void drop_stalled(Clock::time_point now);
@@ -92,6 +93,7 @@ class Server : public Outbox {
   appcom::Log& plog_;
   Registry registry_;
   LogWatch log_watch_;
+  std::uint64_t watched_run_ = 0;
   appcom::EventLoop loop_;
   std::unique_ptr<appcom::Listener> listener_;
   std::string host_;

@@ -179,6 +179,21 @@ TEST_CASE("A scenario run twice in lockstep gives byte-identical JSONL") {
     CHECK(first == second);
 }
 
+TEST_CASE("A scenario run twice against the same registry: the second run is the first again") {
+    Daemons d;
+    const Run one = d.asna({script("dude-take2.tcl")});
+    REQUIRE(one.status == 0);
+    const Run two = d.asna({script("dude-take2.tcl")});
+    REQUIRE(two.status == 0);
+    // The registry that served the first run begins a new one for the
+    // second, under the same name, and keeps the first run's logs.
+    INFO(two.out);
+    CHECK_THAT(two.out, Catch::StartsWith("Dude Take 2: a door openin', window closin' dude, registry dude-take2\n"));
+    const std::string first = d.log("dude-take2.jsonl.1"), second = d.log("dude-take2.jsonl");
+    REQUIRE(!first.empty());
+    CHECK(first == second);
+}
+
 TEST_CASE("A scenario fails with status 1 when its goal is out of reach") {
     Daemons d;
     // Take 1 with a budget of 5 steps cannot open the door.

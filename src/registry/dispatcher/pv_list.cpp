@@ -22,6 +22,20 @@ bool is_pair(Tcl_Interp* interp, Tcl_Obj* obj, asn::net::PvPair* out) {
   return true;
 }
 
+// One word: a list element that is itself, with nothing Tcl would split.
+bool is_word(Tcl_Obj* obj) {
+  int n = 0;
+  Tcl_Obj** v = nullptr;
+  return Tcl_ListObjGetElements(nullptr, obj, &n, &v) == TCL_OK && n == 1 &&
+         std::strcmp(Tcl_GetString(v[0]), Tcl_GetString(obj)) == 0;
+}
+
+bool is_word_pair(Tcl_Obj* obj) {
+  int n = 0;
+  Tcl_Obj** v = nullptr;
+  return Tcl_ListObjGetElements(nullptr, obj, &n, &v) == TCL_OK && n == 2 && is_word(v[0]) && is_word(v[1]);
+}
+
 // The word as it can be shown in an error: control bytes escaped, cut short.
 std::string shown(std::string_view w) {
   std::string out;
@@ -80,21 +94,32 @@ bool parse_pv_list(Tcl_Interp* interp, Tcl_Obj* list, std::string_view what, asn
     Tcl_ResetResult(interp);
     return false;
   }
-  // The thesis' wrapped form: one element that is itself a list of pairs.
-  // ({{p v}} is one pair: its words are not pairs themselves.)
-  if (n == 1) {
+  // The shapes asna accepts too: a list of pairs, the same wrapped in
+  // braces once or more (the thesis' {{{p v} {p v}}}, and {{{}}} for none),
+  // or one bare pair {p v}. Shapes are told by pairs of single words; the
+  // words themselves are checked later (check_names), with the reason.
+  Tcl_Obj* cur = list;
+  for (int depth = 0; depth < 8; ++depth) {
     int m = 0;
     Tcl_Obj** w = nullptr;
-    if (Tcl_ListObjGetElements(interp, v[0], &m, &w) == TCL_OK) {
-      bool all = true;
-      for (int i = 0; i < m && all; ++i) all = is_pair(interp, w[i], nullptr);
-      if (all) {
-        n = m;
-        v = w;
-      }
-    } else {
+    if (Tcl_ListObjGetElements(interp, cur, &m, &w) != TCL_OK) {
       Tcl_ResetResult(interp);
+      break;
     }
+    bool pairs = true;
+    for (int i = 0; i < m && pairs; ++i) pairs = is_word_pair(w[i]);
+    if (pairs) {
+      n = m;
+      v = w;
+      break;
+    }
+    if (is_word_pair(cur)) {
+      n = 1;
+      v = &cur;
+      break;
+    }
+    if (m != 1) break;
+    cur = w[0];
   }
   out.clear();
   for (int i = 0; i < n; ++i) {

@@ -67,6 +67,30 @@ TEST_CASE("what a script's commands answer is printed on stdout, in order; ackno
   CHECK(out.find("ok") == std::string::npos);
 }
 
+TEST_CASE("a script takes skill lists in every form asna takes") {
+  TempDir dir;
+  std::string script = dir.file("forms.tcl",
+                                "ASNR-register-skill plain {{a T} {b F}} {{c T}} {{a F}}\n"
+                                "ASNR-register-skill wrapped {{{a T} {b F}}} {{{c T}}} {{{}}}\n"
+                                "ASNR-register-skill deeper {{{{a T} {b F}}}} {{{{c T}}}}\n"
+                                "ASNR-register-skill bare {a T} {c T} {b F}\n"
+                                "ASNR-show-agent plain\nASNR-show-agent wrapped\nASNR-show-agent deeper\nASNR-show-agent bare\n");
+  std::string err, out;
+  int rc = asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out);
+  INFO(err << out);
+  CHECK(rc == 0);
+  auto lists_of = [&](const std::string& skill) {
+    const auto at = out.find("skill <" + skill + ">");
+    REQUIRE(at != std::string::npos);
+    const auto end = out.find("skill <", at + 1);
+    return out.substr(out.find('\n', at) + 1, end == std::string::npos ? std::string::npos : end - out.find('\n', at) - 1);
+  };
+  CHECK(lists_of("plain") == "  condition list: {a T} {b F}\n  add list: {c T}\n  delete list: {a F}\n\n");
+  CHECK(lists_of("wrapped") == "  condition list: {a T} {b F}\n  add list: {c T}\n  delete list: (none)\n\n");
+  CHECK(lists_of("deeper") == "  condition list: {a T} {b F}\n  add list: {c T}\n  delete list: (none)\n\n");
+  CHECK(lists_of("bare") == "  condition list: {a T}\n  add list: {c T}\n  delete list: {b F}\n\n");
+}
+
 TEST_CASE("ASNR-get log-files names the logs where the registry writes them, absolute; it cannot be set") {
   TempDir dir;
   std::filesystem::create_directory(dir.path / "run");

@@ -29,11 +29,20 @@ TEST_CASE("plain and wrapped lists give the same pairs") {
   auto want = asn::net::PvList{PV{"a", "T"}, PV{"b", "F"}};
   CHECK(parse("{a T} {b F}") == want);
   CHECK(parse("{{a T} {b F}}") == want);
-  CHECK(parse("{{{a T} {b F}}}").size() == 1);  // one more level than the thesis used
+  CHECK(parse("{{{a T} {b F}}}") == want);  // one more level than the thesis used, as asna takes it
   CHECK(parse("{a T}") == asn::net::PvList{PV{"a", "T"}});
   CHECK(parse("{{a T}}") == asn::net::PvList{PV{"a", "T"}});
   CHECK(parse("").empty());
   CHECK(parse("{}").empty());
+  CHECK(parse("{{}}").empty());  // the thesis' {{{}}} for an empty list, once Tcl has read it
+}
+
+TEST_CASE("a single bare pair is one pair, as asna takes it") {
+  CHECK(parse("a T") == asn::net::PvList{PV{"a", "T"}});
+  CHECK(parse("door-is-open F") == asn::net::PvList{PV{"door-is-open", "F"}});
+  std::string err;
+  parse("a T F", &err);
+  CHECK(err.find("element 1 \"a\" is not a {proposition value} pair") != std::string::npos);
 }
 
 TEST_CASE("malformed lists are refused naming the element") {

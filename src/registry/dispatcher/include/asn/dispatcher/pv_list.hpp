@@ -1,5 +1,6 @@
-// Condition/add/delete lists in both forms the thesis uses:
-// {{p v} {p v}} and the extra-wrapped {{{p v} {p v}}}.
+// Condition/add/delete lists in every form asna accepts: {{p v} {p v}},
+// the thesis' extra-wrapped {{{p v} {p v}}} ({{{}}} for none), and a
+// single bare pair {p v}.
 #pragma once
 
 #include <cstddef>

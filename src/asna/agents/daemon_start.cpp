@@ -1,5 +1,6 @@
 // Starting asnd for a new user: no setup, no running daemon needed beforehand.
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -53,6 +54,21 @@ std::string daemon_program() {
     return (self.parent_path() / "asnd").string();
 }
 
+// The daemon outlives this asna, so its log (and the process logs of the
+// registries it spawns) goes beside the registries' own logs, in
+// ASN_LOG_DIR: asnd@PORT.log, a name no registry's logs can take ('@' is
+// not allowed in a registry name). Empty when that folder cannot be made.
+std::string daemon_log(std::uint16_t port) {
+    const char* env = std::getenv("ASN_LOG_DIR");
+    const std::filesystem::path dir = env != nullptr && *env != 0 ? env : "asn-logs";
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) return {};
+    const std::filesystem::path abs = std::filesystem::absolute(dir, ec);
+    if (ec) return {};
+    return (abs / ("asnd@" + std::to_string(port) + ".log")).string();
+}
+
 }  // namespace
 
 bool start_daemon(const std::string& host, std::uint16_t port, std::string& why) {
@@ -67,6 +83,11 @@ bool start_daemon(const std::string& host, std::uint16_t port, std::string& why)
     if (!client_secret_file().empty()) {
         argv.push_back("--secret-file");
         argv.push_back(client_secret_file().c_str());
+    }
+    const std::string log = daemon_log(port);
+    if (!log.empty()) {
+        argv.push_back("--log");
+        argv.push_back(log.c_str());
     }
     argv.push_back(nullptr);
     const pid_t pid = fork();
@@ -86,9 +107,10 @@ bool start_daemon(const std::string& host, std::uint16_t port, std::string& why)
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        why = "the daemon " + program + " --listen " + listen +
-              (client_secret_file().empty() ? "" : " --secret-file " + client_secret_file()) +
-              " failed to start (exit status " +
+        std::string command;
+        for (const char* a : argv)
+            if (a != nullptr) command += (command.empty() ? "" : " ") + std::string(a);
+        why = "the daemon " + command + " failed to start (exit status " +
               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) + ")";
         return false;
     }

@@ -105,8 +105,8 @@ std::uint16_t free_port() {
   return ntohs(a.sin_port);
 }
 
-// The pid of the process whose command line is exactly argv, or 0: for the asnd an asna
-// started, which no test holds a handle to.
+// The pid of the process whose command line holds argv's words in a row, or 0: for the
+// asnd an asna started, which no test holds a handle to.
 int pid_with_command_line(const std::vector<std::string>& argv) {
   std::string want;
   for (const auto& a : argv) want += a + '\0';
@@ -117,7 +117,7 @@ int pid_with_command_line(const std::vector<std::string>& argv) {
     if (found != 0 || e->d_name[0] < '0' || e->d_name[0] > '9') continue;
     std::ifstream in(std::string("/proc/") + e->d_name + "/cmdline", std::ios::binary);
     std::string line((std::istreambuf_iterator<char>(in)), {});
-    if (line.size() >= want.size() && line.compare(line.size() - want.size(), want.size(), want) == 0) {
+    if (line.find(want) != std::string::npos) {
       found = std::atoi(e->d_name);
     }
   }
@@ -345,6 +345,11 @@ puts "steps [ASNA-send $u {ASNR-spread-for 1}]"
         std::filesystem::canonical(rel::bin("asnd")));
   const int reg = registry_pid(port, "dude");
   CHECK(reg > 0);
+  // The daemon asna started logs beside the registries' logs, its registries' process logs too.
+  const std::string daemon_log = run.slurp("logs/asnd@" + std::to_string(port) + ".log");
+  CHECK(daemon_log.find("listening on " + daemon_address(port)) != std::string::npos);
+  CHECK(daemon_log.find("spawning registry dude") != std::string::npos);
+  CHECK(daemon_log.find("asnr[" + std::to_string(reg) + "]") != std::string::npos);
   if (reg > 0) kill(reg, SIGTERM);
   kill(daemon_pid, SIGTERM);
 }

@@ -348,6 +348,7 @@ void Server::reap() {
     plog_.info("closing connection " + std::to_string(id) + ": " + why);
     if (daemon) {
       daemon_peer_ = 0;
+      daemon_lost_ = true;
       daemon_failure_logged_ = false;
       daemon_retry_ = Clock::now() + std::chrono::seconds(1);
       plog_.warn("lost the asnd channel: " + why + "; retrying every second");
@@ -386,6 +387,7 @@ void Server::keep_daemon_channel(Clock::time_point now) {
     return;
   }
   daemon_peer_ = add_peer(std::move(conn), true);
+  daemon_lost_ = false;
   Peer& p = peers_[daemon_peer_];
   Frame f;
   f.flags = appcom::kString | appcom::kReplyExpected;
@@ -459,6 +461,13 @@ void Server::run(const volatile bool& stop_requested) {
     // Whatever this turn logged reaches the files before the loop sleeps:
     // one write per turn (a turn runs at most one step), never one per line.
     registry_.flush_logs();
+    // A registry outlives its asnd to serve its agents; with none left it
+    // has nobody to serve and nobody to be found by, and a new asnd (with
+    // other settings, say) should spawn a registry of its own.
+    if (daemon_lost_ && daemon_peer_ == 0 && registry_.agent_count() == 0) {
+      plog_.info("asnd is gone and no agent is left: the registry stops");
+      stopping_ = true;
+    }
   }
   answer_deferred(true);
   for (auto& [id, p] : peers_) {

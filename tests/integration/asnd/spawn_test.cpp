@@ -13,6 +13,7 @@
 #include "appcom/endpoint.hpp"
 #include "appcom/errors.hpp"
 #include "harness.hpp"
+#include "support/agent_client.hpp"
 
 using namespace asnd_test;
 using namespace std::chrono_literals;
@@ -304,6 +305,9 @@ TEST_CASE("a restarted asnd re-learns the registries that outlived it") {
   Asnd d;
   auto at = locate(d.address, "survivor");
   pid_t pid = d.spawned_pids("survivor").at(0);
+  // A registry outlives its asnd while it has agents to serve.
+  asn::test::AgentClient agent(at[0], static_cast<std::uint16_t>(std::stoi(at[1])));
+  REQUIRE(agent.request(1, "ASNR-register-sensor served T").ok);
   d.proc->signal(SIGKILL);
   d.proc->wait();
   CHECK(process_exists(pid));
@@ -314,4 +318,22 @@ TEST_CASE("a restarted asnd re-learns the registries that outlived it") {
   CHECK(rows[0][3] == std::to_string(pid));
   CHECK(locate(d.address, "survivor") == at);
   CHECK(d.spawns("survivor").size() == 1);
+}
+
+TEST_CASE("a registry with no agent left stops when its asnd is gone, its logs kept") {
+  Asnd d;
+  auto at = locate(d.address, "idle");
+  pid_t pid = d.spawned_pids("idle").at(0);
+  {
+    asn::test::AgentClient agent(at[0], static_cast<std::uint16_t>(std::stoi(at[1])));
+    REQUIRE(agent.request(1, "ASNR-register-sensor once T").ok);
+  }
+  CHECK(eventually([&] { return d.dir.read("logs/idle.log").find("the last agent has left") != std::string::npos; }));
+  CHECK(running(pid));  // asnd is still there: the registry waits for the next run
+  d.proc->signal(SIGKILL);
+  CHECK(d.proc->wait() == 128 + SIGKILL);
+  d.proc.reset();  // gone: nothing for the fixture to stop
+  CHECK(eventually([&] { return !running(pid); }));
+  CHECK(eventually([&] { return d.log().find("asnd is gone and no agent is left: the registry stops") != std::string::npos; }));
+  CHECK(d.dir.read("logs/idle.log").find("registered sensor <once> with value <T>.") != std::string::npos);
 }

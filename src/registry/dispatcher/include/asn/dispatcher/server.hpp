@@ -107,6 +107,7 @@ class Server : public Outbox {
   std::uint64_t daemon_peer_ = 0;
   Clock::time_point daemon_retry_{};
   bool daemon_failure_logged_ = false;
+  bool daemon_lost_ = false;  // the channel broke, and no asnd has taken it since
   std::uint32_t daemon_register_seq_ = 0;
 
   std::string secret_;

@@ -5,11 +5,12 @@
 if(ASN_FUZZ)
   set(disp ${ASN_SOURCE_DIR}/src/registry/dispatcher)
   set(appcom_src ${ASN_SOURCE_DIR}/src/appcom)
-  add_executable(fuzz-registry-command registry_command_fuzz.cpp
-    ${disp}/agent.cpp ${disp}/cmd_agents.cpp ${disp}/cmd_daemon.cpp ${disp}/cmd_params.cpp
-    ${disp}/cmd_register.cpp ${disp}/cmd_spread.cpp ${disp}/cmd_state.cpp ${disp}/commands.cpp
-    ${disp}/pv_list.cpp ${disp}/registry.cpp ${disp}/registry_loop.cpp ${disp}/safe_interp.cpp
-    ${disp}/tunables.cpp
+  # Every dispatcher source but the ones that own sockets, files or the
+  # command line, so a new part of the command path is fuzzed without
+  # being listed here.
+  file(GLOB disp_src ${disp}/*.cpp)
+  list(REMOVE_ITEM disp_src ${disp}/log_watch.cpp ${disp}/options.cpp ${disp}/script.cpp ${disp}/server.cpp)
+  add_executable(fuzz-registry-command registry_command_fuzz.cpp ${disp_src}
     ${appcom_src}/parser.cpp ${appcom_src}/frame.cpp ${appcom_src}/errors.cpp)
   target_include_directories(fuzz-registry-command PRIVATE ${disp}/include ${disp} ${appcom_src}/include)
   target_link_libraries(fuzz-registry-command PRIVATE asn_network asn_logs appcom asn::tcl)

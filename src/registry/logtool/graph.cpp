@@ -36,7 +36,8 @@ const char* kHelp =
     "  -o FILE    .png or .svg (rendered by Graphviz dot), or .dot (the graph's text)\n"
     "  --step N   the network as it was at step N, skills filled by their activation\n"
     "             after that step (the selected one outlined thick), sensors with their\n"
-    "             values, true conditions' links dark and achieved goals green\n";
+    "             values, true conditions' links dark and achieved goals green;\n"
+    "             without it, the network as it was at the run's last step\n";
 
 using asn::net::PvList;
 using asn::net::Semantics;
@@ -270,15 +271,24 @@ int cmd_graph(const Words& words) {
   StepRecord s, found;
   bool have_step = false;
   std::uint64_t last = 0;
-  // Events logged after step N-1 happened before step N: they shape it.
-  auto event = [&](const Record& rec) {
-    if (at_step && rec.step >= wanted) return;
+  auto apply = [&](const Record& rec) {
     if (rec.type == "completed") executing.erase(text_of(rec.json, "skill"));
     if (rec.type == "amputated") executing.erase(text_of(rec.json, "name"));
     std::string why = mirror.apply(rec);
     if (!why.empty() && rec.type != "param") reader.complain(rec.line, rec.type + " record: " + why);
   };
+  // Events logged after step N-1 happened before step N: they shape it.
+  // Without --step the network drawn is the one of the last step: the
+  // events after it (a served run ends with its agents leaving, which
+  // would leave nothing to draw) wait for a step that never comes.
+  std::vector<Record> pending;
+  auto event = [&](const Record& rec) {
+    if (!at_step) pending.push_back(rec);
+    else if (rec.step < wanted) apply(rec);
+  };
   while (next_step(reader, s, event)) {
+    for (const Record& rec : pending) apply(rec);
+    pending.clear();
     last = s.step;
     if (!s.selected.empty()) executing.insert(s.selected);
     if (at_step && s.step == wanted) {
@@ -287,6 +297,8 @@ int cmd_graph(const Words& words) {
       break;
     }
   }
+  if (!at_step && last == 0)
+    for (const Record& rec : pending) apply(rec);  // no step at all: the network registered
   if (at_step && !have_step) {
     std::cerr << "asn-log: " << reader.path() << ": no step " << wanted << " in this run"
               << (last ? " (its last step is " + std::to_string(last) + ")" : "") << '\n';

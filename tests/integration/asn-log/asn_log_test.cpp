@@ -348,6 +348,39 @@ TEST_CASE("graph rebuilds the network from registrations and amputations (Take 3
   CHECK(contains(after, "\"skill:crawl-to-door\" ["));
 }
 
+TEST_CASE("graph without --step draws the network of the last step, not the agents' departures after it") {
+  Scratch dir;
+  auto all = lines(read_file(make_trace("dude-take1", dir)));
+  std::string last_step;
+  for (const auto& l : all)
+    if (l.rfind("{\"type\":\"step\",", 0) == 0) last_step = l;
+  REQUIRE(!last_step.empty());
+  const std::string n = last_step.substr(23, last_step.find(',', 23) - 23);
+  // How a served run ends: every agent leaves after the last step.
+  std::string text;
+  for (const auto& l : all) text += l + "\n";
+  for (const char* skill : {"locate-door", "walk-to-door", "open-door", "close-door", "stand-up", "sit-down",
+                            "pick-up-glass", "put-down-glass"})
+    text += "{\"type\":\"amputated\",\"step\":" + n + ",\"agent\":\"skill\",\"name\":\"" + skill + "\"}\n";
+  text += "{\"type\":\"amputated\",\"step\":" + n + ",\"agent\":\"sensor\",\"name\":\"door-is-open\"}\n";
+  const std::string left = dir.file("left.jsonl"), dot = dir.file("net.dot");
+  write_file(left, text);
+  Outcome r = run("asn-log", {"graph", left, "-o", dot});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const std::string drawn = read_file(dot);
+  CHECK(contains(drawn, "\"skill:open-door\" ["));
+  CHECK(contains(drawn, "\"skill:put-down-glass\" ["));
+  CHECK(contains(drawn, "door-is-open"));
+  // A trace of registrations and no step draws what was registered.
+  std::string registrations;
+  for (const auto& l : all)
+    if (l.find("\"type\":\"register\"") != std::string::npos) registrations += l + "\n";
+  write_file(left, registrations);
+  REQUIRE(run("asn-log", {"graph", left, "-o", dot}).status == 0);
+  CHECK(contains(read_file(dot), "\"skill:open-door\" ["));
+}
+
 TEST_CASE("diff finds a planted divergence and calls identical runs identical") {
   Scratch dir;
   std::string a = make_trace("dude-take2", dir);

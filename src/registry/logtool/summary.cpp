@@ -37,6 +37,7 @@ struct Goal {
   std::string proposition, value;
   bool achieved = false;
   std::uint64_t achieved_after = 0;  // last step before it became achieved
+  bool ever_achieved = false;        // at some point of the run (kept when it is removed)
   bool removed = false;
 };
 
@@ -107,7 +108,10 @@ void Story::check_goals(std::uint64_t step) {
     bool now = holds(g);
     if (now == g.achieved) continue;
     g.achieved = now;
-    if (now) g.achieved_after = step;
+    if (now) {
+      g.achieved_after = step;
+      g.ever_achieved = true;
+    }
     if (started_ || step > 0)
       line(after(step), "goal " + g.proposition + " = " + g.value +
                             (now ? " achieved" : " no longer achieved"));
@@ -245,11 +249,14 @@ void Story::finish(std::uint64_t errors) {
   if (!goals_.empty()) {
     std::printf("\ngoals:\n");
     for (const auto& g : goals_) {
-      std::string state = g.removed ? "removed"
-                          : g.achieved ? (g.achieved_after == 0 ? "achieved from the start"
-                                                                : "achieved after step " +
-                                                                      std::to_string(g.achieved_after))
-                                       : "not achieved";
+      // A served run ends with its agents leaving: a goal removed then
+      // still says whether the dude got there first.
+      const std::string reached = g.achieved_after == 0 ? "achieved from the start"
+                                                        : "achieved after step " + std::to_string(g.achieved_after);
+      std::string state = g.removed ? (g.ever_achieved ? reached + ", then removed" : "removed, never achieved")
+                          : g.achieved ? reached
+                                       : g.ever_achieved ? "no longer achieved (" + reached + ")"
+                                                         : "not achieved";
       std::printf("  %s = %s: %s\n", g.proposition.c_str(), g.value.c_str(), state.c_str());
     }
   }

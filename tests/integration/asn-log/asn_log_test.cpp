@@ -421,7 +421,7 @@ TEST_CASE("diff finds a planted divergence and calls identical runs identical") 
   CHECK(run("asn-log", {"diff", a, dir.file("missing.jsonl")}).status == 2);
 }
 
-TEST_CASE("summary says where a run ended because its last agent left") {
+TEST_CASE("summary says where a run ended because its last agent left, and which goals were reached first") {
   Scratch dir;
   auto all = lines(read_file(make_trace("dude-take1", dir)));
   std::string last_step;
@@ -431,6 +431,8 @@ TEST_CASE("summary says where a run ended because its last agent left") {
   const std::string n = last_step.substr(23, last_step.find(',', 23) - 23);
   std::string text;
   for (const auto& l : all) text += l + "\n";
+  // The goal agent leaves with the others: the goal is removed after it was achieved.
+  text += "{\"type\":\"goal\",\"step\":" + n + ",\"change\":\"removed\",\"proposition\":\"door-is-open\",\"value\":\"T\"}\n";
   text += "{\"type\":\"run-ended\",\"step\":" + n + ",\"reason\":\"the last agent has left\"}\n";
   const std::string ended = dir.file("ended.jsonl");
   write_file(ended, text);
@@ -440,6 +442,12 @@ TEST_CASE("summary says where a run ended because its last agent left") {
   for (const auto& l : lines(r.out))
     if (contains(l, "the run ends")) said = words(l);
   CHECK(said == std::vector<std::string>{"after", n, "the", "run", "ends:", "the", "last", "agent", "has", "left"});
+  INFO(r.out);
+  const auto goal = r.out.find("  door-is-open = T: achieved after step ");
+  REQUIRE(goal != std::string::npos);
+  const std::string verdict = r.out.substr(goal, r.out.find('\n', goal) - goal);
+  CHECK(verdict.size() > 42);
+  CHECK(verdict.substr(verdict.size() - 14) == ", then removed");
 }
 
 TEST_CASE("a malformed or truncated line is reported with its line number, and the rest still works") {

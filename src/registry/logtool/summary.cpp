@@ -31,6 +31,7 @@ struct SkillStats {
   std::uint64_t selected = 0, first = 0, last = 0, completions = 0, peak_step = 0;
   double peak = 0;
   bool amputated = false;
+  std::uint64_t amputated_after = 0;  // the step it was amputated after
 };
 
 struct Goal {
@@ -177,7 +178,10 @@ void Story::record(const Record& rec) {
     line(when, t + " " + text_of(j, "skill"));
   } else if (t == "amputated") {
     std::string agent = text_of(j, "agent"), name = text_of(j, "name");
-    if (agent == "skill") skill(name).amputated = true;
+    if (agent == "skill") {
+      skill(name).amputated = true;
+      skill(name).amputated_after = rec.step;
+    }
     if (agent == "sensor") sensors_.erase(name);
     line(when, "amputated " + (agent.empty() ? std::string("skill") : agent) + " " + name);
     check_goals(rec.step);
@@ -273,7 +277,8 @@ void Story::finish(std::uint64_t errors) {
     std::printf("  %-*s %8llu %6s %6s %11llu %14s %6s%s\n", static_cast<int>(width), k.name.c_str(),
                 static_cast<unsigned long long>(k.selected), first.c_str(), last.c_str(),
                 static_cast<unsigned long long>(k.completions), peak.c_str(), at.c_str(),
-                k.amputated ? "  (amputated)" : "");
+                // Not the skills that left with the run's end, after its last step.
+                k.amputated && (k.amputated_after < last_step_ || last_step_ == 0) ? "  (amputated)" : "");
   }
 }
 

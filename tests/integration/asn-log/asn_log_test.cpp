@@ -355,7 +355,8 @@ TEST_CASE("graph without --step draws the network of the last step, not the agen
   for (const auto& l : all)
     if (l.rfind("{\"type\":\"step\",", 0) == 0) last_step = l;
   REQUIRE(!last_step.empty());
-  const std::string n = last_step.substr(23, last_step.find(',', 23) - 23);
+  const std::string n = last_step.substr(22, last_step.find(',', 22) - 22);
+  REQUIRE(n == "23");  // Take 1's last logged step
   // How a served run ends: every agent leaves after the last step.
   std::string text;
   for (const auto& l : all) text += l + "\n";
@@ -428,10 +429,12 @@ TEST_CASE("summary says where a run ended because its last agent left, and which
   for (const auto& l : all)
     if (l.rfind("{\"type\":\"step\",", 0) == 0) last_step = l;
   REQUIRE(!last_step.empty());
-  const std::string n = last_step.substr(23, last_step.find(',', 23) - 23);
+  const std::string n = last_step.substr(22, last_step.find(',', 22) - 22);
+  REQUIRE(n == "23");  // Take 1's last logged step
   std::string text;
   for (const auto& l : all) text += l + "\n";
-  // The goal agent leaves with the others: the goal is removed after it was achieved.
+  // The agents leave: a skill amputated, the goal removed after it was achieved.
+  text += "{\"type\":\"amputated\",\"step\":" + n + ",\"agent\":\"skill\",\"name\":\"open-door\"}\n";
   text += "{\"type\":\"goal\",\"step\":" + n + ",\"change\":\"removed\",\"proposition\":\"door-is-open\",\"value\":\"T\"}\n";
   text += "{\"type\":\"run-ended\",\"step\":" + n + ",\"reason\":\"the last agent has left\"}\n";
   const std::string ended = dir.file("ended.jsonl");
@@ -448,6 +451,9 @@ TEST_CASE("summary says where a run ended because its last agent left, and which
   const std::string verdict = r.out.substr(goal, r.out.find('\n', goal) - goal);
   CHECK(verdict.size() > 42);
   CHECK(verdict.substr(verdict.size() - 14) == ", then removed");
+  // A skill that left with the run's end is not marked amputated in its row.
+  CHECK(contains(r.out, "after " + n));
+  CHECK(!contains(line_starting(r.out.substr(r.out.find("completions")), "open-door"), "(amputated)"));
 }
 
 TEST_CASE("a malformed or truncated line is reported with its line number, and the rest still works") {

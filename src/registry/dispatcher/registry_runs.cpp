@@ -39,8 +39,8 @@ void Registry::begin_run() {
   text_.reset();
   jsonl_.reset();
   jsonl_sink_.reset();
-  std::fclose(text_file_);
-  std::fclose(jsonl_file_);
+  if (text_file_) std::fclose(text_file_);
+  if (jsonl_file_) std::fclose(jsonl_file_);
   text_file_ = jsonl_file_ = nullptr;
   std::string err;
   if (!open_logs(std::filesystem::path(log_base_).parent_path().string(), err) && plog_)

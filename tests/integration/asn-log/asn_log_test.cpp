@@ -348,18 +348,29 @@ TEST_CASE("graph rebuilds the network from registrations and amputations (Take 3
   CHECK(contains(after, "\"skill:crawl-to-door\" ["));
 }
 
+// Take 1's trace as asnr --script writes it: its text, the number of its
+// last step (for records appended after it, as a served run's departures
+// are) and its lines.
+struct Take1 {
+  std::string text, last_step;
+  std::vector<std::string> lines;
+};
+Take1 take1_trace(const Scratch& dir) {
+  Take1 t;
+  t.text = read_file(make_trace("dude-take1", dir));
+  t.lines = lines(t.text);
+  for (const auto& l : t.lines)
+    if (l.rfind("{\"type\":\"step\",\"step\":", 0) == 0) t.last_step = l.substr(22, l.find(',', 22) - 22);
+  REQUIRE(t.last_step == "23");  // Take 1's last logged step
+  return t;
+}
+
 TEST_CASE("graph without --step draws the network of the last step, not the agents' departures after it") {
   Scratch dir;
-  auto all = lines(read_file(make_trace("dude-take1", dir)));
-  std::string last_step;
-  for (const auto& l : all)
-    if (l.rfind("{\"type\":\"step\",", 0) == 0) last_step = l;
-  REQUIRE(!last_step.empty());
-  const std::string n = last_step.substr(22, last_step.find(',', 22) - 22);
-  REQUIRE(n == "23");  // Take 1's last logged step
+  const Take1 take1 = take1_trace(dir);
+  const std::string& n = take1.last_step;
+  std::string text = take1.text;
   // How a served run ends: every agent leaves after the last step.
-  std::string text;
-  for (const auto& l : all) text += l + "\n";
   for (const char* skill : {"locate-door", "walk-to-door", "open-door", "close-door", "stand-up", "sit-down",
                             "pick-up-glass", "put-down-glass"})
     text += "{\"type\":\"amputated\",\"step\":" + n + ",\"agent\":\"skill\",\"name\":\"" + skill + "\"}\n";
@@ -375,7 +386,7 @@ TEST_CASE("graph without --step draws the network of the last step, not the agen
   CHECK(contains(drawn, "door-is-open"));
   // A trace of registrations and no step draws what was registered.
   std::string registrations;
-  for (const auto& l : all)
+  for (const auto& l : take1.lines)
     if (l.find("\"type\":\"register\"") != std::string::npos) registrations += l + "\n";
   write_file(left, registrations);
   REQUIRE(run("asn-log", {"graph", left, "-o", dot}).status == 0);
@@ -424,15 +435,9 @@ TEST_CASE("diff finds a planted divergence and calls identical runs identical") 
 
 TEST_CASE("summary says where a run ended because its last agent left, and which goals were reached first") {
   Scratch dir;
-  auto all = lines(read_file(make_trace("dude-take1", dir)));
-  std::string last_step;
-  for (const auto& l : all)
-    if (l.rfind("{\"type\":\"step\",", 0) == 0) last_step = l;
-  REQUIRE(!last_step.empty());
-  const std::string n = last_step.substr(22, last_step.find(',', 22) - 22);
-  REQUIRE(n == "23");  // Take 1's last logged step
-  std::string text;
-  for (const auto& l : all) text += l + "\n";
+  const Take1 take1 = take1_trace(dir);
+  const std::string& n = take1.last_step;
+  std::string text = take1.text;
   // The agents leave: a skill amputated, the goal removed after it was achieved.
   text += "{\"type\":\"amputated\",\"step\":" + n + ",\"agent\":\"skill\",\"name\":\"open-door\"}\n";
   text += "{\"type\":\"goal\",\"step\":" + n + ",\"change\":\"removed\",\"proposition\":\"door-is-open\",\"value\":\"T\"}\n";

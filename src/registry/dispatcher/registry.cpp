@@ -228,8 +228,11 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
   caller_ = caller;
   reply_step_ = 0;
   std::string text(script);
-  if (attached_ == Logging::all) text_->command(text);
-  if (attached_ != Logging::off) jsonl_->command(net_, text);
+  // asnd's questions on the daemon channel (ASNR-info) are not part of the
+  // dude's run: they stay out of its logs, which then depend on the run alone.
+  const bool in_run = caller.role != Role::daemon;
+  if (in_run && attached_ == Logging::all) text_->command(text);
+  if (in_run && attached_ != Logging::off) jsonl_->command(net_, text);
   Outcome out;
   out.ok = eval_bounded(role_interp(caller.role), text, tunables_.eval_time_limit, out.text,
                         caller.role == Role::script);
@@ -244,9 +247,9 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
                       : " (not available to a " + std::string(to_string(caller.role)) +
                             " agent)";
     }
-    if (attached_ == Logging::all) text_->note("error: " + out.text);
+    if (in_run && attached_ == Logging::all) text_->note("error: " + out.text);
     if (plog_ && !script_mode()) plog_->info(name_ + ": error: " + out.text);
-    record("error", json_field("command", text) + json_field("error", out.text));
+    if (in_run) record("error", json_field("command", text) + json_field("error", out.text));
   } else {
     out.reply_at_step = reply_step_;
   }

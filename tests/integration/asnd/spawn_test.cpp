@@ -55,6 +55,10 @@ TEST_CASE("the first request spawns the registry, the second reaches the same on
 
   // The relayed address is the registry itself.
   d.check_is_registry(first, "dtrt");
+  // asnd asked the registry for its address for the second request; that is
+  // not part of the dude's run, and stays out of its logs.
+  CHECK(d.dir.read("logs/dtrt.log").find("ASNR-info") == std::string::npos);
+  CHECK(d.dir.read("logs/dtrt.jsonl").find("ASNR-info") == std::string::npos);
 
   auto rows = list_registries(d.address);
   REQUIRE(rows.size() == 1);

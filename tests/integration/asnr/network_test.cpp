@@ -64,6 +64,15 @@ void drive_cat(AgentClient& c, bool lockstep) {
 }
 
 
+// Polls a log until it holds `text` (at most 30 s).
+bool log_gets(const TempDir& dir, const std::string& file, const std::string& text) {
+  for (int i = 0; i < 300; ++i) {
+    if (dir.slurp(file).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
+}
+
 }  // namespace
 
 TEST_CASE("the cat run over one connection matches the thesis and the script run") {
@@ -192,15 +201,6 @@ TEST_CASE("an agent whose connection closes is amputated at once, a silent one i
   CHECK(log.find("amputating agent <walk-to-door>") != std::string::npos);
 }
 
-// Polls a log until it holds `text` (at most 30 s).
-bool log_gets(const TempDir& dir, const std::string& file, const std::string& text) {
-  for (int i = 0; i < 300; ++i) {
-    if (dir.slurp(file).find(text) != std::string::npos) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  return false;
-}
-
 TEST_CASE("a run ends when its last agent leaves, and the next agent begins a new one with new logs") {
   Registry reg;
   {
@@ -311,24 +311,17 @@ TEST_CASE("what an idle registry logs reaches its files at once, with no message
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);
   REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  // The next check for disabled agents (which flushes too) is an hour
+  // after the registry started.
   REQUIRE(c.request(1, "ASNR-set ping-interval 3600").ok);
-  // The check that the default interval scheduled at start (2 s) passes;
-  // after it, the next is an hour away.
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
   {
     AgentClient other("127.0.0.1", reg.port);
     REQUIRE(other.request(7, "ASNR-register-sensor a T").ok);
   }
   // The sensor's connection closed; the registry amputates it and sends
   // nothing to anyone. Only the files are read from here on.
-  bool in_trace = false, in_log = false;
-  for (int i = 0; i < 300 && !(in_trace && in_log); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    in_trace = reg.dir.slurp("logs/dude.jsonl").find("\"type\":\"amputated-agent\"") != std::string::npos;
-    in_log = reg.dir.slurp("logs/dude.log").find("amputating agent <a>") != std::string::npos;
-  }
-  CHECK(in_trace);
-  CHECK(in_log);
+  CHECK(log_gets(reg.dir, "logs/dude.jsonl", "\"type\":\"amputated-agent\""));
+  CHECK(log_gets(reg.dir, "logs/dude.log", "amputating agent <a>"));
 }
 
 TEST_CASE("10,000 agents on one connection while another connection is answered") {

@@ -344,13 +344,20 @@ std::vector<pid_t> Asnd::spawned_pids(const std::string& name) const {
   return pids;
 }
 
-void Asnd::check_is_registry(const std::vector<std::string>& host_port, const std::string& name) const {
+std::unique_ptr<asn::test::AgentClient> sensor_agent(const std::vector<std::string>& host_port,
+                                                     const std::string& proposition) {
   REQUIRE(host_port.size() == 2);
-  asn::test::AgentClient agent(host_port[0], static_cast<std::uint16_t>(std::stoi(host_port[1])));
-  const std::string probe = "reached-" + std::to_string(getpid()) + "-" + std::to_string(++probes_);
-  asn::test::Reply r = agent.request(1, "ASNR-register-sensor " + probe + " T");
+  auto agent = std::make_unique<asn::test::AgentClient>(host_port[0],
+                                                        static_cast<std::uint16_t>(std::stoi(host_port[1])));
+  asn::test::Reply r = agent->request(1, "ASNR-register-sensor " + proposition + " T");
   INFO(r.text);
   REQUIRE(r.ok);
+  return agent;
+}
+
+void Asnd::check_is_registry(const std::vector<std::string>& host_port, const std::string& name) const {
+  const std::string probe = "reached-" + std::to_string(getpid()) + "-" + std::to_string(++probes_);
+  sensor_agent(host_port, probe);
   // The registry flushes its log before it answers.
   CHECK(dir.read("logs/" + name + ".log").find(probe) != std::string::npos);
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "appcom/frame.hpp"
+#include "support/agent_client.hpp"
 
 namespace asnd_test {
 
@@ -61,6 +62,11 @@ std::vector<std::vector<std::string>> list_registries(const std::string& address
 std::vector<std::string> split(const std::string& tcl_list);
 
 // Polls cond every 50 ms for up to 30 s; returns its last value.
+// A sensor agent for `proposition` (value T) on the registry at {host, port},
+// registered (REQUIREd); it stays until the client is destroyed.
+std::unique_ptr<asn::test::AgentClient> sensor_agent(const std::vector<std::string>& host_port,
+                                                     const std::string& proposition);
+
 bool eventually(const std::function<bool()>& cond);
 bool process_exists(pid_t pid);  // alive or a zombie
 bool running(pid_t pid);         // alive and not a zombie

@@ -13,7 +13,6 @@
 #include "appcom/endpoint.hpp"
 #include "appcom/errors.hpp"
 #include "harness.hpp"
-#include "support/agent_client.hpp"
 
 using namespace asnd_test;
 using namespace std::chrono_literals;
@@ -310,8 +309,7 @@ TEST_CASE("a restarted asnd re-learns the registries that outlived it") {
   auto at = locate(d.address, "survivor");
   pid_t pid = d.spawned_pids("survivor").at(0);
   // A registry outlives its asnd while it has agents to serve.
-  asn::test::AgentClient agent(at[0], static_cast<std::uint16_t>(std::stoi(at[1])));
-  REQUIRE(agent.request(1, "ASNR-register-sensor served T").ok);
+  const auto agent = sensor_agent(at, "served");
   d.proc->signal(SIGKILL);
   d.proc->wait();
   CHECK(process_exists(pid));
@@ -328,10 +326,7 @@ TEST_CASE("a registry with no agent left stops when its asnd is gone, its logs k
   Asnd d;
   auto at = locate(d.address, "idle");
   pid_t pid = d.spawned_pids("idle").at(0);
-  {
-    asn::test::AgentClient agent(at[0], static_cast<std::uint16_t>(std::stoi(at[1])));
-    REQUIRE(agent.request(1, "ASNR-register-sensor once T").ok);
-  }
+  sensor_agent(at, "once");  // registers, and leaves at once
   CHECK(eventually([&] { return d.dir.read("logs/idle.log").find("the last agent has left") != std::string::npos; }));
   CHECK(running(pid));  // asnd is still there: the registry waits for the next run
   d.proc->signal(SIGKILL);

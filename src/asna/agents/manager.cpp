@@ -155,6 +155,22 @@ void Manager::retire(Agent& a, const std::string& why) {
     release_interp(a);
 }
 
+void Manager::remember_setting(const Agent& from, const std::string& key, const std::string& command) {
+    for (auto& [k, r] : registries_) {
+        if (r.link != from.link) continue;
+        auto& all = r.settings;
+        auto it = std::find_if(all.begin(), all.end(), [&](const Registry::Setting& s) { return s.key == key; });
+        if (command.empty()) {
+            if (it != all.end()) all.erase(it);
+        } else if (it != all.end()) {
+            *it = {key, command, &from};  // in its first place: followers keep their order
+        } else {
+            all.push_back({key, command, &from});
+        }
+        return;
+    }
+}
+
 Agent* Manager::find(Tcl_Interp* interp, Tcl_Obj* handle) {
     const std::string h = Tcl_GetString(handle);
     // Handles are "agentN": look N up rather than comparing every handle.

@@ -55,6 +55,12 @@ public:
     // Marks an agent as unusable, deleting its interpreter.
     void retire(Agent& a, const std::string& why);
 
+    // A setting the registry of from accepted through ASNA-send (a parameter, a weight, a
+    // follower, an agent disabled, spreading started), sent again after the agents to a
+    // registry that restarted. One with the same key takes its place; an empty command only
+    // forgets the key (spreading stopped, an agent enabled).
+    void remember_setting(const Agent& from, const std::string& key, const std::string& command);
+
     MessageHistory& history() { return history_; }
 
 private:
@@ -70,6 +76,12 @@ private:
         std::string lost;  // "connection to registry NAME lost: WHY"
         std::chrono::steady_clock::time_point lost_at;
         std::chrono::steady_clock::time_point back_by;  // when waiting for it ends
+        struct Setting {
+            std::string key;
+            std::string command;
+            const Agent* from;  // agents are never freed while the manager lives
+        };
+        std::vector<Setting> settings;  // in the order they were first made
     };
     struct Replay;
 
@@ -78,7 +90,7 @@ private:
     void on_close(Link* link, const std::string& key, const std::string& why);
     void resume(const std::string& key, std::shared_ptr<Link> link);
     void replayed(Agent& a, const std::shared_ptr<Replay>& replay, bool registration,
-                  const appcom::Frame* reply);
+                  const std::string& what, const appcom::Frame* reply);
     void give_up(const std::string& key, const std::string& why);
     double reconnect_seconds();
     void record(Link* link, const appcom::Frame& f, bool sent);

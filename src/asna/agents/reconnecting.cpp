@@ -98,33 +98,55 @@ void Manager::resume(const std::string& key, std::shared_ptr<Link> link) {
         link->close("its agents were killed while asna reconnected");
         return;
     }
+    // The agents first, each with what it asked for since; then the settings, once every
+    // agent they may name is registered again.
+    struct Send {
+        Agent* by;
+        std::string command;
+        bool registration;
+        std::string what;  // for a refusal
+    };
+    std::vector<Send> plan;
     for (Agent* a : agents) {
-        std::vector<std::string> commands = follow_up_commands(*a);
-        commands.insert(commands.begin(), registration_command(*a));
-        replay->unanswered[a] = static_cast<int>(commands.size());
-        for (std::size_t i = 0; i < commands.size(); ++i) {
-            appcom::Frame f;
-            f.source = a->tag;
-            f.payload = commands[i];
-            const bool registration = i == 0;
-            std::string why;
-            auto done = [this, a, replay, registration](const appcom::Frame* reply, const std::string&) {
-                replayed(*a, replay, registration, reply);
-            };
-            if (!link->request_async(f, done, why)) return;  // on_close has taken over
+        plan.push_back({a, registration_command(*a), true, a->describe()});
+        for (std::string& c : follow_up_commands(*a)) plan.push_back({a, std::move(c), false, a->describe()});
+    }
+    for (const Registry::Setting& s : r.settings) {
+        Agent* by = nullptr;
+        for (Agent* a : agents) {
+            if (a == s.from) by = a;
+            if (by == nullptr && a->role == Role::unregistered) by = a;
         }
+        if (by == nullptr) {
+            std::fprintf(stderr, "asna: \"%s\" not sent again to registry %s: no control agent of this asna is left on it\n",
+                         s.command.c_str(), r.name.c_str());
+            continue;
+        }
+        plan.push_back({by, s.command, false, "\"" + s.command + "\" (set through " + by->handle + ")"});
+    }
+    for (const Send& p : plan) ++replay->unanswered[p.by];
+    for (Send& p : plan) {
+        appcom::Frame f;
+        f.source = p.by->tag;
+        f.payload = p.command;
+        std::string why;
+        auto done = [this, a = p.by, replay, registration = p.registration,
+                     what = std::move(p.what)](const appcom::Frame* reply, const std::string&) {
+            replayed(*a, replay, registration, what, reply);
+        };
+        if (!link->request_async(f, done, why)) return;  // on_close has taken over
     }
 }
 
 void Manager::replayed(Agent& a, const std::shared_ptr<Replay>& replay, bool registration,
-                       const appcom::Frame* reply) {
+                       const std::string& what, const appcom::Frame* reply) {
     if (reply == nullptr) {
         replay->broken = true;  // on_close is reconnecting again
         return;
     }
     if (reply->has(appcom::kError) && a.gone.empty()) {
         std::fprintf(stderr, "asna: registry %s refused %s when it was sent again: %s\n",
-                     replay->registry.c_str(), a.describe().c_str(), reply->payload.c_str());
+                     replay->registry.c_str(), what.c_str(), reply->payload.c_str());
         if (registration) {
             retire(a, "registry " + replay->registry + " refused to register it again: " + reply->payload);
             ++replay->refused;

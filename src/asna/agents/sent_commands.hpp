@@ -2,8 +2,8 @@
 // What asna remembers of the registry-side commands ASNA-send passed on, so that a restarted
 // registry is given the agents as they are now: sensor values (ASNR-update-sensor-value and
 // ASNR-update-sensors-values, for the sensors asna hosts on that registry), a goal's new value or
-// its withdrawal, tick subscriptions. Everything else (parameters, followers, weights,
-// spreading) is the registry's own state, and is not sent again.
+// its withdrawal, tick subscriptions; and the settings it made (parameters, weights, followers,
+// agents disabled, spreading started), which the manager sends again after the agents.
 #include <tcl.h>
 
 #include "manager.hpp"

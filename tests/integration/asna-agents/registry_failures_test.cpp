@@ -79,6 +79,12 @@ TEST_CASE("A registry killed with SIGKILL: its agents are registered again, as t
     s.eval("ASNA-send $u {ASNR-update-sensor-value {window-is-open T}}");
     // The skill runs, and has not reported completion when its registry dies.
     s.eval("ASNA-send $u {ASNR-set theta 1}");
+    // Settings made through ASNA-send: the last of each is what a new registry is given.
+    s.eval("ASNA-send $u {ASNR-set gamma 30}");
+    s.eval("ASNA-send $u {ASNR-set-weight skill open-door 2}");
+    s.eval("ASNA-send $u {ASNR-set gamma 25}");
+    s.eval("ASNA-send $u {ASNR-disable open-door}");
+    s.eval("ASNA-send $u {ASNR-enable open-door}");
     REQUIRE(s.eval("ASNA-send $u {ASNR-spread-for 1}") == "1");
     s.wait_for("[info exists ::ran]");
     const std::string old_address = s.eval("ASNA-send $u ASNR-info");
@@ -93,9 +99,11 @@ TEST_CASE("A registry killed with SIGKILL: its agents are registered again, as t
     CHECK(pid_of(d, "first") != pid);
     CHECK(pid_of(d, "second") == other);
     CHECK(s.eval("ASNA-agents") == "agent1 agent2 agent3 agent4 agent5 agent6");
-    // The new registry starts afresh (step 0, default parameters), with every agent asna holds.
+    // The new registry starts afresh (step 0), with every agent asna holds and the settings
+    // asna made, the last of each, once the agents are back.
     CHECK(s.eval("ASNA-send $u {ASNR-get step}") == "0");
-    CHECK(s.eval("ASNA-send $u {ASNR-get theta}") != "1");
+    CHECK(s.eval("ASNA-send $u {ASNR-get theta}") == "1");
+    CHECK(s.eval("ASNA-send $u {ASNR-get gamma}") == "25");
     CHECK(s.eval("llength [ASNA-send $u ASNR-list-agents]") == "5");
     const std::string jsonl = d.log("first.jsonl");
     CHECK_THAT(jsonl, Catch::Contains("\"command\":\"ASNR-register-sensor door-is-open F\""));
@@ -104,6 +112,11 @@ TEST_CASE("A registry killed with SIGKILL: its agents are registered again, as t
     // ASNA-send's sensor update was kept too, and the set after the kill came after it.
     CHECK_THAT(jsonl, Catch::Contains("\"command\":\"ASNR-register-sensor window-is-open T\""));
     CHECK_THAT(jsonl, Catch::Contains("ASNR-update-sensor-value {window-is-open F}"));
+    const auto weight = jsonl.find("\"command\":\"ASNR-set-weight skill open-door 2\"");
+    CHECK(weight != std::string::npos);
+    CHECK(weight > jsonl.find("ASNR-register-skill open-door"));
+    CHECK_THAT(jsonl, !Catch::Contains("ASNR-set gamma 30"));
+    CHECK_THAT(jsonl, !Catch::Contains("ASNR-disable"));
     const std::string net = s.eval("ASNA-send $u ASNR-show-network");
     CHECK_THAT(net, Catch::Contains("proposition = window-is-open value = F"));
     CHECK_THAT(net, Catch::Contains("max-invocations = 2"));
@@ -117,6 +130,13 @@ TEST_CASE("A registry killed with SIGKILL: its agents are registered again, as t
     s.eval("ASNA-skill-completed $k");
     CHECK_THAT(s.error("ASNA-skill-completed $k"), Catch::Contains("is not executing"));
     CHECK(s.eval("ASNA-send $b {ASNR-get step}") == "0");
+    // A dude that was spreading on its own spreads on in the next registry.
+    s.eval("ASNA-send $u {ASNR-start-spreading 100}");
+    const std::string second_address = s.eval("ASNA-send $u ASNR-info");
+    kill(pid_of(d, "first"), SIGKILL);
+    s.wait_for("![catch {ASNA-send $u ASNR-info} ::a] && $::a ne {" + second_address + "}");
+    s.wait_for("[ASNA-send $u {ASNR-get step}] > 0");
+    CHECK_THAT(d.log("first.jsonl"), Catch::Contains("\"command\":\"ASNR-start-spreading 100\""));
 }
 
 TEST_CASE("A registry that cannot come back: its agents are retired with a clear error, the others carry on") {

@@ -36,6 +36,8 @@ int SetCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   }
   if (name == "log-files")
     return cmd_error(interp, objv[0], "log-files cannot be set: the logs are where --log-dir (or ASN_LOG_DIR) put them");
+  if (name == "run")
+    return cmd_error(interp, objv[0], "run cannot be set: a run begins when the first agent registers after the last one left");
   if (!reg.net().get(name).ok()) {
     return cmd_error(interp, objv[0], "unknown parameter \"" + name + "\": should be one of" +
                                           all_names());
@@ -60,10 +62,11 @@ int GetCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
     Tcl_SetObjResult(interp, paths);
     return TCL_OK;
   }
+  if (name == "run") return cmd_result(interp, std::to_string(reg.run()));
   auto r = reg.net().get(name);
   if (!r.ok()) {
     return cmd_error(interp, objv[0], "unknown parameter \"" + name + "\": should be one of" +
-                                          all_names() + " threshold n step log-files");
+                                          all_names() + " threshold n step run log-files");
   }
   return cmd_result(interp, *r.value);
 }

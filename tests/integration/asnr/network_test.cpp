@@ -220,6 +220,7 @@ TEST_CASE("a run ends when its last agent leaves, and the next agent begins a ne
     REQUIRE(log_gets(reg.dir, "logs/dude.log", "amputating agent <r>"));
     CHECK(a.request(1, "ASNR-get step").text == "3");
     CHECK(a.request(1, "ASNR-get gamma").text == "80");
+    CHECK(a.request(1, "ASNR-get run").text == "1");
   }
   REQUIRE(log_gets(reg.dir, "logs/dude.log", "the last agent has left: run 1 ends at step 3"));
   CHECK(reg.dir.slurp("logs/dude.jsonl").find("{\"type\":\"run-ended\",\"step\":3,\"reason\":\"the last agent has left\"}") !=
@@ -233,6 +234,8 @@ TEST_CASE("a run ends when its last agent leaves, and the next agent begins a ne
   CHECK(c.request(1, "ASNR-get theta").text == "45");
   CHECK(c.request(1, "ASNR-get rate").text == "0");
   CHECK(c.request(1, "ASNR-get n").text == "0");
+  CHECK(c.request(1, "ASNR-get run").text == "2");
+  CHECK(c.request(1, "ASNR-set run 1").text.find("run cannot be set") != std::string::npos);
   const Reply x = c.request(1, "set x");
   CHECK_FALSE(x.ok);
   CHECK(x.text.find("can't read \"x\"") != std::string::npos);

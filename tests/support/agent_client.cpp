@@ -55,6 +55,14 @@ void AgentClient::mute(std::uint32_t tag, bool on) {
   }
 }
 
+void AgentClient::fail(std::uint32_t tag, bool on) {
+  if (on) {
+    failing_.insert(tag);
+  } else {
+    failing_.erase(tag);
+  }
+}
+
 void AgentClient::dispatch(const Frame& f) {
   if (f.has(appcom::kReply)) {
     replies_.push_back(f);
@@ -64,7 +72,8 @@ void AgentClient::dispatch(const Frame& f) {
   received_.push_back(m);
   if (on_message) on_message(m);
   if (m.reply_expected && !muted_.count(m.tag)) {
-    Frame r = appcom::make_reply(f, "ok");
+    const bool failing = failing_.count(m.tag) != 0;
+    Frame r = appcom::make_reply(f, failing ? "it failed" : "ok", failing);
     r.flags |= appcom::kString;
     conn_->send(r);
   }

@@ -40,11 +40,20 @@ int AmputateCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
     return TCL_ERROR;
   }
   std::string name = Tcl_GetString(objv[1]);
-  for (Role r : {Role::skill, Role::sensor, Role::goal}) {
+  for (Role r : {Role::skill, Role::sensor}) {
     if (Agent* a = reg.agent_named(r, name)) {
       reg.amputate_agent(a->id, "amputated by request");
       return cmd_result(interp, "ok");
     }
+  }
+  // A goal is named by its pair, and may be held by several agents: all go.
+  asn::net::PvPair goal;
+  std::string ignored;
+  if (parse_pv_pair(interp, objv[1], goal, ignored)) {
+    std::vector<std::uint64_t> ids;
+    for (const Agent* a : reg.goal_agents(goal.proposition, goal.value)) ids.push_back(a->id);
+    for (std::uint64_t id : ids) reg.amputate_agent(id, "amputated by request");
+    if (!ids.empty()) return cmd_result(interp, "ok");
   }
   // Declared without an agent (a script, or a goal named by its pair).
   if (reg.net().has_skill(name)) {
@@ -91,12 +100,18 @@ int ListAgentsCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const ob
     Tcl_WrongNumArgs(interp, 1, objv, "");
     return TCL_ERROR;
   }
-  // One {role name tag disabled} element per agent, in registration order.
+  // One {role name tag disabled} element per agent, in registration order;
+  // disabled for missed checks, or (a skill) by ASNR-disable.
   Tcl_Obj* out = Tcl_NewListObj(0, nullptr);
   for (const Agent* a : reg.agents_in_order()) {
+    bool disabled = a->disabled;
+    if (!disabled && a->role == Role::skill) {
+      const auto info = reg.net().skill(a->name);
+      disabled = info && info->disabled;
+    }
     Tcl_Obj* e[4] = {Tcl_NewStringObj(std::string(to_string(a->role)).c_str(), -1),
                      Tcl_NewStringObj(a->name.c_str(), -1), Tcl_NewWideIntObj(a->tag),
-                     Tcl_NewBooleanObj(a->disabled)};
+                     Tcl_NewBooleanObj(disabled)};
     Tcl_ListObjAppendElement(nullptr, out, Tcl_NewListObj(4, e));
   }
   Tcl_SetObjResult(interp, out);

@@ -21,7 +21,9 @@ bool may_update(Registry& reg, const std::string& p, std::string& err) {
 
 int update_one(Registry& reg, Tcl_Interp* interp, Tcl_Obj* cmd, const asn::net::PvPair& pv) {
   std::string err;
-  if (!may_update(reg, pv.proposition, err)) return cmd_error(interp, cmd, err);
+  // The values registration takes, no others: a restarted registry must take it again.
+  if (!may_update(reg, pv.proposition, err) || !check_name(pv.value, "value", err))
+    return cmd_error(interp, cmd, err);
   auto st = reg.net().update_sensor(pv.proposition, pv.value);
   if (!st.ok()) return cmd_error(interp, cmd, st.error);
   return TCL_OK;
@@ -56,7 +58,8 @@ int UpdateSensorsCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const
   std::string err;
   for (int i = 1; i < objc; ++i) {
     asn::net::PvPair pv;
-    if (!parse_pv_pair(interp, objv[i], pv, err) || !may_update(reg, pv.proposition, err)) {
+    if (!parse_pv_pair(interp, objv[i], pv, err) || !may_update(reg, pv.proposition, err) ||
+        !check_name(pv.value, "value", err)) {
       return cmd_error(interp, objv[0], err);
     }
     if (!reg.net().sensor_value(pv.proposition)) {
@@ -78,8 +81,11 @@ int UpdateGoalCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const ob
   }
   Agent* self = reg.agent(reg.caller().agent);
   if (!self) return cmd_error(interp, objv[0], "no goal agent sent this");
-  std::string v = Tcl_GetString(objv[1]);
-  if (!self->value.empty()) reg.net().remove_goal(self->name, self->value);
+  std::string v = Tcl_GetString(objv[1]), err;
+  if (!check_name(v, "value", err)) return cmd_error(interp, objv[0], err);
+  if (v == self->value) return cmd_result(interp, "ok");
+  reg.release_goal(*self);
+  self->value.clear();
   auto st = reg.net().register_goal(self->name, v);
   if (!st.ok()) return cmd_error(interp, objv[0], st.error);
   self->value = v;
@@ -95,8 +101,7 @@ int WithdrawGoalCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const 
   Agent* self = reg.agent(reg.caller().agent);
   if (!self) return cmd_error(interp, objv[0], "no goal agent sent this");
   if (self->value.empty()) return cmd_error(interp, objv[0], "the goal is already withdrawn");
-  auto st = reg.net().remove_goal(self->name, self->value);
-  if (!st.ok()) return cmd_error(interp, objv[0], st.error);
+  reg.release_goal(*self);
   self->value.clear();
   return cmd_result(interp, "ok");
 }

@@ -279,6 +279,22 @@ Agent* Registry::agent_named(Role role, std::string_view name) {
   return nullptr;
 }
 
+std::vector<Agent*> Registry::goal_agents(std::string_view p, std::string_view v) {
+  std::vector<Agent*> out;
+  for (auto& [id, a] : agents_) {
+    if (a.role == Role::goal && a.name == p && a.value == v) out.push_back(&a);
+  }
+  return out;
+}
+
+void Registry::release_goal(const Agent& holder) {
+  if (holder.role != Role::goal || holder.value.empty()) return;
+  for (const Agent* a : goal_agents(holder.name, holder.value)) {
+    if (a != &holder) return;  // another agent still holds it
+  }
+  net_.remove_goal(holder.name, holder.value);
+}
+
 std::vector<const Agent*> Registry::agents_in_order() const {
   std::vector<const Agent*> out;
   out.reserve(agents_.size());

@@ -18,9 +18,9 @@ void Registry::step() {
   send_ticks(r.step);
 }
 
-void Registry::expect(Agent& a, std::uint32_t seq, bool step_message) {
+void Registry::expect(Agent& a, std::uint32_t seq, bool step_message, bool execute) {
   if (seq == 0) return;
-  a.waiting.push_back({seq, Clock::now()});
+  a.waiting.push_back({seq, Clock::now(), execute});
   if (step_message) step_waiting_.insert({a.id, seq});
 }
 
@@ -32,7 +32,7 @@ void Registry::send_execute(const std::string& skill, std::uint64_t step) {
          " is sent nowhere");
     return;
   }
-  expect(*a, outbox_->send(*a, "ASNA-execute " + std::to_string(step), true), true);
+  expect(*a, outbox_->send(*a, "ASNA-execute " + std::to_string(step), true), true, true);
 }
 
 void Registry::send_ticks(std::uint64_t step) {
@@ -49,15 +49,17 @@ void Registry::answered(std::uint64_t id, std::uint32_t seq, bool error, const s
   auto w = std::find_if(a->waiting.begin(), a->waiting.end(),
                         [seq](const Agent::Waiting& x) { return x.seq == seq; });
   if (w == a->waiting.end()) return;  // a late answer to a forgotten message
+  const bool execute = w->execute;
   a->waiting.erase(w);
   step_waiting_.erase({id, seq});
   a->misses = 0;
   if (error) note(a->label() + " answered with an error: " + text);
+  if (error && execute) execution_failed(*a, "its ASNA-execute was answered with an error");
   if (a->disabled) {
     a->disabled = false;
     note(a->label() + " has responded again - marking it enabled");
     record("enabled-agent", json_field("agent", a->label()));
-    if (a->role == Role::skill) net_.enable(a->name);
+    if (a->role == Role::skill && !a->held_disabled) net_.enable(a->name);
   }
 }
 
@@ -70,6 +72,7 @@ void Registry::check_disabled(Clock::time_point now) {
   for (auto& [id, a] : agents_) {
     if (a.peer == 0) continue;
     std::size_t stale = 0;
+    bool lost_execute = false;
     Clock::time_point oldest = now;
     for (auto it = a.waiting.begin(); it != a.waiting.end();) {
       if (now - it->sent < timeout) {
@@ -78,6 +81,7 @@ void Registry::check_disabled(Clock::time_point now) {
       }
       oldest = std::min(oldest, it->sent);
       ++stale;
+      if (it->execute) lost_execute = true;
       step_waiting_.erase({a.id, it->seq});
       it = a.waiting.erase(it);
     }
@@ -92,11 +96,22 @@ void Registry::check_disabled(Clock::time_point now) {
         a.disabled = true;
         note("agent <" + who + "> has not responded to " + what + " - marking it disabled");
         record("disabled-agent", json_field("agent", a.label()));
-        if (a.role == Role::skill) net_.disable(a.name);
+        if (a.role == Role::skill) {
+          // A skill ASNR-disable disabled stays so when its agent answers again.
+          const auto info = net_.skill(a.name);
+          a.held_disabled = info && info->disabled;
+          net_.disable(a.name);
+        }
       } else {
         note("agent <" + who + "> has not responded to " + what + " (" +
              std::to_string(a.misses) + " of " + std::to_string(tunables_.ping_misses) +
              " misses)");
+      }
+      if (lost_execute) {
+        char limit[32];
+        std::snprintf(limit, sizeof limit, "%g", tunables_.ping_timeout);
+        execution_failed(a, "its ASNA-execute was not answered within the ping-timeout (" +
+                                std::string(limit) + " s)");
       }
     }
     if (a.misses >= tunables_.ping_misses) {
@@ -108,6 +123,14 @@ void Registry::check_disabled(Clock::time_point now) {
   for (std::uint64_t id : dead) {
     amputate_agent(id, "missed " + std::to_string(tunables_.ping_misses) + " checks in a row");
   }
+}
+
+void Registry::execution_failed(Agent& a, const std::string& why) {
+  const auto info = net_.skill(a.name);
+  if (a.role != Role::skill || !info || !info->executing) return;
+  note("skill <" + a.name + "> did not execute: " + why + "; its execution ends as a completion would");
+  record("execute-failed", json_field("skill", a.name) + json_field("reason", why));
+  net_.complete(a.name);
 }
 
 void Registry::peer_lost(std::uint64_t peer, const std::string& reason) {
@@ -126,7 +149,7 @@ void Registry::amputate_agent(std::uint64_t id, const std::string& reason) {
   record("amputated-agent", json_field("agent", a->label()) + json_field("reason", reason));
   if (a->role == Role::skill && net_.has_skill(a->name)) net_.amputate(a->name);
   if (a->role == Role::sensor) net_.amputate_sensor(a->name);
-  if (a->role == Role::goal && !a->value.empty()) net_.remove_goal(a->name, a->value);
+  release_goal(*a);
   if (outbox_ && a->peer != 0) {
     outbox_->send(*a, "ASNA-amputated {" + reason + "}", false);
   }

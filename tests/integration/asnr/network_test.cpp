@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include "support/agent_client.hpp"
@@ -400,4 +401,114 @@ TEST_CASE("an answer too large for one frame is refused with its size, and the r
   CHECK(theta.text == "45");
   std::string log = reg.dir.slurp("logs/dude.log");
   CHECK(log.find("network: n = 6000") != std::string::npos);
+}
+
+TEST_CASE("a goal held by two agents stays until the last one leaves; ASNR-amputate {p v} amputates its agents") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(2, "ASNR-register-sensor door F").ok);
+  REQUIRE(c.request(3, "ASNR-register-goal door T").ok);
+  {
+    AgentClient other("127.0.0.1", reg.port);
+    REQUIRE(other.request(4, "ASNR-register-goal door T").ok);
+    REQUIRE(other.request(5, "ASNR-register-goal door F").ok);
+    // One holder changing its goal leaves the other's in place.
+    REQUIRE(other.request(4, "ASNR-update-goal-value X").ok);
+    CHECK(c.request(1, "ASNR-show-agent {door T}").ok);
+    REQUIRE(other.request(4, "ASNR-update-goal-value T").ok);
+  }
+  REQUIRE(log_gets(reg.dir, "logs/dude.log", "amputating agent <door>: "));
+  // The agent that left took its own goal {door F} with it, and left {door T} to agent 3.
+  CHECK(c.request(1, "ASNR-show-agent {door T}").ok);
+  CHECK_FALSE(c.request(1, "ASNR-show-agent {door F}").ok);
+  CHECK_FALSE(c.request(1, "ASNR-show-agent {door X}").ok);
+  REQUIRE(c.request(1, "ASNR-amputate {door T}").ok);
+  CHECK(c.wait_for([](const asn::test::Message& m) { return m.tag == 3 && m.payload.rfind("ASNA-amputated", 0) == 0; },
+                   std::chrono::seconds(30)));
+  CHECK_FALSE(c.request(1, "ASNR-show-agent {door T}").ok);
+  CHECK(c.request(1, "ASNR-list-agents").text.find("goal") == std::string::npos);
+  CHECK(reg.dir.slurp("logs/dude.jsonl").find("\"type\":\"amputated-agent\",\"step\":0,\"agent\":\"goal <door T>\"") !=
+        std::string::npos);
+}
+
+TEST_CASE("a sensor update takes only the values a registration takes") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(2, "ASNR-register-sensor door F").ok);
+  const Reply one = c.request(2, "ASNR-update-sensor-value {door {wide open}}");
+  CHECK_FALSE(one.ok);
+  CHECK(one.text.find("value \"wide open\" contains a space or a control character") != std::string::npos);
+  const Reply many = c.request(1, "ASNR-update-sensors-values {door T} {door \"a\nb\"}");
+  CHECK_FALSE(many.ok);
+  CHECK(many.text.find("contains a space or a control character") != std::string::npos);
+  // Nothing of the refused pairs was applied.
+  CHECK(c.request(1, "ASNR-show-agent door").text.find("value = F") != std::string::npos);
+}
+
+TEST_CASE("an ASNA-execute answered with an error, or not in time, ends that execution") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-set theta 1").ok);
+  REQUIRE(c.request(2, "ASNR-register-sensor a T").ok);
+  REQUIRE(c.request(3, "ASNR-register-skill s {{a T}} {{b T}}").ok);
+  auto executes = [&c] {
+    std::size_t n = 0;
+    for (const auto& m : c.received()) n += m.tag == 3 && m.payload.rfind("ASNA-execute", 0) == 0;
+    return n;
+  };
+  c.fail(3);
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  REQUIRE(executes() == 1);
+  // Control agents' messages are handled before answers that came with them: wait for the log.
+  REQUIRE(log_gets(reg.dir, "logs/dude.log", "skill <s> did not execute: its ASNA-execute was answered with an error"));
+  CHECK(c.request(1, "ASNR-show-agent s").text.find("executing") == std::string::npos);
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  CHECK(executes() == 2);  // selected again
+  const std::string log = reg.dir.slurp("logs/dude.log");
+  CHECK(log.find("skill <s> did not execute: its ASNA-execute was answered with an error") != std::string::npos);
+  CHECK(reg.dir.slurp("logs/dude.jsonl").find("\"type\":\"execute-failed\",\"step\":1,\"skill\":\"s\"") !=
+        std::string::npos);
+
+  // An execute left unanswered: the check that marks the skill disabled ends the execution too.
+  c.fail(3, false);
+  REQUIRE(c.request(1, "ASNR-set ping-interval 0.05").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-timeout 0.2").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-misses 1000").ok);
+  c.mute(3);
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  REQUIRE(executes() == 3);
+  REQUIRE(log_gets(reg.dir, "logs/dude.log", "its ASNA-execute was not answered within the ping-timeout (0.2 s)"));
+  c.mute(3, false);
+  // The client answers the registry's pings only while it reads.
+  // Lines of the log that hold both texts.
+  const auto lines_with = [&](const std::string& a, const std::string& b) {
+    std::istringstream in(reg.dir.slurp("logs/dude.log"));
+    std::size_t n = 0;
+    for (std::string l; std::getline(in, l);) n += l.find(a) != std::string::npos && l.find(b) != std::string::npos;
+    return n;
+  };
+  const auto answering_until = [&](const std::string& a, const std::string& b, std::size_t times) {
+    for (int i = 0; i < 1500; ++i) {
+      if (lines_with(a, b) >= times) return true;
+      c.pump(std::chrono::milliseconds(20));
+    }
+    return false;
+  };
+  REQUIRE(answering_until("skill <s> has responded again", "marking it enabled", 1));
+  CHECK(c.request(1, "ASNR-show-agent s").text.find("executing") == std::string::npos);
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  CHECK(executes() == 4);
+
+  // A skill ASNR-disable disabled is listed so, and stays so when its agent answers again.
+  REQUIRE(c.request(1, "ASNR-mark-skill-as-completed s").ok);
+  REQUIRE(c.request(1, "ASNR-disable s").ok);
+  CHECK(c.request(1, "ASNR-list-agents").text.find("{skill s 3 1}") != std::string::npos);
+  c.mute(3);
+  REQUIRE(answering_until("agent <s> has not responded", "marking it disabled", 2));
+  c.mute(3, false);
+  REQUIRE(answering_until("skill <s> has responded again", "marking it enabled", 2));
+  CHECK(c.request(1, "ASNR-show-agent s").text.find("disabled") != std::string::npos);
 }

@@ -45,6 +45,8 @@ class AgentClient {
 
   // A muted agent stops answering the registry (its messages are still recorded).
   void mute(std::uint32_t tag, bool on = true);
+  // A failing agent answers every message with an error (a skill whose body failed).
+  void fail(std::uint32_t tag, bool on = true);
   // Called for every message from the registry, before the automatic answer.
   std::function<void(const Message&)> on_message;
   const std::vector<Message>& received() const { return received_; }
@@ -63,6 +65,7 @@ class AgentClient {
   void dispatch(const appcom::Frame& f);
   std::unique_ptr<appcom::Connection> conn_;
   std::set<std::uint32_t> muted_;
+  std::set<std::uint32_t> failing_;
   std::vector<Message> received_;
   std::vector<appcom::Frame> replies_;  // answers that arrived before they were awaited
 };

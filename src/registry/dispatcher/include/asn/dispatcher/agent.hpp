@@ -34,6 +34,7 @@ struct Agent {
   std::uint64_t peer = 0;  // connection id; 0 = declared by a script, no channel
   std::uint32_t tag = 0;
   bool disabled = false;   // stopped answering (skills are also disabled in the network)
+  bool held_disabled = false;  // a skill ASNR-disable had disabled before it stopped answering
   bool ticks = false;      // subscribed to ASNA-tick
   int misses = 0;          // unanswered messages since it last answered
   // Every message sent to it that expects an answer, oldest first: rarely
@@ -41,6 +42,7 @@ struct Agent {
   struct Waiting {
     std::uint32_t seq;
     Clock::time_point sent;
+    bool execute = false;  // an ASNA-execute: its skill executes until this is answered well
   };
   std::vector<Waiting> waiting;
 

@@ -99,6 +99,9 @@ class Registry {
   // Its connection broke or sent garbage: every agent on it goes at once.
   void peer_lost(std::uint64_t peer, const std::string& reason);
   void amputate_agent(std::uint64_t id, const std::string& reason);
+  // A goal registered by several agents is one goal: it leaves the network
+  // with the last agent that holds it. Called before holder lets go.
+  void release_goal(const Agent& holder);
 
   // --- What the commands and the server look up --------------------------
   asn::net::Network& net() { return net_; }
@@ -108,6 +111,8 @@ class Registry {
   Agent* agent_at(std::uint64_t peer, std::uint32_t tag);
   // The agent hosting a skill / sensor, or null.
   Agent* agent_named(Role role, std::string_view name);
+  // The agents holding the goal p = v, oldest first.
+  std::vector<Agent*> goal_agents(std::string_view p, std::string_view v);
   std::size_t agent_count() const { return agents_.size(); }
   std::vector<const Agent*> agents_in_order() const;
   bool has_agents_on(std::uint64_t peer) const;
@@ -144,7 +149,10 @@ class Registry {
   Tcl_Interp* role_interp(Role r);
   void send_execute(const std::string& skill, std::uint64_t step);
   void send_ticks(std::uint64_t step);
-  void expect(Agent& a, std::uint32_t seq, bool step_message);
+  void expect(Agent& a, std::uint32_t seq, bool step_message, bool execute = false);
+  // A skill's ASNA-execute was answered with an error, or not in time: that
+  // execution is over, as if the skill had reported completion.
+  void execution_failed(Agent& a, const std::string& why);
   void forget_agent(Agent& a);
   void end_run();
   void begin_run();

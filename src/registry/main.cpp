@@ -40,8 +40,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "asnr: %s\n", err.c_str());
     return 1;
   }
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   if (!opt.script.empty()) {
-    asn::reg::ScriptOptions so{opt.script, opt.name, opt.log_dir, opt.keep_going};
+    asn::reg::ScriptOptions so{opt.script, opt.name, opt.log_dir, opt.keep_going, &g_stop};
     return asn::reg::run_script(so, plog, stderr);
   }
 
@@ -50,9 +53,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "asnr: %s\n", err.c_str());
     return 2;
   }
-  std::signal(SIGPIPE, SIG_IGN);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   asn::reg::Server server(opt.name, plog);
   if (!server.listen(opt.listen, err) || !server.open_logs(opt.log_dir, err)) {
     plog.error(err);

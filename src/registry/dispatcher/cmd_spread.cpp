@@ -1,5 +1,6 @@
 // Spreading control and the per-step tick.
 #include "commands.hpp"
+#include "safe_interp.hpp"
 
 namespace asn::reg {
 
@@ -29,8 +30,10 @@ int SpreadForCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
                      "a script runs at most 10000000 steps per command, not " + std::to_string(n));
   }
   if (reg.script_mode()) {
-    // No clock and no agents to wait for: the steps run now.
-    for (Tcl_WideInt i = 0; i < n; ++i) reg.step();
+    // No clock and no agents to wait for: the steps run now, and the time
+    // they take is not the script's evaluation time.
+    for (Tcl_WideInt i = 0; i < n && !reg.stopping(); ++i) reg.step();
+    restart_time_limit(interp, reg.tunables().eval_time_limit);
   } else if (n > 0) {
     reg.spread_for(static_cast<std::uint64_t>(n));
     reg.defer_reply(reg.steps() + static_cast<std::uint64_t>(n));

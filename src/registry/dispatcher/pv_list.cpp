@@ -2,6 +2,7 @@
 
 #include <tcl.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -36,11 +37,16 @@ bool is_word_pair(Tcl_Obj* obj) {
   return Tcl_ListObjGetElements(nullptr, obj, &n, &v) == TCL_OK && n == 2 && is_word(v[0]) && is_word(v[1]);
 }
 
-// The word as it can be shown in an error: control bytes escaped, cut short.
+// The word as it can be shown in an error: control bytes escaped (and every
+// byte past ASCII, if it is not UTF-8), cut short at a character's start.
 std::string shown(std::string_view w) {
+  std::string ignored;
+  const bool utf8 = check_text(w, ignored);
+  std::size_t cut = std::min<std::size_t>(w.size(), 40);
+  while (utf8 && cut < w.size() && (static_cast<unsigned char>(w[cut]) & 0xc0) == 0x80) --cut;
   std::string out;
-  for (unsigned char c : w.substr(0, 40)) {
-    if (c < 0x20 || c == 0x7f) {
+  for (unsigned char c : w.substr(0, cut)) {
+    if (c < 0x20 || c == 0x7f || (!utf8 && c >= 0x80)) {
       char b[8];
       std::snprintf(b, sizeof b, "\\x%02x", c);
       out += b;
@@ -54,9 +60,45 @@ std::string shown(std::string_view w) {
 
 }  // namespace
 
+bool check_text(std::string_view text, std::string& err) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = p[i];
+    std::size_t len = 1;
+    unsigned cp = c;
+    if (c == 0) {
+      err = "a NUL byte at byte " + std::to_string(i);
+      return false;
+    }
+    if (c >= 0x80) {
+      len = c >= 0xf8 ? 0 : c >= 0xf0 ? 4 : c >= 0xe0 ? 3 : c >= 0xc0 ? 2 : 0;
+      bool ok = len > 0 && i + len <= n;
+      if (ok) cp = c & (0x7fu >> len);
+      for (std::size_t k = 1; ok && k < len; ++k) {
+        ok = (p[i + k] & 0xc0) == 0x80;
+        cp = (cp << 6) | (p[i + k] & 0x3fu);
+      }
+      static const unsigned kLeast[] = {0, 0, 0x80, 0x800, 0x10000};
+      if (ok) ok = cp >= kLeast[len] && cp <= 0x10ffff && !(cp >= 0xd800 && cp <= 0xdfff);
+      if (!ok) {
+        char b[8];
+        std::snprintf(b, sizeof b, "0x%02x", c);
+        err = std::string("not UTF-8 text: byte ") + b + " at byte " + std::to_string(i) +
+              (cp == 0 && len == 2 ? " (a NUL byte written as two)" : "");
+        return false;
+      }
+    }
+    i += len;
+  }
+  return true;
+}
+
 bool check_name(std::string_view word, std::string_view what, std::string& err) {
   const char* why = nullptr;
+  std::string bad;
   if (word.empty()) why = "is empty";
+  else if (!check_text(word, bad)) why = "is not UTF-8 text";
   else if (word.size() > kMaxNameLength) why = "is longer than 256 bytes";
   for (unsigned char c : word) {
     if (why) break;

@@ -1,4 +1,5 @@
 #include "asn/dispatcher/registry.hpp"
+#include "asn/dispatcher/pv_list.hpp"
 
 #include <tcl.h>
 
@@ -224,6 +225,16 @@ Tcl_Interp* Registry::role_interp(Role r) {
 }
 
 Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
+  Outcome out;
+  // Tcl would cut a name at a NUL byte, and the trace must stay JSON: such
+  // a message is refused before it is evaluated or logged.
+  if (std::string bad; !check_text(script, bad)) {
+    out.ok = false;
+    out.text = "the message is " + bad + ": the registry takes UTF-8 text only";
+    if (plog_ && !script_mode()) plog_->info(name_ + ": error: " + out.text);
+    if (!run_ended_ && caller.role != Role::daemon && attached_ == Logging::all) text_->note("error: " + out.text);
+    return out;
+  }
   if (run_ended_ && caller.role == Role::newcomer) begin_run();
   caller_ = caller;
   reply_step_ = 0;
@@ -233,7 +244,6 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
   const bool in_run = caller.role != Role::daemon;
   if (in_run && attached_ == Logging::all) text_->command(text);
   if (in_run && attached_ != Logging::off) jsonl_->command(net_, text);
-  Outcome out;
   out.ok = eval_bounded(role_interp(caller.role), text, tunables_.eval_time_limit, out.text,
                         caller.role == Role::script);
   if (!out.ok) {

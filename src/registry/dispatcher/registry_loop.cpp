@@ -26,6 +26,7 @@ void Registry::expect(Agent& a, std::uint32_t seq, bool step_message, bool execu
 
 void Registry::send_execute(const std::string& skill, std::uint64_t step) {
   record("execute", json_field("skill", skill));
+  if (script_mode()) return;  // a script's skills have no agents: the script completes them
   Agent* a = agent_named(Role::skill, skill);
   if (!a || !outbox_) {
     note("skill <" + skill + "> has no agent: ASNA-execute " + std::to_string(step) +

@@ -79,15 +79,19 @@ void unset_everything(Tcl_Interp* interp) {
 
 }  // namespace
 
-bool eval_bounded(Tcl_Interp* interp, std::string_view script, double seconds, std::string& result,
-                  bool keep_variables) {
+void restart_time_limit(Tcl_Interp* interp, double seconds) {
   Tcl_Time now;
   Tcl_GetTime(&now);
   long long us = static_cast<long long>(now.sec) * 1000000 + now.usec +
                  static_cast<long long>(seconds * 1e6);
   Tcl_Time limit{static_cast<long>(us / 1000000), static_cast<long>(us % 1000000)};
-  Tcl_LimitTypeSet(interp, TCL_LIMIT_TIME);
   Tcl_LimitSetTime(interp, &limit);
+}
+
+bool eval_bounded(Tcl_Interp* interp, std::string_view script, double seconds, std::string& result,
+                  bool keep_variables) {
+  Tcl_LimitTypeSet(interp, TCL_LIMIT_TIME);
+  restart_time_limit(interp, seconds);
   Tcl_LimitSetGranularity(interp, TCL_LIMIT_TIME, 1);
 
   int rc = Tcl_EvalEx(interp, script.data(), static_cast<int>(script.size()), TCL_EVAL_GLOBAL);

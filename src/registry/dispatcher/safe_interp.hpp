@@ -18,6 +18,10 @@ Tcl_Interp* make_safe_interp(Tcl_Interp* master, const char* name);
 // unsets every variable the script left, so nothing carries over to the
 // next message (unless keep_variables: a script's commands share theirs).
 // The result or error message goes to `result`.
+// Gives the evaluation under way in interp `seconds` more from now: for work
+// that runs inside one command and is not the script's own (a script's steps).
+void restart_time_limit(Tcl_Interp* interp, double seconds);
+
 bool eval_bounded(Tcl_Interp* interp, std::string_view script, double seconds, std::string& result,
                   bool keep_variables = false);
 

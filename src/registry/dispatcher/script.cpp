@@ -11,6 +11,25 @@
 
 namespace asn::reg {
 
+namespace {
+
+// Where the next command starts: past blanks, empty commands and comment
+// lines (a backslash before a newline continues a comment).
+const char* command_start(const char* p, const char* end) {
+  while (p < end) {
+    if (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n' || *p == ';') {
+      ++p;
+    } else if (*p == '#') {
+      while (p < end && *p != '\n') p += (*p == '\\' && p + 1 < end) ? 2 : 1;
+    } else {
+      break;
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
 int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
   std::string text, why;
   if (!appcom::read_text_file(opt.file, text, why)) {
@@ -20,6 +39,7 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
   std::string name = opt.name.empty() ? std::filesystem::path(opt.file).stem().string() : opt.name;
 
   Registry reg(name, nullptr, &plog);
+  reg.stop_on(opt.stop);
   if (!reg.open_logs(opt.log_dir, why)) {
     std::fprintf(err, "asnr: %s\n", why.c_str());
     return 1;
@@ -43,6 +63,8 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     Tcl_Parse parse;
     int line = line_of(p);
     if (Tcl_ParseCommand(parser, p, static_cast<int>(end - p), 0, &parse) != TCL_OK) {
+      // The command that cannot be parsed starts after blank lines and comments.
+      line = line_of(command_start(p, end));
       std::fprintf(err, "%s:%d: %s\n", opt.file.c_str(), line, Tcl_GetStringResult(parser));
       status = 1;
       break;  // the rest of the file cannot be split into commands
@@ -58,7 +80,10 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
       // What a command answers (ASNR-get's value, ASNR-show-network's
       // listing, the step ASNR-spread-for reached) is the script's output;
       // the bare acknowledgement of a command that only acts is not.
-      if (out.ok && !out.text.empty() && out.text != "ok") std::printf("%s\n", out.text.c_str());
+      if (out.ok && !out.text.empty() && out.text != "ok") {
+        std::printf("%s\n", out.text.c_str());
+        std::fflush(stdout);  // whoever reads it sees each answer as it comes
+      }
       if (!out.ok) {
         std::fprintf(err, "%s:%d: %s\n", opt.file.c_str(), line, out.text.c_str());
         status = 1;
@@ -66,6 +91,12 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     }
     p = parse.commandStart + parse.commandSize;
     Tcl_FreeParse(&parse);
+    if (reg.stopping()) {
+      std::fprintf(err, "%s:%d: stopped by a signal at step %llu; the logs hold the run until then\n",
+                   opt.file.c_str(), line, static_cast<unsigned long long>(reg.steps()));
+      status = 1;
+      break;
+    }
     if (status != 0 && !opt.keep_going) break;
   }
   Tcl_DeleteInterp(parser);

@@ -37,12 +37,16 @@ bool whole(std::string_view name, std::string_view text, bool allow_zero, double
 
 // Seconds become clock durations and timer deadlines: past a day they would
 // overflow the clock's arithmetic, and nobody means them.
+constexpr double kMinSeconds = 0.001;
 constexpr double kMaxSeconds = 86400;
 
 bool seconds(std::string_view name, std::string_view text, double& out, std::string& err) {
   if (!positive(name, text, false, out, err)) return false;
-  if (out <= kMaxSeconds) return true;
-  err = std::string(name) + " must be at most 86400 seconds (a day), not \"" + std::string(text) + "\"";
+  // Below a millisecond a check or a time limit would take the registry's
+  // whole core, or stop every command before it starts.
+  if (out >= kMinSeconds && out <= kMaxSeconds) return true;
+  err = std::string(name) + " must be from 0.001 seconds (a millisecond) to 86400 (a day), not \"" +
+        std::string(text) + "\"";
   return false;
 }
 

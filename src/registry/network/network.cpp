@@ -200,8 +200,8 @@ Status Network::set_sensor_weight(std::string_view proposition, double w) {
   Id p = m.find_prop(proposition);
   if (p == kNone || !m.props[p].has_sensor)
     return Status::fail("no sensor measures " + quoted(proposition));
-  if (!std::isfinite(w) || w < 0)
-    return Status::fail("a weight must be a finite number >= 0, not " + format_number(w));
+  if (!std::isfinite(w) || w < 0 || w > kMaxMagnitude)
+    return Status::fail("a weight must be a number from 0 to 1e15, not " + format_number(w));
   m.props[p].sensor_weight = w;
   ++m.state_version;
   for (Observer* o : m.observers) o->on_weight(*this, "sensor", proposition, w);
@@ -243,8 +243,8 @@ Status Network::set_goal_weight(std::string_view proposition, std::string_view v
   auto it = find_goal(m, proposition, value);
   std::string name = std::string(proposition) + " " + std::string(value);
   if (it == m.goals.end()) return Status::fail("no goal " + quoted(name));
-  if (!std::isfinite(w) || w < 0)
-    return Status::fail("a weight must be a finite number >= 0, not " + format_number(w));
+  if (!std::isfinite(w) || w < 0 || w > kMaxMagnitude)
+    return Status::fail("a weight must be a number from 0 to 1e15, not " + format_number(w));
   it->weight = w;
   for (Observer* o : m.observers) o->on_weight(*this, "goal", name, w);
   return Status::success();

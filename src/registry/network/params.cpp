@@ -29,6 +29,8 @@ const char* const* param_names() {
 Status check_param(std::string_view name, double v) {
   std::string n(name);
   if (!std::isfinite(v)) return Status::fail(n + " must be a finite number");
+  if (name != "max-invocations" && v > kMaxMagnitude)
+    return Status::fail(n + " must be at most 1e15, not " + format_number(v));
   if (name == "gamma" || name == "pi" || name == "theta") {
     if (!(v > 0)) return Status::fail(n + " must be > 0, not " + format_number(v));
   } else if (name == "phi" || name == "delta") {

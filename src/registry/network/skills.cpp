@@ -244,8 +244,8 @@ Status Network::add_follower(std::string_view from, std::string_view to, double 
   Id fs = m.find_slot(from), ts = m.find_slot(to);
   if (fs == kNone) return Status::fail("no skill " + quoted(from));
   if (ts == kNone) return Status::fail("no skill " + quoted(to));
-  if (!std::isfinite(weight) || weight < 0)
-    return Status::fail("a follower weight must be a finite number >= 0, not " +
+  if (!std::isfinite(weight) || weight < 0 || weight > kMaxMagnitude)
+    return Status::fail("a follower weight must be a number from 0 to 1e15, not " +
                         format_number(weight));
   Skill& x = m.skills[fs];
   std::uint64_t to_id = m.skills[ts].id;
@@ -264,8 +264,8 @@ Status Network::add_follower(std::string_view from, std::string_view to, double 
 Status Network::set_skill_weight(std::string_view name, double w) {
   Id slot = impl_->find_slot(name);
   if (slot == kNone) return Status::fail("no skill " + quoted(name));
-  if (!std::isfinite(w) || w < 0)
-    return Status::fail("a weight must be a finite number >= 0, not " + format_number(w));
+  if (!std::isfinite(w) || w < 0 || w > kMaxMagnitude)
+    return Status::fail("a weight must be a number from 0 to 1e15, not " + format_number(w));
   impl_->weight[slot] = w;
   for (Observer* o : impl_->observers) o->on_weight(*this, "skill", name, w);
   return Status::success();

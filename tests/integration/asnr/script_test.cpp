@@ -1,6 +1,9 @@
 // asnr --script: the thesis' four logged runs, errors with file:line, --keep-going.
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <thread>
 
 #include <catch2/catch.hpp>
 
@@ -271,4 +274,54 @@ TEST_CASE("threads: a large network's step shared by two threads gives one threa
     CHECK(asn::test::run_to_completion({asnr_bin(), "--script", s, "--log-dir", dir / "logs"}, &err) == 1);
     CHECK(err.find("bad.tcl:1: ASNR-set: threads must be") != std::string::npos);
   }
+}
+
+TEST_CASE("a script's long spread is not stopped by the time limit, and a signal stops it cleanly") {
+  TempDir dir;
+  // Steps run inside one command: the limit is the script's evaluation time, not theirs.
+  std::string script = dir.file("long.tcl",
+                                "ASNR-set eval-time-limit 0.001\n"
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-skill s {{a T}} {}\n"
+                                "ASNR-spread-for 20000\n"
+                                "ASNR-get step\n");
+  std::string err, out;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 0);
+  CHECK(err.empty());
+  CHECK(out == "0.001\n20000\n20000\n");
+
+  script = dir.file("stop.tcl",
+                    "ASNR-get gamma\n"
+                    "ASNR-register-sensor a T\n"
+                    "ASNR-register-skill s {{a T}} {}\n"
+                    "ASNR-spread-for 10000000\n"
+                    "ASNR-get step\n");
+  asn::test::ChildProcess p({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, dir / "stop.err");
+  CHECK(p.read_line() == "70");  // answers reach a pipe as they come
+  const std::string trace = dir / "logs/stop.jsonl";
+  while (!std::filesystem::exists(trace) || std::filesystem::file_size(trace) < 20000)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  p.signal(SIGTERM);
+  CHECK(p.wait() == 1);
+  const std::string reached = p.read_line();  // the spread answers the step it stopped at
+  CHECK(p.read_line() == "");                 // ASNR-get step did not run
+  CHECK_THAT(dir.slurp("stop.err"), Catch::Contains("stop.tcl:4: stopped by a signal at step " + reached + ";"));
+  const auto steps = step_records(dir / "logs/stop.jsonl");
+  CHECK(steps.size() == std::stoul(reached));
+  CHECK(steps.size() < 10000000);
+}
+
+TEST_CASE("a command that cannot be parsed is named by the line it starts on, past blank and comment lines") {
+  TempDir dir;
+  std::string script = dir.file("brace.tcl",
+                                "ASNR-register-sensor a T\n"         // 1
+                                "\n"                                  // 2
+                                "# a comment \\\n"                   // 3
+                                "  continued\n"                       // 4
+                                "\n"                                  // 5
+                                "ASNR-register-skill s {{a T} {b F}\n"  // 6: the brace never closes
+                                "ASNR-register-sensor b T\n");
+  std::string err;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 1);
+  CHECK_THAT(err, Catch::Contains("brace.tcl:6: missing close-brace"));
 }

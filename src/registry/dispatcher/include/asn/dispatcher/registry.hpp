@@ -129,6 +129,9 @@ class Registry {
   void start_spreading() { spreading_ = true; }
   void stop_spreading();
   bool script_mode() const { return outbox_ == nullptr; }
+  // A script's steps stop early once *flag is set (a signal asked to stop).
+  void stop_on(const volatile bool* flag) { stop_ = flag; }
+  bool stopping() const { return stop_ != nullptr && *stop_; }
   void set_logging(Logging l);
   // Both logs list a step's flows only up to this many (0: all).
   void set_flow_limit(std::uint64_t limit);
@@ -181,6 +184,7 @@ class Registry {
 
   bool spreading_ = false;
   std::uint64_t spread_until_ = 0;
+  const volatile bool* stop_ = nullptr;
   std::uint64_t run_ = 1;
   bool run_ended_ = false;
 

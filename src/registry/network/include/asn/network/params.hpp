@@ -35,8 +35,14 @@ const char* const* param_names();
 
 // Checks one numeric parameter by name; empty error when acceptable.
 // gamma, pi, theta > 0; phi, delta >= 0; theta-decay in (0, 1];
-// max-invocations an integer >= 1; NaN and infinities always refused.
+// max-invocations an integer >= 1; NaN, infinities and values above
+// kMaxMagnitude always refused.
 Status check_param(std::string_view name, double value);
+
+// The largest parameter (gamma, phi, delta, pi, theta) or weight taken:
+// products of a few of them stay far from overflowing a double, so every
+// activation stays a finite number that the logs can write.
+inline constexpr double kMaxMagnitude = 1e15;
 
 // Shortest text that reads back to exactly the same double.
 std::string format_number(double value);

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <string>
 
+#include <unistd.h>
+
 #include "appcom/endpoint.hpp"
 #include "client_secret.hpp"
 #include "daemon_client.hpp"
@@ -28,6 +30,13 @@ std::shared_ptr<Link> open_daemon(const std::string& host, std::uint16_t port, s
     if (refused && is_local_address(host)) {
         std::string start_why;
         if (!start_daemon(host, port, start_why)) {
+            // Another asna started at the same moment may have won the port: use its daemon.
+            for (int i = 0; i < 40 && start_why.find("already in use") != std::string::npos; ++i) {
+                std::string again;
+                link = Link::open(host, port, client_secret(), kConnectTimeout, again);
+                if (link) return link;
+                usleep(50000);
+            }
             why = "no daemon at " + where + " (" + why + "), and " + start_why;
             return nullptr;
         }

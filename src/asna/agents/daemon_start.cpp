@@ -90,28 +90,49 @@ bool start_daemon(const std::string& host, std::uint16_t port, std::string& why)
         argv.push_back(log.c_str());
     }
     argv.push_back(nullptr);
+    // What asnd says before it detaches (why it cannot start) goes into the error. With a log
+    // file the detached daemon's stderr is /dev/null, so nothing holds the pipe once it runs;
+    // without one it keeps asna's stderr.
+    int said[2] = {-1, -1};
+    if (!log.empty() && pipe2(said, O_CLOEXEC) != 0) said[0] = said[1] = -1;
     const pid_t pid = fork();
     if (pid < 0) {
         why = std::string("cannot start the daemon: fork: ") + std::strerror(errno);
+        if (said[0] >= 0) {
+            ::close(said[0]);
+            ::close(said[1]);
+        }
         return false;
     }
     if (pid == 0) {
         // asnd prints the address it listens on; that line is not the script's output.
         const int null = ::open("/dev/null", O_WRONLY);
         if (null >= 0) dup2(null, STDOUT_FILENO);
+        if (said[1] >= 0) dup2(said[1], STDERR_FILENO);
         execv(program.c_str(), const_cast<char* const*>(argv.data()));
         _exit(127);
     }
+    if (said[1] >= 0) ::close(said[1]);
     // asnd daemonizes: this process exits once the daemon listens.
     int status = 0;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    std::string told;
+    if (said[0] >= 0) {
+        fcntl(said[0], F_SETFL, O_NONBLOCK);  // never wait here for a daemon that keeps it
+        char buf[512];
+        for (ssize_t n; (n = read(said[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR);)
+            if (n > 0) told.append(buf, static_cast<std::size_t>(n));
+        ::close(said[0]);
+        while (!told.empty() && (told.back() == '\n' || told.back() == ' ')) told.pop_back();
     }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         std::string command;
         for (const char* a : argv)
             if (a != nullptr) command += (command.empty() ? "" : " ") + std::string(a);
         why = "the daemon " + command + " failed to start (exit status " +
-              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) + ")";
+              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) +
+              (told.empty() ? "" : ": " + told) + ")";
         return false;
     }
     return true;

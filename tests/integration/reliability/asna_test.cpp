@@ -322,6 +322,46 @@ puts "steps [ASNA-send $u {ASNR-spread-for 1}]"
   if (daemon_pid > 0) kill(daemon_pid, SIGTERM);
 }
 
+TEST_CASE("several asna started at once on a free address share the daemon one of them starts") {
+  rel::TempDir run;
+  const std::uint16_t port = free_port();
+  EnvVar daemon("ASN_DAEMON", daemon_address(port).c_str());
+  EnvVar logs("ASN_LOG_DIR", (run / "logs").c_str());
+  const std::string script = run.write("script.tcl", kPrelude + R"(
+set s [ASNA-become-sensor {*}$at crowd p[lindex $argv 0] T]
+puts "registered [lindex $argv 0]"
+)");
+  std::vector<std::unique_ptr<ChildProcess>> ps;
+  for (int i = 0; i < 4; ++i)
+    ps.push_back(std::make_unique<ChildProcess>(std::vector<std::string>{rel::bin("asna"), script, std::to_string(i)},
+                                                run / ("asna" + std::to_string(i) + ".err")));
+  for (int i = 0; i < 4; ++i) {
+    INFO(run.slurp("asna" + std::to_string(i) + ".err"));
+    CHECK(ps[i]->read_line() == "registered " + std::to_string(i));
+    CHECK(ps[i]->wait() == 0);
+  }
+  const int daemon_pid = pid_with_command_line({"--listen", daemon_address(port)});
+  REQUIRE(daemon_pid > 0);
+  const int reg = registry_pid(port, "crowd");
+  CHECK(reg > 0);
+  if (reg > 0) kill(reg, SIGTERM);
+  kill(daemon_pid, SIGTERM);
+}
+
+TEST_CASE("a daemon asna cannot start: its reason is in the error") {
+  rel::TempDir run;
+  EnvVar logs("ASN_LOG_DIR", (run / "logs").c_str());
+  EnvVar s("ASN_SECRET_FILE", nullptr);
+  // asnd refuses to listen beyond loopback without a secret; asna's error says so.
+  auto p = asna(run, R"(
+if {[catch {ASNA-become-unregistered-agent 0.0.0.0 )" + std::to_string(free_port()) + R"( dude} e]} { puts $e }
+)");
+  const std::string e = p->read_line();
+  CHECK_THAT(e, Catch::Contains("failed to start (exit status 2: asnd: "));
+  CHECK_THAT(e, Catch::Contains("--secret-file"));
+  CHECK(p->wait() == 0);
+}
+
 TEST_CASE("asna run through a symlink starts the asnd beside its real executable") {
   // A user who links asna onto PATH: asnd is beside the file the link points to, not the link.
   rel::TempDir run;

@@ -52,10 +52,22 @@ void tick(Agent& a, Link& link, const appcom::Frame& f, long step) {
 
 }  // namespace
 
+void unregister_tag(Link& link, std::uint32_t tag) {
+    appcom::Frame f;
+    f.source = tag;
+    f.payload = "ASNR-unregister";
+    std::string why;
+    link.request_async(f, [](const appcom::Frame*, const std::string&) {}, why);  // a lost link reports itself
+}
+
 void handle_agent_message(Manager& m, Agent* a, Link& link, const appcom::Frame& f) {
     if (a == nullptr) {
-        return refuse(link, f, "no agent with tag " + std::to_string(f.destination) + " for \"" +
-                                   f.payload.substr(0, 80) + "\"");
+        // Killed here, or registered by a request asna gave up waiting for: the registry is
+        // told the agent is gone (its ASNA-amputated answer needs nothing more).
+        if (f.payload.rfind("ASNA-amputated", 0) == 0) return;
+        refuse(link, f, "no agent with tag " + std::to_string(f.destination) + " for \"" +
+                            f.payload.substr(0, 80) + "\"");
+        return unregister_tag(link, f.destination);
     }
     Tcl_Obj* msg = Tcl_NewStringObj(f.payload.c_str(), static_cast<int>(f.payload.size()));
     Tcl_IncrRefCount(msg);

@@ -1,6 +1,5 @@
 // ASNA-kill handle: the agent is gone. Its registry connection closes when no other agent uses
-// it (the registry then amputates at once); otherwise the agent just falls silent, and the
-// registry amputates it when it stops answering pings.
+// it; otherwise the agent unregisters. Either way the registry amputates it at once.
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "manager.hpp"
@@ -16,10 +15,15 @@ int kill_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
     Agent* a = m.find(interp, objv[1]);
     if (a == nullptr) return TCL_ERROR;
     auto link = a->link;
+    const std::uint32_t tag = a->tag;
     m.retire(*a, "killed by ASNA-kill");
     bool shared = false;
     for (const Agent* other : m.live()) shared = shared || other->link == link;
-    if (!shared) link->close("its last agent was killed");
+    if (!shared) {
+        link->close("its last agent was killed");
+    } else if (!link->closed()) {
+        unregister_tag(*link, tag);
+    }
     Tcl_ResetResult(interp);
     return TCL_OK;
 }

@@ -106,5 +106,7 @@ private:
 
 // Registry messages to an agent (agent_messages.cpp): the fixed set, nothing else runs.
 void handle_agent_message(Manager& m, Agent* a, Link& link, const appcom::Frame& f);
+// Tells the registry that the agent with this tag is gone (ASNR-unregister), answer unawaited.
+void unregister_tag(Link& link, std::uint32_t tag);
 
 }  // namespace asna

@@ -72,6 +72,18 @@ int AmputateCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
   return cmd_result(interp, "ok");
 }
 
+// An agent leaving on its own while its connection stays (asna's ASNA-kill
+// of one of several agents on a connection): amputated at once.
+int UnregisterCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Registry& reg = reg_of(cd);
+  if (objc != 1) {
+    Tcl_WrongNumArgs(interp, 1, objv, "");
+    return TCL_ERROR;
+  }
+  reg.amputate_agent(reg.caller().agent, "unregistered by its agent");
+  return cmd_result(interp, "ok");
+}
+
 int DisableCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Registry& reg = reg_of(cd);
   if (objc != 2) {

@@ -36,6 +36,7 @@ const CommandDef kCommands[] = {
     {"ASNR-stop-spreading", StopSpreadingCmd, C | X},
     {"ASNR-subscribe-ticks", SubscribeTicksCmd, Agents},
     {"ASNR-unsubscribe-ticks", UnsubscribeTicksCmd, Agents},
+    {"ASNR-unregister", UnregisterCmd, Agents},
     {"ASNR-set", SetCmd, C | X},
     {"ASNR-get", GetCmd, C | X},
     {"ASNR-add-follower", AddFollowerCmd, C | X},

@@ -27,8 +27,9 @@ Tcl_ObjCmdProc SpreadForCmd, StartSpreadingCmd, StopSpreadingCmd, SubscribeTicks
     UnsubscribeTicksCmd;
 // cmd_params.cpp
 Tcl_ObjCmdProc SetCmd, GetCmd, AddFollowerCmd, SetWeightCmd;
-// cmd_agents.cpp: show, disable/enable/amputate, list
+// cmd_agents.cpp: show, disable/enable/amputate, unregister, list
 Tcl_ObjCmdProc ShowAgentCmd, ShowNetworkCmd, AmputateCmd, DisableCmd, EnableCmd, ListAgentsCmd;
+Tcl_ObjCmdProc UnregisterCmd;
 // cmd_daemon.cpp
 Tcl_ObjCmdProc InfoCmd, ShutdownCmd;
 

@@ -201,6 +201,26 @@ TEST_CASE("ASNA-kill and ASNA-disable: the registry sees a dead or silent agent"
     CHECK_THAT(s.error("ASNA-send $u {ASNR-get step}"), Catch::Contains("killed by ASNA-kill"));
 }
 
+TEST_CASE("ASNA-kill of one of several agents on a connection: the registry amputates it at once") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " crowd]");
+  s.eval(std::string("set v [ASNA-become-sensor ") + kAt + " crowd door-is-open T]");
+  s.eval(std::string("set k [ASNA-become-skill ") + kAt + " crowd open-door {{door-is-open F}} {{door-is-open T}}]");
+  CHECK(s.eval("llength [ASNA-send $u ASNR-list-agents]") == "3");
+  s.eval("ASNA-kill $k");
+  s.eval("ASNA-kill $v");
+  // No check needed to find them gone (a control agent's commands may be handled first).
+  s.wait_for("[llength [ASNA-send $u ASNR-list-agents]] == 1");
+  CHECK(s.eval("ASNA-send $u ASNR-list-agents") == "{control {} 1 0}");
+  const std::string log = d.log("crowd.log");
+  CHECK_THAT(log, Catch::Contains("amputating agent <open-door>: unregistered by its agent"));
+  CHECK_THAT(log, Catch::Contains("amputating agent <door-is-open>: unregistered by its agent"));
+  // The sensor's proposition is unmeasured again: a new sensor may take it.
+  CHECK_THAT(s.eval(std::string("ASNA-become-sensor ") + kAt + " crowd door-is-open F"), Catch::StartsWith("agent"));
+}
+
 TEST_CASE("A daemon asked for a bad registry name: the daemon's reason in the error") {
     Daemons d;
     EnvVar daemon("ASN_DAEMON", d.address().c_str());

@@ -46,12 +46,21 @@ void watch(int fd) {
     }
 }
 
-int on_async(ClientData, Tcl_Interp*, int code) {
+void cancel(Tcl_Interp* interp) {
+    Tcl_Obj* message = Tcl_NewStringObj("interrupted", -1);
+    Tcl_IncrRefCount(message);
+    Tcl_CancelEval(interp, message, nullptr, TCL_CANCEL_UNWIND);  // releases message
+}
+
+// Tcl gives the interpreter that is evaluating, or none when it is only waiting for events
+// (the console idle at its prompt). Code that runs outside a console command, a timer's
+// script or a skill's body started by a registry message, is cancelled too: it may be the
+// very loop that keeps the console from reading the next line.
+int on_async(ClientData, Tcl_Interp* busy, int code) {
     ++g_count;
-    if (g_running > 0) {
-        Tcl_Obj* message = Tcl_NewStringObj("interrupted", -1);
-        Tcl_IncrRefCount(message);
-        Tcl_CancelEval(g_interp, message, nullptr, TCL_CANCEL_UNWIND);  // releases message
+    if (g_running > 0 || busy != nullptr) {
+        cancel(g_interp);
+        if (busy != nullptr && busy != g_interp) cancel(busy);
     } else if (idle_action()) {
         idle_action()();
     }

@@ -14,8 +14,6 @@
 namespace asna {
 namespace {
 
-constexpr std::chrono::milliseconds kRegisterTimeout{15000};
-
 struct Options {
     std::string init;
     std::string body;
@@ -71,7 +69,7 @@ int become(Manager& m, Tcl_Interp* interp, Tcl_Obj* const objv[], Role role,
     Tcl_Obj* registration = Tcl_NewStringObj(registration_command(a).c_str(), -1);
     Tcl_IncrRefCount(registration);
     // Lost in flight, the registration is sent again with the agent's others.
-    code = agent_request(interp, a, registration, kRegisterTimeout, AfterLoss::replayed);
+    code = agent_request(interp, a, registration, kAnswerTimeout, AfterLoss::replayed);
     Tcl_DecrRefCount(registration);
     if (code != TCL_OK) {
         const std::string why = Tcl_GetStringResult(interp);
@@ -88,7 +86,7 @@ int finish(Tcl_Interp* interp, Agent& a, const Options& o) {
     if (!a.on_tick.empty()) {
         Tcl_Obj* sub = Tcl_NewStringObj("ASNR-subscribe-ticks", -1);
         Tcl_IncrRefCount(sub);
-        const int code = agent_request(interp, a, sub, kRegisterTimeout, AfterLoss::replayed);
+        const int code = agent_request(interp, a, sub, kAnswerTimeout, AfterLoss::replayed);
         Tcl_DecrRefCount(sub);
         if (code != TCL_OK) {
             return fail(interp, a.handle + " registered, but subscribing to ticks failed: " +

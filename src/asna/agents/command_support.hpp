@@ -37,6 +37,10 @@ enum class AfterLoss { fail, resend, replayed };
 // answer (no timeout if none). TCL_OK with the answer as interp's result; TCL_ERROR when the
 // registry refused it (the result names the registry and its reason), the connection is gone,
 // or the wait ended.
+// How long a registry has to answer a registration, a sensor's new value or a completion
+// (commands it answers at once); ASNA-send waits as long as its command takes.
+inline constexpr std::chrono::milliseconds kAnswerTimeout{15000};
+
 int agent_request(Tcl_Interp* interp, Agent& a, Tcl_Obj* command,
                   std::optional<std::chrono::milliseconds> timeout = std::nullopt,
                   AfterLoss after = AfterLoss::fail);

@@ -1,12 +1,36 @@
 // ASNA-send handle command: one registry-side command through an agent; the registry's answer
 // is the result (ASNR-spread-for n answers once the n steps have run). While the agent's
 // registry is being reached again, it waits for it.
+#include <cstdio>
+#include <string_view>
+
+#include "appcom/frame.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "manager.hpp"
 #include "sent_commands.hpp"
 
 namespace asna {
+namespace {
+
+// Ctrl-C on ASNA-send $u {ASNR-spread-for n} ends the wait; the user wants the steps to stop
+// too, not to go on unseen.
+void stop_steps(Agent& a, Tcl_Obj* command) {
+    Tcl_Obj** w = nullptr;
+    int n = 0;
+    if (Tcl_ListObjGetElements(nullptr, command, &n, &w) != TCL_OK || n != 2 ||
+        std::string_view(Tcl_GetString(w[0])) != "ASNR-spread-for" || !a.link || a.link->closed())
+        return;
+    appcom::Frame f;
+    f.source = a.tag;
+    f.payload = "ASNR-stop-spreading";
+    std::string why;
+    a.link->request_async(f, [](const appcom::Frame*, const std::string&) {}, why);
+    std::fprintf(stderr, "asna: interrupted: %s asked registry %s to stop spreading\n", a.handle.c_str(),
+                 a.registry.c_str());
+}
+
+}  // namespace
 
 int send_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
     if (objc != 3) {
@@ -21,6 +45,7 @@ int send_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
     Tcl_IncrRefCount(command);
     const int code = agent_request(interp, *a, command);
     if (code == TCL_OK) note_sent(m, *a, command);
+    if (code != TCL_OK && std::string_view(Tcl_GetStringResult(interp)) == "interrupted") stop_steps(*a, command);
     Tcl_DecrRefCount(command);
     return code;
 }

@@ -22,7 +22,7 @@ int set_sensor_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const
     Tcl_Obj* cmd = Tcl_NewListObj(2, words);
     Tcl_IncrRefCount(cmd);
     // Setting a value twice does no harm: lost in flight, it is sent again.
-    const int code = agent_request(interp, *a, cmd, std::nullopt, AfterLoss::resend);
+    const int code = agent_request(interp, *a, cmd, kAnswerTimeout, AfterLoss::resend);
     Tcl_DecrRefCount(cmd);
     if (code != TCL_OK) return code;
     a->value = value;

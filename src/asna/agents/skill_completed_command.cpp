@@ -31,7 +31,7 @@ int skill_completed_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* 
                          Tcl_NewStringObj(a->skill.c_str(), -1)};
     Tcl_Obj* cmd = Tcl_NewListObj(2, words);
     Tcl_IncrRefCount(cmd);
-    const int code = agent_request(interp, *a, cmd, std::nullopt, AfterLoss::replayed);
+    const int code = agent_request(interp, *a, cmd, kAnswerTimeout, AfterLoss::replayed);
     Tcl_DecrRefCount(cmd);
     if (code != TCL_OK) return code;
     a->executing = false;

@@ -45,7 +45,7 @@ TEST_CASE("The console completes agent handles and propositions") {
     CHECK(asna.wait_exit() == 0);
 }
 
-TEST_CASE("Ctrl-C during a long ASNA-send returns to the prompt with asna and its agents alive") {
+TEST_CASE("Ctrl-C during a long ASNA-send returns to the prompt with asna and its agents alive, the steps stopped") {
     Daemons d;
     TempDir home;
     PtySession asna = console(d, home);
@@ -59,13 +59,17 @@ TEST_CASE("Ctrl-C during a long ASNA-send returns to the prompt with asna and it
     asna.send("ASNA-send $u {ASNR-spread-for 10000}\r");
     asna.expect("ASNA-send $u {ASNR-spread-for 10000}\r\n");
     asna.send("\x03");
+    asna.expect("asna: interrupted: agent1 asked registry slow to stop spreading");
     asna.expect("interrupted");
     asna.expect("asna> ");
     asna.send("expr {1+1}\r");
     asna.expect("2\r\n");
     asna.expect("asna> ");
-    // The agent still talks to its registry, which is still spreading.
-    asna.send("ASNA-send $u {ASNR-stop-spreading}; ASNA-send $u {ASNR-get rate}\r");
+    // The agent still talks to its registry, which stopped the steps the interrupted command asked for.
+    asna.send("set a [ASNA-send $u {ASNR-get step}]; after 1200; expr {[ASNA-send $u {ASNR-get step}] - $a}\r");
+    asna.expect("\r\n0\r\n");
+    asna.expect("asna> ");
+    asna.send("ASNA-send $u {ASNR-get rate}\r");
     asna.expect("2\r\n");
     asna.expect("asna> ");
     asna.send("exit\r");

@@ -277,3 +277,18 @@ TEST_CASE("Ctrl-C during the -i FILE script returns to a working console") {
     asna.expect("\r\n2\r\n");
     quit(asna);
 }
+
+TEST_CASE("Ctrl-C stops a timer's endless script while the console sits at its prompt") {
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("after 100 {puts spinning; while 1 {}}\r");
+  asna.expect(kPrompt);
+  asna.expect("spinning\r\n");
+  asna.send(kCtrlC);
+  asna.expect("interrupted");
+  // The console reads and evaluates again.
+  asna.send("expr 1+1\r");
+  asna.expect("2\r\n");
+  quit(asna);
+}

@@ -1,6 +1,8 @@
 #include "sent_commands.hpp"
 
+#include <cstring>
 #include <string>
+#include <vector>
 
 namespace asna {
 namespace {
@@ -51,10 +53,10 @@ Setting setting_of(const std::string& what, Tcl_Obj* const w[], int n) {
 
 }  // namespace
 
-void note_sent(Manager& m, Agent& from, Tcl_Obj* command) {
-    Tcl_Obj** w = nullptr;
-    int n = 0;
-    if (Tcl_ListObjGetElements(nullptr, command, &n, &w) != TCL_OK || n == 0) return;
+namespace {
+
+// One command of what was sent, its words already known.
+void note_command(Manager& m, Agent& from, Tcl_Obj* const w[], int n, const std::string& text) {
     const std::string what = Tcl_GetString(w[0]);
     std::string p;
     std::string v;
@@ -75,7 +77,38 @@ void note_sent(Manager& m, Agent& from, Tcl_Obj* command) {
         from.ticks = false;
     } else if (const Setting s = setting_of(what, w, n); !s.key.empty()) {
         // As it was written: the registry evaluates it again as it did the first time.
-        m.remember_setting(from, s.key, s.undo ? std::string() : std::string(Tcl_GetString(command)));
+        m.remember_setting(from, s.key, s.undo ? std::string() : text);
+    }
+}
+
+}  // namespace
+
+// The script is split into commands as Tcl would; a command whose words are all literal is
+// noted, one with a substitution is not (what it did was the registry's evaluation).
+void note_sent(Manager& m, Agent& from, Tcl_Obj* script) {
+    int size = 0;
+    const char* p = Tcl_GetStringFromObj(script, &size);
+    const char* end = p + size;
+    while (p < end) {
+        Tcl_Parse parse;
+        if (Tcl_ParseCommand(nullptr, p, static_cast<int>(end - p), 0, &parse) != TCL_OK) return;
+        std::vector<Tcl_Obj*> words;
+        bool literal = true;
+        const Tcl_Token* t = parse.tokenPtr;
+        for (int i = 0; i < parse.numWords && literal; ++i, t += t->numComponents + 1) {
+            literal = t->type == TCL_TOKEN_SIMPLE_WORD;
+            if (!literal) break;
+            words.push_back(Tcl_NewStringObj(t[1].start, t[1].size));
+            Tcl_IncrRefCount(words.back());
+        }
+        if (literal && !words.empty()) {
+            std::string text(parse.commandStart, static_cast<std::size_t>(parse.commandSize));
+            while (!text.empty() && std::strchr(" \t\r\n;", text.back()) != nullptr) text.pop_back();
+            note_command(m, from, words.data(), static_cast<int>(words.size()), text);
+        }
+        for (Tcl_Obj* o : words) Tcl_DecrRefCount(o);
+        p = parse.commandStart + parse.commandSize;
+        Tcl_FreeParse(&parse);
     }
 }
 

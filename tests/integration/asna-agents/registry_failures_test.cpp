@@ -76,13 +76,14 @@ TEST_CASE("A registry killed with SIGKILL: its agents are registered again, as t
            " -body {main [list lappend ::ran $step]}]");
     // The values the registry has now differ from the registered ones.
     s.eval("ASNA-set-sensor $v F");
-    s.eval("ASNA-send $u {ASNR-update-sensor-value {window-is-open T}}");
+    // A script of several commands is noted command by command.
+    s.eval("ASNA-send $u {ASNR-get step; ASNR-update-sensor-value {window-is-open T}}");
     // The skill runs, and has not reported completion when its registry dies.
     s.eval("ASNA-send $u {ASNR-set theta 1}");
     // Settings made through ASNA-send: the last of each is what a new registry is given.
     s.eval("ASNA-send $u {ASNR-set gamma 30}");
     s.eval("ASNA-send $u {ASNR-set-weight skill open-door 2}");
-    s.eval("ASNA-send $u {ASNR-set gamma 25}");
+    s.eval("ASNA-send $u {ASNR-set gamma 25\n# the last word\n}");
     s.eval("ASNA-send $u {ASNR-disable open-door}");
     s.eval("ASNA-send $u {ASNR-enable open-door}");
     REQUIRE(s.eval("ASNA-send $u {ASNR-spread-for 1}") == "1");

@@ -1,5 +1,6 @@
 // ASNA-history ?handle?: every message sent and received (the last 10,000), oldest first, as
-// {time dir handle text} records; with a handle, only that agent's.
+// {time dir handle text} records; with a handle (an agent's, live or gone, or - for asna
+// itself), only that one's.
 #include <cstdio>
 
 #include "command_support.hpp"
@@ -14,6 +15,9 @@ int history_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const ob
         return TCL_ERROR;
     }
     const std::string only = objc == 2 ? Tcl_GetString(objv[1]) : "";
+    // "-" is asna itself; any other name must be an agent's, live or gone.
+    if (!only.empty() && only != "-" && static_cast<Manager*>(data)->any(interp, objv[1]) == nullptr)
+        return TCL_ERROR;
     Tcl_Obj* out = Tcl_NewListObj(0, nullptr);
     for (const MessageRecord& r : static_cast<Manager*>(data)->history().records()) {
         if (!only.empty() && r.handle != only) continue;

@@ -171,7 +171,7 @@ void Manager::remember_setting(const Agent& from, const std::string& key, const 
     }
 }
 
-Agent* Manager::find(Tcl_Interp* interp, Tcl_Obj* handle) {
+Agent* Manager::any(Tcl_Interp* interp, Tcl_Obj* handle) {
     const std::string h = Tcl_GetString(handle);
     // Handles are "agentN": look N up rather than comparing every handle.
     unsigned n = 0;
@@ -179,15 +179,17 @@ Agent* Manager::find(Tcl_Interp* interp, Tcl_Obj* handle) {
                           h.find_first_not_of("0123456789", 5) == std::string::npos;
     if (numbered) n = static_cast<unsigned>(std::stoul(h.substr(5)));
     auto it = numbered ? agents_.find(n) : agents_.end();
-    if (it != agents_.end() && it->second->handle == h) {
-        Agent& a = *it->second;
-        if (a.gone.empty()) return &a;
-        gone_error(interp, a);
-        return nullptr;
-    }
+    if (it != agents_.end() && it->second->handle == h) return it->second.get();
     const std::string m = "no agent named \"" + h + "\" (ASNA-agents lists them)";
     Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
     Tcl_SetErrorCode(interp, "ASNA", "UNKNOWN", h.c_str(), nullptr);
+    return nullptr;
+}
+
+Agent* Manager::find(Tcl_Interp* interp, Tcl_Obj* handle) {
+    Agent* a = any(interp, handle);
+    if (a == nullptr || a->gone.empty()) return a;
+    gone_error(interp, *a);
     return nullptr;
 }
 

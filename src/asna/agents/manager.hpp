@@ -48,6 +48,8 @@ public:
 
     // The live agent named by handle, or nullptr with a message in interp's result.
     Agent* find(Tcl_Interp* interp, Tcl_Obj* handle);
+    // The same, gone agents included (their history stays).
+    Agent* any(Tcl_Interp* interp, Tcl_Obj* handle);
     std::vector<const Agent*> live() const;
     // The live agents on link, oldest first.
     std::vector<Agent*> on_link(const Link* link);

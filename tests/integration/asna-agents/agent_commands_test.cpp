@@ -22,6 +22,8 @@ TEST_CASE("ASNA- commands check their arguments") {
     CHECK(s.error("ASNA-kill") == "wrong # args: should be \"ASNA-kill handle\"");
     CHECK(s.error("ASNA-agents x") == "wrong # args: should be \"ASNA-agents ?-long?\"");
     CHECK(s.error("ASNA-history a b") == "wrong # args: should be \"ASNA-history ?handle?\"");
+    CHECK(s.error("ASNA-history nosuch") == "no agent named \"nosuch\" (ASNA-agents lists them)");
+    CHECK(s.eval("ASNA-history -") == "");
 }
 
 TEST_CASE("ASNA- commands name what was wrong") {

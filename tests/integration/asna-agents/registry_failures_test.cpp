@@ -212,6 +212,8 @@ TEST_CASE("ASNA-kill of one of several agents on a connection: the registry ampu
   CHECK(s.eval("llength [ASNA-send $u ASNR-list-agents]") == "3");
   s.eval("ASNA-kill $k");
   s.eval("ASNA-kill $v");
+  // A killed agent's history stays.
+  CHECK_THAT(s.eval("ASNA-history $k"), Catch::Contains("sent agent3 {ASNR-register-skill open-door"));
   // No check needed to find them gone (a control agent's commands may be handled first).
   s.wait_for("[llength [ASNA-send $u ASNR-list-agents]] == 1");
   CHECK(s.eval("ASNA-send $u ASNR-list-agents") == "{control {} 1 0}");

@@ -137,9 +137,17 @@ int become_skill_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* con
                          "?-body script? ?-max-invocations n? ?-init script?");
         return TCL_ERROR;
     }
-    // The delete list is optional; options come in pairs, so an odd count of words after the
-    // add list means the first of them is the delete list.
-    const int first_option = (objc - 7) % 2 == 1 ? 8 : 7;
+    // The delete list is optional: the options begin at the first word after the add list that
+    // looks like one (a dash and no space; a list of one bare pair "-p v" has a space).
+    int first_option = 7;
+    if (first_option < objc) {
+        const std::string w = Tcl_GetString(objv[7]);
+        if (w.empty() || w[0] != '-' || w.find_first_of(" \t\n") != std::string::npos) first_option = 8;
+    }
+    if (first_option < objc && Tcl_GetString(objv[first_option])[0] != '-') {
+        return fail(interp, std::string("unexpected \"") + Tcl_GetString(objv[first_option]) +
+                                "\" after the condition, add and delete lists: options are -body, -max-invocations, -init");
+    }
     Options o;
     if (parse_options(interp, first_option, objc, objv, "-body -max-invocations -init", o) != TCL_OK) {
         return TCL_ERROR;

@@ -36,6 +36,11 @@ TEST_CASE("ASNA- commands name what was wrong") {
     CHECK(s.error("ASNA-become-sensor h 9500 r p T -bogus 1") == "bad option \"-bogus\": must be one of -init");
     CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T}} {} -max-invocations 0") ==
           "bad -max-invocations \"0\": expected a positive integer");
+    CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T}} {{d F}} -max-invocations") ==
+          "option \"-max-invocations\" needs a value");
+    CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T}} -init") == "option \"-init\" needs a value");
+    CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T}} {{d F}} {{e F}}") ==
+          "unexpected \"{e F}\" after the condition, add and delete lists: options are -body, -max-invocations, -init");
     CHECK(s.error("ASNA-become-skill h 9500 r s {{a T} {b}} {{b T}}") ==
           "malformed condition list \"{a T} {b}\": expected a list of {proposition value} pairs");
     CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T} c}") ==

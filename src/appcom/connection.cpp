@@ -70,7 +70,7 @@ std::error_code Connection::queue(const Frame& f) {
   if (f.payload.size() > max_payload()) {
     detail_ = std::to_string(f.payload.size()) + " > " + std::to_string(max_payload()) +
               " bytes (not sent)";
-    return errc::data_too_large;
+    return errc::send_too_large;
   }
   std::size_t size = kHeaderSize + f.payload.size();
   if (queued() + size > output_limit_)

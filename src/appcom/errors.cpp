@@ -33,6 +33,7 @@ class Category : public std::error_category {
       case errc::flush_timeout: return "flush timeout";
       case errc::output_buffer_full: return "output buffer full";
       case errc::bad_endpoint: return "bad endpoint";
+      case errc::send_too_large: return "send too large";
     }
     return "unknown appcom error " + std::to_string(code);
   }
@@ -70,6 +71,7 @@ Wording wording(errc e) {
     case errc::flush_timeout: return {"output to", " not drained in time"};
     case errc::output_buffer_full: return {"output to", " over the buffer limit (peer not reading)"};
     case errc::bad_endpoint: return {"bad address", ""};
+    case errc::send_too_large: return {"frame to", " too large"};
   }
   return {"error with", ""};
 }

@@ -278,7 +278,7 @@ void Server::reply(std::uint64_t id, const Frame& request, const std::string& te
     r.flags |= appcom::kString;
   }
   std::error_code ec = it->second.conn->send(r);
-  if (ec && ec != appcom::errc::data_too_large) {
+  if (ec && ec != appcom::errc::send_too_large) {
     it->second.broken = true;
     it->second.why = it->second.conn->describe(ec);
   }

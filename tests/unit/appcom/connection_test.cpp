@@ -126,9 +126,9 @@ TEST_CASE("connection: a payload above the maximum is refused before sending") {
   auto lb = make_loopback();
   lb.client->set_max_payload(100);
   auto ec = lb.client->send(text(std::string(101, 'x')));
-  REQUIRE(ec == errc::data_too_large);
+  REQUIRE(ec == errc::send_too_large);
   REQUIRE(!lb.client->closed());
-  REQUIRE(lb.client->describe(ec).find("101 > 100 bytes") != std::string::npos);
+  REQUIRE(lb.client->describe(ec) == "appcom: frame to " + lb.client->peer() + " too large: 101 > 100 bytes (not sent)");
   REQUIRE(!lb.client->send(text(std::string(100, 'x'))));
 }
 

@@ -33,6 +33,7 @@ enum class errc {
   flush_timeout = 22,      // output not drained within the caller's timeout
   output_buffer_full = 23, // the peer stopped reading: queued output hit the limit
   bad_endpoint = 24,       // a "host:port" string that does not parse
+  send_too_large = 25,     // a frame to send above the peer's maximum: refused, not sent
 };
 
 const std::error_category& appcom_category() noexcept;

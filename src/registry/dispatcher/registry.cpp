@@ -1,7 +1,10 @@
 #include "asn/dispatcher/registry.hpp"
 #include "asn/dispatcher/pv_list.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <tcl.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -41,8 +44,30 @@ Registry::~Registry() {
 
 // Opens one log file for writing (truncated); in a server, with its own
 // 64 KiB buffer.
+namespace {
+
+// Whether another process holds the lock a registry keeps on its trace. Two
+// registries of one name writing one folder (one spawned in place of another
+// that hung and then woke up, or one started by hand beside it) would write
+// into, rename and truncate each other's logs.
+bool locked_by_another(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool taken = flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);
+  return taken;
+}
+
+bool ends_with(const std::string& s, std::string_view end) {
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+}  // namespace
+
 std::FILE* Registry::open_log_file(const std::string& path, std::vector<char>& buf) {
   std::FILE* f = std::fopen(path.c_str(), "w");
+  // Held while the file is open (and let go when the process dies, even by SIGKILL).
+  if (f && ends_with(path, ".jsonl")) flock(fileno(f), LOCK_EX | LOCK_NB);
   if (f && !script_mode()) {
     // The server flushes before every message it sends and at the end of
     // every turn of its loop (flush_logs), so whoever hears from the
@@ -92,6 +117,11 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
     return false;
   }
   log_base_ = (std::filesystem::path(dir) / name_).string();
+  if (locked_by_another(log_base_ + ".jsonl")) {
+    err = "another registry " + name_ + " is running and writing its logs in " + dir +
+          " (" + log_base_ + ".jsonl): two must not share them";
+    return false;
+  }
   // A script is an experiment run again and again: its logs are its output,
   // overwritten. A served registry may follow one that crashed: keep its logs.
   if (!script_mode()) {
@@ -127,6 +157,10 @@ std::vector<std::string> Registry::log_paths() const {
 
 std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
   const std::string path = log_base_ + (jsonl ? ".jsonl" : ".log");
+  if (locked_by_another(log_base_ + ".jsonl")) {
+    why = "another registry " + name_ + " writes it now (this one was replaced)";
+    return nullptr;
+  }
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
   std::vector<char> buf;

@@ -512,3 +512,44 @@ TEST_CASE("an ASNA-execute answered with an error, or not in time, ends that exe
   REQUIRE(answering_until("skill <s> has responded again", "marking it enabled", 2));
   CHECK(c.request(1, "ASNR-show-agent s").text.find("disabled") != std::string::npos);
 }
+
+TEST_CASE("a second registry of one name in one log folder refuses to start, and leaves the first one's logs alone") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-spread-for 2").text == "2");
+  const std::string before = reg.dir.slurp("logs/dude.jsonl");
+  std::string err;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--name", "dude", "--listen", "127.0.0.1:0", "--log-dir",
+                                      reg.dir / "logs"},
+                                     &err) == 1);
+  CHECK_THAT(err, Catch::Contains("another registry dude is running and writing its logs in "));
+  const std::string script = reg.dir.file("dude.tcl", "ASNR-register-sensor a T\n");
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", reg.dir / "logs"}, &err) == 1);
+  CHECK_THAT(err, Catch::Contains("two must not share them"));
+  // The running registry's logs were neither renamed nor overwritten.
+  CHECK_FALSE(std::filesystem::exists(reg.dir / "logs/dude.jsonl.1"));
+  REQUIRE(c.request(1, "ASNR-spread-for 1").text == "3");
+  const std::string after = reg.dir.slurp("logs/dude.jsonl");
+  CHECK(after.rfind(before, 0) == 0);
+  CHECK(after.find("\"type\":\"step\",\"step\":3,") != std::string::npos);
+}
+
+TEST_CASE("a registry whose logs another registry of its name took over does not write into them") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-interval 0.05").ok);
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  // Its logs moved away, and a second registry of the name starts in their place.
+  std::filesystem::rename(reg.dir / "logs/dude.jsonl", reg.dir / "logs/moved.jsonl");
+  std::filesystem::rename(reg.dir / "logs/dude.log", reg.dir / "logs/moved.log");
+  ChildProcess other({asnr_bin(), "--name", "dude", "--listen", "127.0.0.1:0", "--log-dir", reg.dir / "logs"});
+  other.wait_for_port();
+  REQUIRE(log_gets(reg.dir, "asnr.log", "another registry dude writes it now (this one was replaced)"));
+  REQUIRE(c.request(1, "ASNR-spread-for 2").text == "3");
+  c.pump(std::chrono::milliseconds(200));
+  // The second registry's logs hold nothing of the first one's run.
+  CHECK(reg.dir.slurp("logs/dude.jsonl").find("\"type\":\"step\"") == std::string::npos);
+  CHECK(reg.dir.slurp("logs/dude.log").find("Time Step") == std::string::npos);
+}

@@ -7,6 +7,7 @@
 
 #include "appcom/log.hpp"
 #include "appcom/text_file.hpp"
+#include "asn/dispatcher/log_watch.hpp"
 #include "asn/dispatcher/registry.hpp"
 
 namespace asn::reg {
@@ -44,6 +45,19 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     std::fprintf(err, "asnr: %s\n", why.c_str());
     return 1;
   }
+  // Logs that cannot be written (a full disk) are reported once each, and fail the run.
+  LogWatch watch;
+  const std::vector<std::string> paths = reg.log_paths();
+  watch.add(paths[0], reg.text_file(), nullptr);
+  watch.add(paths[1], reg.jsonl_file(), nullptr);
+  bool logs_lost = false;
+  auto check_logs = [&] {
+    for (const LogWatch::Finding& f : watch.check(reg.steps())) {
+      if (!f.fault) continue;
+      std::fprintf(err, "asnr: %s\n", f.text.c_str());
+      logs_lost = true;
+    }
+  };
   // Only for Tcl_ParseCommand's error messages; nothing is evaluated in it.
   Tcl_Interp* parser = Tcl_CreateInterp();
   int status = 0;
@@ -91,6 +105,7 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     }
     p = parse.commandStart + parse.commandSize;
     Tcl_FreeParse(&parse);
+    check_logs();
     if (reg.stopping()) {
       std::fprintf(err, "%s:%d: stopped by a signal at step %llu; the logs hold the run until then\n",
                    opt.file.c_str(), line, static_cast<unsigned long long>(reg.steps()));
@@ -100,7 +115,8 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     if (status != 0 && !opt.keep_going) break;
   }
   Tcl_DeleteInterp(parser);
-  return status;
+  check_logs();
+  return logs_lost ? 1 : status;
 }
 
 }  // namespace asn::reg

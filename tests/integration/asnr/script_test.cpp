@@ -325,3 +325,21 @@ TEST_CASE("a command that cannot be parsed is named by the line it starts on, pa
   CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 1);
   CHECK_THAT(err, Catch::Contains("brace.tcl:6: missing close-brace"));
 }
+
+TEST_CASE("a script whose logs cannot be written says so, once a log, and exits 1") {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "logs");
+  // Logs on a full disk: every write fails with ENOSPC.
+  std::filesystem::create_symlink("/dev/full", dir / "logs/full.jsonl");
+  std::filesystem::create_symlink("/dev/full", dir / "logs/full.log");
+  std::string script = dir.file("full.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-skill s {{a T}} {}\n"
+                                "ASNR-spread-for 300\n");
+  std::string err, out;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 1);
+  CHECK(out == "300\n");  // the run itself went through
+  CHECK_THAT(err, Catch::Contains("full.log: No space left on device"));
+  CHECK_THAT(err, Catch::Contains("full.jsonl: No space left on device"));
+  CHECK(std::count(err.begin(), err.end(), '\n') == 2);
+}

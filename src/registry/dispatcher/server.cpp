@@ -253,6 +253,10 @@ void Server::handle(const Inbound& in) {
   } else if (Agent* a = registry_.agent_at(in.peer, f.source)) {
     c.role = a->role;
     c.agent = a->id;
+  } else if (f.source == 0) {
+    // Tag 0 is the peer process itself (protocol.md): it cannot become an agent.
+    reply(in.peer, f, "frames from tag 0 come from the process itself, not an agent: an agent needs a tag from 1", true);
+    return;
   } else {
     c.role = Role::newcomer;
   }

@@ -24,7 +24,8 @@ bool is_pair(Tcl_Obj* o) {
 
 Tcl_Obj* normalize_pv_list(Tcl_Interp* interp, Tcl_Obj* list, const char* what) {
     Tcl_Obj* cur = list;
-    for (int depth = 0; depth < 8; ++depth) {
+    constexpr int kMaxWrapping = 64;  // levels of braces taken off, at most
+    for (int depth = 0; depth < kMaxWrapping; ++depth) {
         int n = 0;
         Tcl_Obj** w = nullptr;
         if (Tcl_ListObjGetElements(nullptr, cur, &n, &w) != TCL_OK) break;

@@ -140,8 +140,10 @@ bool parse_pv_list(Tcl_Interp* interp, Tcl_Obj* list, std::string_view what, asn
   // braces once or more (the thesis' {{{p v} {p v}}}, and {{{}}} for none),
   // or one bare pair {p v}. Shapes are told by pairs of single words; the
   // words themselves are checked later (check_names), with the reason.
+  // Each level is parsed once: the bound keeps a hostile nesting cheap.
+  constexpr int kMaxWrapping = 64;
   Tcl_Obj* cur = list;
-  for (int depth = 0; depth < 8; ++depth) {
+  for (int depth = 0; depth < kMaxWrapping; ++depth) {
     int m = 0;
     Tcl_Obj** w = nullptr;
     if (Tcl_ListObjGetElements(interp, cur, &m, &w) != TCL_OK) {

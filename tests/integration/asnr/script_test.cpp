@@ -77,7 +77,9 @@ TEST_CASE("a script takes skill lists in every form asna takes") {
                                 "ASNR-register-skill wrapped {{{a T} {b F}}} {{{c T}}} {{{}}}\n"
                                 "ASNR-register-skill deeper {{{{a T} {b F}}}} {{{{c T}}}}\n"
                                 "ASNR-register-skill bare {a T} {c T} {b F}\n"
-                                "ASNR-show-agent plain\nASNR-show-agent wrapped\nASNR-show-agent deeper\nASNR-show-agent bare\n");
+                                "ASNR-register-skill deep " + std::string(20, '{') + "{a T}" + std::string(20, '}') + " {{c T}}\n"
+                                "ASNR-show-agent plain\nASNR-show-agent wrapped\nASNR-show-agent deeper\nASNR-show-agent bare\n"
+                                "ASNR-show-agent deep\n");
   std::string err, out;
   int rc = asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out);
   INFO(err << out);
@@ -92,6 +94,7 @@ TEST_CASE("a script takes skill lists in every form asna takes") {
   CHECK(lists_of("wrapped") == "  condition list: {a T} {b F}\n  add list: {c T}\n  delete list: (none)\n\n");
   CHECK(lists_of("deeper") == "  condition list: {a T} {b F}\n  add list: {c T}\n  delete list: (none)\n\n");
   CHECK(lists_of("bare") == "  condition list: {a T}\n  add list: {c T}\n  delete list: {b F}\n\n");
+  CHECK(lists_of("deep") == "  condition list: {a T}\n  add list: {c T}\n  delete list: (none)\n\n");
 }
 
 TEST_CASE("ASNR-get log-files names the logs where the registry writes them, absolute; it cannot be set") {

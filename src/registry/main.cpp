@@ -69,5 +69,5 @@ int main(int argc, char** argv) {
   plog.info("registry " + opt.name + " listening on " + where);
   server.run(g_stop);
   plog.info("registry " + opt.name + " stopped");
-  return 0;
+  return server.refused() ? 1 : 0;
 }

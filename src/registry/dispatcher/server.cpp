@@ -229,9 +229,14 @@ void Server::handle(const Inbound& in) {
     std::uint64_t agent = r->second;
     p.replies.erase(r);
     if (p.daemon && f.seq == daemon_register_seq_) {
-      if (f.has(appcom::kError)) {
+      if (f.has(appcom::kError) && !registered_ && registry_.agent_count() == 0) {
+        // A registry no agent can reach through asnd has no reason to run.
+        plog_.error("asnd refused the registration: " + f.payload + "; the registry stops");
+        daemon_refused_ = stopping_ = true;
+      } else if (f.has(appcom::kError)) {
         plog_.error("asnd refused the registration: " + f.payload);
       } else {
+        registered_ = true;
         plog_.info("registered with asnd as " + registry_.name());
       }
       return;

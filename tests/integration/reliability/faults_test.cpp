@@ -335,3 +335,22 @@ TEST_CASE("a full disk under the logs: reported once, spreading goes on") {
   CHECK(count(log, "dude.log: No space left on device") == 1);
   CHECK(log.find("what it should hold is lost") != std::string::npos);
 }
+
+TEST_CASE("a registry started by hand under a name asnd already knows stops with the reason, exit status 1") {
+  rel::Asnd d;
+  const std::string at = "127.0.0.1:" + std::to_string(d.port);
+  rel::Asnr first({"--daemon", at}, "twin");
+  REQUIRE(rel::eventually([&] { return first.plog().find("registered with asnd as twin") != std::string::npos; }));
+  // Its own log folder, so the logs' lock does not stop it first: asnd refuses it.
+  rel::TempDir other;
+  std::string err;
+  const int rc = asn::test::run_to_completion({rel::bin("asnr"), "--name", "twin", "--listen", "127.0.0.1:0", "--daemon",
+                                               at, "--log-dir", other / "logs"},
+                                              &err);
+  CHECK(rc == 1);
+  CHECK_THAT(err, Catch::Contains("asnd refused the registration: asnd: registry twin is already registered"));
+  CHECK_THAT(err, Catch::Contains("; the registry stops"));
+  // The first one serves on.
+  AgentClient c("127.0.0.1", first.port);
+  CHECK(c.request(1, "ASNR-register-unregistered-agent").ok);
+}

@@ -42,6 +42,9 @@ class Server : public Outbox {
 
   // The inner loop, until ASNR-shutdown or stop_requested() turns true.
   void run(const volatile bool& stop_requested);
+  // asnd refused the registry's first registration (its name is taken, or
+  // not one asnd takes): run() returned at once, and the process should fail.
+  bool refused() const { return daemon_refused_; }
 
   // Outbox
   std::uint32_t send(const Agent& agent, const std::string& payload, bool expect_reply) override;
@@ -102,6 +105,8 @@ class Server : public Outbox {
   std::vector<Inbound> inbox_;
   std::vector<Deferred> deferred_;
   bool stopping_ = false;
+  bool daemon_refused_ = false;
+  bool registered_ = false;  // asnd took the registration once
 
   std::optional<appcom::Endpoint> daemon_;
   std::uint64_t daemon_peer_ = 0;

@@ -24,4 +24,10 @@ std::string Agent::label() const {
   }
 }
 
+std::string Agent::log_name() const {
+  if (role == Role::control) return "control-" + std::to_string(tag);
+  if (role == Role::goal && !value.empty()) return name + " " + value;
+  return name;
+}
+
 }  // namespace asn::reg

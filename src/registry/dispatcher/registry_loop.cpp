@@ -90,7 +90,7 @@ void Registry::check_disabled(Clock::time_point now) {
       ++a.misses;
       char secs[32];
       std::snprintf(secs, sizeof secs, "%.1f", std::chrono::duration<double>(now - oldest).count());
-      std::string who = a.role == Role::control ? "control-" + std::to_string(a.tag) : a.name;
+      const std::string who = a.log_name();
       std::string what = "a message sent " + std::string(secs) + " seconds ago";
       if (stale > 1) what += " (and " + std::to_string(stale - 1) + " more)";
       if (!a.disabled) {
@@ -145,7 +145,7 @@ void Registry::peer_lost(std::uint64_t peer, const std::string& reason) {
 void Registry::amputate_agent(std::uint64_t id, const std::string& reason) {
   Agent* a = agent(id);
   if (!a) return;
-  std::string who = a->role == Role::control ? "control-" + std::to_string(a->tag) : a->name;
+  const std::string who = a->log_name();
   note("amputating agent <" + who + ">: " + reason);
   record("amputated-agent", json_field("agent", a->label()) + json_field("reason", reason));
   if (a->role == Role::skill && net_.has_skill(a->name)) net_.amputate(a->name);

@@ -418,7 +418,7 @@ TEST_CASE("a goal held by two agents stays until the last one leaves; ASNR-amput
     CHECK(c.request(1, "ASNR-show-agent {door T}").ok);
     REQUIRE(other.request(4, "ASNR-update-goal-value T").ok);
   }
-  REQUIRE(log_gets(reg.dir, "logs/dude.log", "amputating agent <door>: "));
+  REQUIRE(log_gets(reg.dir, "logs/dude.log", "amputating agent <door F>: "));
   // The agent that left took its own goal {door F} with it, and left {door T} to agent 3.
   CHECK(c.request(1, "ASNR-show-agent {door T}").ok);
   CHECK_FALSE(c.request(1, "ASNR-show-agent {door F}").ok);

@@ -48,6 +48,10 @@ struct Agent {
 
   // "skill <walk-to-door>", "sensor <tap-on-foot>", "goal <door-is-open T>", "control agent 7"
   std::string label() const;
+  // What the text log's agent lines put in <angle brackets>: a skill's name,
+  // a sensor's proposition, a goal's "proposition value" (so a sensor and a
+  // goal on one proposition read apart), "control-TAG".
+  std::string log_name() const;
 };
 
 }  // namespace asn::reg

@@ -43,8 +43,12 @@ std::string Listener::address() const { return local_of(fd_); }
 std::unique_ptr<Connection> Listener::accept(std::error_code& ec) {
   ec.clear();
   for (;;) {
-    int fd = ::accept4(fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
-    if (fd >= 0) return std::make_unique<Connection>(fd);
+    // The peer's address as accept() gives it: a peer that resets before it is accepted can
+    // no longer be asked (getpeername fails), and every line about it would name it "?".
+    sockaddr_storage ss{};
+    socklen_t len = sizeof ss;
+    int fd = ::accept4(fd_, reinterpret_cast<sockaddr*>(&ss), &len, SOCK_NONBLOCK | SOCK_CLOEXEC);
+    if (fd >= 0) return std::make_unique<Connection>(fd, format_peer(reinterpret_cast<sockaddr*>(&ss)));
     if (errno == EINTR) continue;
     // A client that gave up before we got to it is not our failure.
     if (errno == EAGAIN || errno == EWOULDBLOCK || errno == ECONNABORTED) return nullptr;

@@ -192,14 +192,23 @@ void Daemon::send(ConnId id, const Frame& f) {
 
 void Daemon::answer(ConnId id, const Frame& request, const std::string& text, bool error) {
   if (error) log_.warn(text);
-  if (!request.has(appcom::kReplyExpected)) return;  // a notification: nobody to tell
-  Frame reply = appcom::make_reply(request, text, error);
-  reply.flags |= appcom::kString;
-  send(id, reply);
+  reply(id, request, text, error);
 }
 
 void Daemon::answer(const Waiter& w, const std::string& text, bool error) {
   answer(w.client, w.request, text, error);
+}
+
+void Daemon::fail_waiters(const std::vector<Waiter>& waiters, const std::string& message) {
+  log_.error(message);
+  for (const Waiter& w : waiters) reply(w.client, w.request, message, true);
+}
+
+void Daemon::reply(ConnId id, const Frame& request, const std::string& text, bool error) {
+  if (!request.has(appcom::kReplyExpected)) return;  // a notification: nobody to tell
+  Frame f = appcom::make_reply(request, text, error);
+  f.flags |= appcom::kString;
+  send(id, f);
 }
 
 // ---- requests --------------------------------------------------------------
@@ -339,7 +348,7 @@ void Daemon::register_registry(ConnId id, const Frame& req, const std::vector<st
         // A registry from before a restart came back while asnd was starting a new one.
         log_.info("registry " + name + " came back by itself; stopping the one being spawned (pid " +
                   std::to_string(spawning.child) + ")");
-        kill(spawning.child, SIGTERM);
+        signal_group(spawning.child, SIGTERM);
       }
     }
   }
@@ -428,7 +437,7 @@ void Daemon::info_timed_out(const std::string& name, std::uint32_t seq) {
   Registry& r = it->second;
   log_.warn("registry " + name + " (pid " + std::to_string(r.pid) + ") did not answer ASNR-info within " +
             seconds(settings_.info_timeout) + ": taking it for dead");
-  if (r.child > 0) kill(r.child, SIGTERM);
+  if (r.child > 0) signal_group(r.child, SIGTERM);
   // Dropping the channel lands in registry_died(), which respawns for this request.
   drop(r.channel, "no answer to ASNR-info", true);
 }
@@ -497,8 +506,7 @@ void Daemon::spawn(const std::string& name, std::vector<Waiter> waiters) {
   if (pid < 0) {
     const std::string msg = "asnd: cannot spawn registry " + name + ": " + err + " (command: " +
                             format_command(argv) + ")";
-    log_.error(msg);
-    for (const Waiter& w : waiters) answer(w, msg, true);
+    fail_waiters(waiters, msg);
     return;
   }
   children_[pid] = name;
@@ -512,7 +520,8 @@ void Daemon::spawn(const std::string& name, std::vector<Waiter> waiters) {
     auto it = registries_.find(name);
     if (it == registries_.end() || it->second.live || it->second.child != pid) return;
     it->second.timer = 0;
-    kill(pid, SIGTERM);
+    // The whole group: a template's wrapper script would otherwise leave what it started running.
+    signal_group(pid, SIGTERM);
     spawn_failed(name, "still running; asnd stopped it");
   });
   log_.info("spawning registry " + name + (host == kLocalHost ? "" : " on " + host) + " (pid " +
@@ -528,8 +537,7 @@ void Daemon::spawn_failed(const std::string& name, const std::string& how) {
   const std::string msg = "asnd: registry " + name + " did not call back within " +
                           seconds(settings_.spawn_timeout) + " (spawned: " + format_command(r.command) +
                           "; " + how + ")";
-  log_.error(msg);
-  for (const Waiter& w : r.waiters) answer(w, msg, true);
+  fail_waiters(r.waiters, msg);
 }
 
 void Daemon::child_exited(pid_t pid, int status) {
@@ -543,9 +551,7 @@ void Daemon::child_exited(pid_t pid, int status) {
   auto it = registries_.find(name);
   if (it != registries_.end() && it->second.child == pid) {
     if (!it->second.live) {
-      log_.warn("registry " + name + " (pid " + std::to_string(pid) + ") ended before calling back: " +
-                describe_status(status));
-      spawn_failed(name, describe_status(status));
+      spawn_failed(name, describe_status(status));  // its one line names the status
       return;
     }
     registry_died(name, "its process ended (" + describe_status(status) + ")");

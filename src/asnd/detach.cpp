@@ -56,8 +56,11 @@ void detach(int stderr_fd) {
       got.append(buf, static_cast<std::size_t>(n));
     }
     if (!got.empty() && got[0] == 'A') {
-      std::printf("%s\n", got.c_str() + 1);
+      // "A" ADDRESS, then a newline and a warning when there is one.
+      auto nl = got.find('\n');
+      std::printf("%s\n", got.substr(1, nl == std::string::npos ? std::string::npos : nl - 1).c_str());
       std::fflush(stdout);
+      if (nl != std::string::npos) std::fprintf(stderr, "%s\n", got.c_str() + nl + 1);
       _exit(0);
     }
     if (!got.empty() && got[0] == 'E') {
@@ -79,7 +82,9 @@ void detach(int stderr_fd) {
   }
 }
 
-void detach_ready(const std::string& address) { tell_parent('A', address); }
+void detach_ready(const std::string& address, const std::string& warning) {
+  tell_parent('A', warning.empty() ? address : address + "\n" + warning);
+}
 void detach_failed(const std::string& message) { tell_parent('E', message); }
 
 }  // namespace asnd

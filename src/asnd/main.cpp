@@ -114,10 +114,10 @@ int main(int argc, char** argv) {
   settings.log_dir = log_dir && *log_dir ? log_dir : "asn-logs";
 
   int log_fd = -1;
-  if (!opt.log_file.empty()) {
-    std::string path = absolute(opt.log_file);
-    log_fd = open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (log_fd < 0) return fail(1, "cannot open log file " + path + ": " + std::strerror(errno));
+  const std::string log_path = opt.log_file.empty() ? std::string() : absolute(opt.log_file);
+  if (!log_path.empty()) {
+    log_fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (log_fd < 0) return fail(1, "cannot open log file " + log_path + ": " + std::strerror(errno));
   }
   const std::string pidfile = opt.pidfile.empty() ? std::string() : absolute(opt.pidfile);
 
@@ -138,9 +138,17 @@ int main(int argc, char** argv) {
     settings.advertise_host = wildcard(at.host) && gethostname(name, sizeof name - 1) == 0 ? name : local_host;
   }
 
-  if (!opt.foreground) asnd::detach(log_fd);
-  else if (log_fd >= 0) dup2(log_fd, 2);
+  // In the foreground, the stderr asnd was started with, kept for a log
+  // file that cannot be written: that is where someone reads.
+  int user_stderr = -1;
+  if (!opt.foreground) {
+    asnd::detach(log_fd);
+  } else if (log_fd >= 0) {
+    user_stderr = fcntl(2, F_DUPFD_CLOEXEC, 3);
+    dup2(log_fd, 2);
+  }
   if (log_fd > 2) close(log_fd);
+  std::clearerr(stderr);  // from here on, an error on stderr is the log file's
 
   // Signals: read from a signalfd in the loop; children start with the old mask.
   sigset_t handled, old;
@@ -181,12 +189,23 @@ int main(int argc, char** argv) {
     });
     log.info(std::string("asnd ") + asn::kVersion + " listening on " + address + ", registries call back at " +
              settings.daemon_address + ", registry executable " + settings.asnr);
+    // The log goes on silently when a write fails. This line is always
+    // written, so it shows whether the log file takes lines at all (a full
+    // disk, /dev/full): if not, say so once, to whoever started asnd.
+    const int write_error = errno;
+    std::string lost;
+    if (!log_path.empty() && std::ferror(stderr))
+      lost = "asnd: cannot write the log file " + log_path + ": " + std::strerror(write_error ? write_error : EIO) +
+             "; asnd runs on, and what it logs is lost";
     if (opt.foreground) {
+      // Before the address: whoever waits for that line has the warning too.
+      if (!lost.empty() && user_stderr >= 0) dprintf(user_stderr, "%s\n", lost.c_str());
       std::printf("%s\n", address.c_str());
       std::fflush(stdout);
     } else {
-      asnd::detach_ready(address);
+      asnd::detach_ready(address, lost);
     }
+    if (user_stderr >= 0) close(user_stderr);
     loop.run();
     loop.unwatch(sfd);
   }

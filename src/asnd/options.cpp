@@ -1,14 +1,22 @@
 // Plain long options, each checked as it is read so the error names it.
 #include "asnd/options.hpp"
 
+#include <cctype>
 #include <cstdlib>
 #include <vector>
 
 namespace asnd {
 namespace {
 
+// strtod and strtoull skip leading blanks but stop at trailing ones, so
+// " 5" would pass where "5 " does not: every number is refused with either.
+bool padded(const std::string& text) {
+  return !text.empty() && (std::isspace(static_cast<unsigned char>(text.front())) ||
+                           std::isspace(static_cast<unsigned char>(text.back())));
+}
+
 bool parse_seconds(const std::string& text, double& out) {
-  if (text.empty()) return false;
+  if (text.empty() || padded(text)) return false;
   char* end = nullptr;
   double v = std::strtod(text.c_str(), &end);
   if (*end != '\0' || !(v > 0) || v > 86400) return false;
@@ -25,8 +33,10 @@ Options parse_options(int argc, char** argv) {
     o.error = why;
     return o;
   };
+  bool help = false, version = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
+    if (a.rfind("-", 0) != 0) return bad("unexpected argument '" + a + "': asnd takes options only");
     std::string value;
     bool has_value = false;
     if (auto eq = a.find('='); a.rfind("--", 0) == 0 && eq != std::string::npos) {
@@ -34,17 +44,12 @@ Options parse_options(int argc, char** argv) {
       a = a.substr(0, eq);
       has_value = true;
     }
-    if (a == "--help" || a == "-h") {
-      o.action = Options::Action::help;
-      return o;
-    }
-    if (a == "--version") {
-      o.action = Options::Action::version;
-      return o;
-    }
-    if (a == "--foreground") {
-      if (has_value) return bad("option --foreground takes no value");
-      o.foreground = true;
+    if (a == "-h") a = "--help";
+    if (a == "--help" || a == "--version" || a == "--foreground") {
+      if (has_value) return bad("option " + a + " takes no value");
+      if (a == "--help") help = true;
+      else if (a == "--version") version = true;
+      else o.foreground = true;
       continue;
     }
     static const std::vector<std::string> with_value = {
@@ -69,7 +74,7 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--max-connections") {
       char* end = nullptr;
       unsigned long long n = std::strtoull(value.c_str(), &end, 10);
-      if (value[0] == '-' || *end != '\0' || n < 1 || n > 1000000)
+      if (padded(value) || value[0] == '-' || *end != '\0' || n < 1 || n > 1000000)
         return bad("option --max-connections expects a whole number from 1 to 1000000, not '" + value + "'");
       o.max_connections = static_cast<std::size_t>(n);
     } else if (a == "--spawn-timeout" || a == "--info-timeout" || a == "--frame-timeout") {
@@ -77,9 +82,13 @@ Options parse_options(int argc, char** argv) {
                      : a == "--info-timeout" ? o.info_timeout
                                              : o.frame_timeout;
       if (!parse_seconds(value, slot))
-        return bad("option " + a + " expects a number of seconds above 0, not '" + value + "'");
+        return bad("option " + a + " expects a number of seconds above 0 and at most 86400, not '" + value +
+                   "'");
     }
   }
+  // Only now: "asnd --help extra" is a mistake to point out, not a request for help.
+  if (help) o.action = Options::Action::help;
+  else if (version) o.action = Options::Action::version;
   return o;
 }
 

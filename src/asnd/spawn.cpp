@@ -71,6 +71,8 @@ pid_t spawn_process(const std::vector<std::string>& argv, bool search_path, cons
   return pid;
 }
 
+void signal_group(pid_t pid, int sig) { kill(-pid, sig); }
+
 std::string describe_status(int status) {
   if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) {

@@ -31,14 +31,37 @@ TEST_CASE("bad command lines are refused with status 2 and the reason") {
            {{"--listen", "nonsense"}, "asnd: bad --listen address"},
            {{"--spawn-timeout", "soon"}, "asnd: option --spawn-timeout expects a number of seconds"},
            {{"--log-level", "loud"}, "asnd: bad log level 'loud'"},
-           {{"--foreground=yes"}, "asnd: option --foreground takes no value"}}) {
+           {{"--foreground=yes"}, "asnd: option --foreground takes no value"},
+           {{"--version=1"}, "asnd: option --version takes no value"},
+           {{"--help=me"}, "asnd: option --help takes no value"},
+           // Help is not given when the rest of the line is a mistake.
+           {{"--help", "extra"}, "asnd: unexpected argument 'extra': asnd takes options only"},
+           {{"--foreground", "127.0.0.1:0"}, "asnd: unexpected argument '127.0.0.1:0'"},
+           {{"--spawn-timeout", "86401"},
+            "asnd: option --spawn-timeout expects a number of seconds above 0 and at most 86400, not '86401'"},
+           // Blanks around a number, on either side, for every numeric option.
+           {{"--spawn-timeout", " 5"}, "asnd: option --spawn-timeout expects a number of seconds"},
+           {{"--spawn-timeout", "5 "}, "asnd: option --spawn-timeout expects a number of seconds"},
+           {{"--info-timeout", " 5"}, "asnd: option --info-timeout expects a number of seconds"},
+           {{"--frame-timeout=5 "}, "asnd: option --frame-timeout expects a number of seconds"},
+           {{"--max-connections", " 5"}, "asnd: option --max-connections expects a whole number"},
+           {{"--max-connections", "5 "}, "asnd: option --max-connections expects a whole number"}}) {
     std::vector<std::string> argv = {bin("asnd")};
     argv.insert(argv.end(), c.args.begin(), c.args.end());
     Outcome o = run(argv);
     INFO(o.err);
     CHECK(o.status == 2);
     CHECK(o.err.find(c.message) == 0);
+    CHECK(o.out.empty());
   }
+  Outcome extra = run({bin("asnd"), "--help", "extra"});
+  CHECK(extra.err == "asnd: unexpected argument 'extra': asnd takes options only\nTry 'asnd --help'.\n");
+}
+
+TEST_CASE("the largest timeouts and connection limit are accepted") {
+  Asnd d({"--spawn-timeout", "86400", "--info-timeout=86400", "--frame-timeout", "86400", "--max-connections",
+          "1000000"});
+  CHECK(ask(d.address, "ASND-ping").payload == "pong");
 }
 
 TEST_CASE("a taken port gives a clear error and a non-zero status") {
@@ -78,6 +101,46 @@ TEST_CASE("an unwritable pid file or log file stops asnd at start-up") {
   Outcome l = run({bin("asnd"), "--foreground", "--listen", "127.0.0.1:0", "--log", dir.path + "/missing/asnd.log"});
   CHECK(l.status == 1);
   CHECK(l.err.find("asnd: cannot open log file " + dir.path + "/missing/asnd.log") == 0);
+  // Opened before detaching, so the command that starts the daemon fails too.
+  Outcome d = run({bin("asnd"), "--listen", "127.0.0.1:0", "--log", dir.path + "/missing/asnd.log"});
+  CHECK(d.status == 1);
+  CHECK(d.err.find("asnd: cannot open log file " + dir.path + "/missing/asnd.log") == 0);
+  CHECK(d.out.empty());
+}
+
+// /dev/full opens, and takes no line: a full disk.
+static const char* const kLostLog =
+    "asnd: cannot write the log file /dev/full: No space left on device; asnd runs on, and what it logs is lost\n";
+
+TEST_CASE("a log file that takes no line is reported once on stderr, and the daemon runs on") {
+  TempDir dir;
+  const std::string pidfile = dir.path + "/asnd.pid";
+  Outcome o = run({bin("asnd"), "--listen", "127.0.0.1:0", "--pidfile", pidfile, "--log", "/dev/full"});
+  REQUIRE(o.status == 0);
+  CHECK(o.err == kLostLog);
+  std::string address = o.out.substr(0, o.out.find('\n'));
+  CHECK(o.out == address + "\n");
+  CHECK(ask(address, "ASND-ping").payload == "pong");
+  long pid = 0;
+  std::ifstream(pidfile) >> pid;
+  REQUIRE(pid > 0);
+  kill(static_cast<pid_t>(pid), SIGTERM);
+  CHECK(eventually([&] { return !process_exists(static_cast<pid_t>(pid)); }));
+}
+
+TEST_CASE("in the foreground, a log file that takes no line is reported once on the stderr asnd started with") {
+  TempDir dir;
+  Process p({bin("asnd"), "--foreground", "--listen", "127.0.0.1:0", "--log", "/dev/full"}, {},
+            dir.path + "/stderr");
+  std::string address;
+  REQUIRE(p.read_line(address));
+  CHECK(dir.read("stderr") == kLostLog);  // written before the address
+  // More lines fail to be written; the report is not repeated.
+  CHECK(ask(address, "ASND-ping").payload == "pong");
+  CHECK(ask(address, "ASND-ping").payload == "pong");
+  p.signal(SIGTERM);
+  CHECK(p.wait() == 0);
+  CHECK(dir.read("stderr") == kLostLog);
 }
 
 TEST_CASE("a bad configuration file stops asnd with the file and line") {

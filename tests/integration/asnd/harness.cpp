@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cerrno>
 #include <cstring>
@@ -287,8 +288,11 @@ Asnd::Asnd(const std::vector<std::string>& extra_args, Registries kind) : regist
 void Asnd::start(const std::vector<std::string>& more, const std::string& listen) {
   std::vector<std::string> argv = {bin("asnd"), "--foreground", "--listen", listen, "--log", dir.path + "/asnd.log",
                                    "--log-dir", logs};
-  argv.push_back("--asnr");
-  argv.push_back(bin(registries == Registries::real ? "asnr" : "asnd-faulty-registry"));
+  // asnd refuses an option given twice: a test's own --asnr replaces the default.
+  if (std::find(more.begin(), more.end(), "--asnr") == more.end()) {
+    argv.push_back("--asnr");
+    argv.push_back(bin(registries == Registries::real ? "asnr" : "asnd-faulty-registry"));
+  }
   argv.insert(argv.end(), more.begin(), more.end());
   proc = std::make_unique<Process>(argv, std::map<std::string, std::string>{}, dir.path + "/asnd.stderr");
   REQUIRE(proc->read_line(address));

@@ -1,7 +1,10 @@
 // asnd locating and spawning registries: real asnd, the real asnr (and, for
 // the faults the real one does not have, asnd-faulty-registry), real sockets.
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -34,6 +37,12 @@ std::string error_of(const std::string& daemon, const std::string& request) {
   INFO(reply.payload);
   REQUIRE(reply.has(appcom::kError));
   return reply.payload;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
 }
 
 bool listed(const std::string& daemon, const std::string& name) {
@@ -146,6 +155,9 @@ TEST_CASE("a registry that exits before calling back fails every waiting request
   REQUIRE(a.read_line(line));
   CHECK(line.find("error: asnd: registry fail-1 did not call back") == 0);
   CHECK(a.wait() == 1);
+  // Each failed spawn is one line of the log, however many requests it fails.
+  CHECK(count(d.log(), "did not call back") == d.spawns("fail-1").size());
+  CHECK(count(d.log(), "error: asnd: registry fail-1 did not call back") == d.spawns("fail-1").size());
   for (pid_t pid : d.spawned_pids("fail-1")) CHECK(eventually([&] { return !process_exists(pid); }));
   CHECK_FALSE(listed(d.address, "fail-1"));
   CHECK(ask(d.address, "ASND-ping").payload == "pong");
@@ -157,9 +169,17 @@ TEST_CASE("a registry that exits before calling back fails every waiting request
 
 TEST_CASE("a registry that never calls back is stopped at the spawn timeout") {
   Asnd d({"--spawn-timeout", "2"}, Registries::faulty);
+  Process other({bin("asnd-ask"), d.address, "ASND-registry-info hang-1"});
   std::string msg = error_of(d.address, "ASND-registry-info hang-1");
   CHECK(msg.find("asnd: registry hang-1 did not call back within 2 s (spawned: ") == 0);
   CHECK(msg.find("still running; asnd stopped it)") != std::string::npos);
+  std::string line;
+  REQUIRE(other.read_line(line));
+  CHECK(line.find("error: asnd: registry hang-1 did not call back") == 0);
+  CHECK(other.wait() == 1);
+  // Logged once per spawn (both requests may have waited for the same one), as an error.
+  CHECK(count(d.log(), "did not call back") == d.spawns("hang-1").size());
+  CHECK(count(d.log(), "error: asnd: registry hang-1 did not call back within 2 s") == d.spawns("hang-1").size());
   pid_t pid = d.spawned_pids("hang-1").at(0);
   CHECK(eventually([&] { return !process_exists(pid); }));
   // asnd writes this line just after it reaps the process, so it may come a moment later.
@@ -172,6 +192,59 @@ TEST_CASE("a registry executable that cannot be run is reported") {
   std::string msg = error_of(d.address, "ASND-registry-info dtrt");
   CHECK(msg.find("asnd: cannot spawn registry dtrt: cannot execute " + elsewhere.path +
                  "/no-such-asnr: No such file or directory") == 0);
+  CHECK(ask(d.address, "ASND-ping").payload == "pong");
+  CHECK(count(d.log(), "cannot spawn registry dtrt") == 1);
+}
+
+TEST_CASE("a spawn that times out stops what its command started too, not just the command") {
+  // A wrapper in a template's place that never calls back: what it starts
+  // records its pid, then waits far past the spawn timeout.
+  TempDir scratch;
+  const std::string pidfile = scratch.path + "/grandchild.pid";
+  std::string wrapper = scratch.write("wrapper",
+                                      "#!/bin/sh\n"
+                                      "sh -c 'echo $$ > \"$0.tmp\"; mv \"$0.tmp\" \"$0\"; exec sleep 100' \"$1\"\n",
+                                      true);
+  std::string conf = scratch.write("dudes.conf", "spawn local " + wrapper + " " + pidfile + "\n");
+  Asnd d({"--config", conf, "--spawn-timeout", "2"});
+  std::string msg = error_of(d.address, "ASND-registry-info wrapped");
+  CHECK(msg.find("asnd: registry wrapped did not call back within 2 s") == 0);
+  REQUIRE(eventually([&] { return !scratch.read("grandchild.pid").empty(); }));
+  const pid_t grandchild = static_cast<pid_t>(std::stol(scratch.read("grandchild.pid")));
+  REQUIRE(grandchild > 0);
+  CHECK(grandchild != d.spawned_pids("wrapped").at(0));
+  CHECK(eventually([&] { return !running(grandchild); }));
+  if (running(grandchild)) kill(grandchild, SIGKILL);  // not left behind by a failing test
+}
+
+TEST_CASE("a peer that resets its connection is named in the log line about it") {
+  Asnd d;
+  appcom::Endpoint ep;
+  std::string err;
+  REQUIRE(appcom::parse_endpoint(d.address, ep, err));
+  // asnd stopped: the kernel completes the connection, and the reset arrives
+  // before asnd accepts it, when the socket can no longer say who its peer was.
+  d.proc->signal(SIGSTOP);
+  int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  REQUIRE(fd >= 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(ep.port);
+  REQUIRE(inet_pton(AF_INET, ep.host.c_str(), &to.sin_addr) == 1);
+  bool connected = connect(fd, reinterpret_cast<sockaddr*>(&to), sizeof to) == 0;
+  sockaddr_in me{};
+  socklen_t len = sizeof me;
+  getsockname(fd, reinterpret_cast<sockaddr*>(&me), &len);
+  linger reset{1, 0};  // close() sends RST
+  setsockopt(fd, SOL_SOCKET, SO_LINGER, &reset, sizeof reset);
+  close(fd);
+  d.proc->signal(SIGCONT);
+  REQUIRE(connected);
+  const std::string peer = "127.0.0.1:" + std::to_string(ntohs(me.sin_port));
+  CHECK(eventually([&] { return d.log().find("connection from " + peer + " ended: ") != std::string::npos; }));
+  INFO(d.log());
+  CHECK(d.log().find(" ? ") == std::string::npos);
+  CHECK(d.log().find("from ?") == std::string::npos);
   CHECK(ask(d.address, "ASND-ping").payload == "pong");
 }
 

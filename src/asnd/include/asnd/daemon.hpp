@@ -91,8 +91,12 @@ class Daemon {
   void on_reply(ConnId id, const appcom::Frame& f);
   void drop(ConnId id, const std::string& why, bool problem);
   void send(ConnId id, const appcom::Frame& f);
+  // An error answer is also logged, as a warning.
   void answer(ConnId id, const appcom::Frame& request, const std::string& text, bool error = false);
   void answer(const Waiter& w, const std::string& text, bool error = false);
+  // One failure for every waiter: logged once, as an error, then sent to each.
+  void fail_waiters(const std::vector<Waiter>& waiters, const std::string& message);
+  void reply(ConnId id, const appcom::Frame& request, const std::string& text, bool error);
 
   void registry_info(ConnId id, const appcom::Frame& req, const std::string& name);
   void register_registry(ConnId id, const appcom::Frame& req, const std::vector<std::string>& words);

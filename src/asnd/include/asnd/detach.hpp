@@ -8,11 +8,13 @@ namespace asnd {
 
 // Forks. The parent waits until the child calls detach_ready() or
 // detach_failed() (or dies), prints what the child reported (the address on
-// stdout, or the error on stderr) and exits 0 or 1; it never returns. The
-// child returns after setsid(), with stdin and stdout on /dev/null and
-// stderr on stderr_fd (or /dev/null when it is -1).
+// stdout and any warning on stderr, or the error on stderr) and exits 0 or
+// 1; it never returns. The child returns after setsid(), with stdin and
+// stdout on /dev/null and stderr on stderr_fd (or /dev/null when it is -1).
 void detach(int stderr_fd);
-void detach_ready(const std::string& address);
+// warning (one line, if any) is for the user who started asnd: the daemon's
+// own stderr is its log file, or /dev/null.
+void detach_ready(const std::string& address, const std::string& warning = {});
 void detach_failed(const std::string& message);
 
 }  // namespace asnd

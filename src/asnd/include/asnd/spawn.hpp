@@ -20,6 +20,12 @@ namespace asnd {
 pid_t spawn_process(const std::vector<std::string>& argv, bool search_path, const sigset_t& child_mask,
                     std::string& err);
 
+// Sends sig to the process group of a process spawn_process() started. The
+// child leads a session of its own, so its group is everything it started
+// (a wrapper script's children too) unless they moved out on purpose; pid
+// must not have been reaped yet, or the group could be someone else's.
+void signal_group(pid_t pid, int sig);
+
 // "exit status 1", "killed by signal 9 (Killed)".
 std::string describe_status(int status);
 

@@ -12,7 +12,8 @@ add_library(appcom STATIC
   log.cpp
   limits.cpp
   secret.cpp
-  text_file.cpp)
+  text_file.cpp
+  registry_name.cpp)
 target_include_directories(appcom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The shared-secret handshake's HMAC-SHA256 and random challenges.
 find_package(OpenSSL COMPONENTS Crypto)

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "appcom/registry_name.hpp"
 #include "appcom/secret.hpp"
 
 namespace asn::reg {
@@ -20,6 +21,7 @@ const char kHelp[] =
     "the selected skill to execute, and logs every step. Normally started by asnd.\n"
     "\n"
     "  --name NAME            the registry's name; its logs are NAME.log and NAME.jsonl\n"
+    "                         (letters, digits, '-', '_' and '.', at most 64, as asnd takes them)\n"
     "  --listen HOST:PORT     where agents connect (default 127.0.0.1:0, a free port);\n"
     "                         'asnr NAME listening on HOST:PORT' is printed once it listens\n"
     "  --daemon HOST:PORT     the asnd to register with (and to register with again\n"
@@ -131,6 +133,12 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
   }
   if (out.script.empty() && out.keep_going) {
     err = "--keep-going applies only to --script";
+    return false;
+  }
+  // A served registry is found by its name through asnd, so it takes asnd's rule; a script's
+  // name only names its log files.
+  if (std::string why; out.script.empty() && !appcom::valid_registry_name(out.name, why)) {
+    err = "bad registry name \"" + out.name + "\": " + why;
     return false;
   }
   if (!out.name.empty() && out.name.find_first_of(" \t\n/{}\\") != std::string::npos) {

@@ -181,6 +181,12 @@ TEST_CASE("usage errors exit with status 2") {
   CHECK(asn::test::run_to_completion({asnr_bin()}) == 2);
   CHECK(asn::test::run_to_completion({asnr_bin(), "--name", "x", "--listen", "nowhere"}) == 2);
   CHECK(asn::test::run_to_completion({asnr_bin(), "--frob"}) == 2);
+  // A served registry's name follows asnd's rule: asnd could never locate another.
+  std::string err;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--name", "st*r"}, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("bad registry name \"st*r\": a registry name holds only letters, digits"));
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--name", std::string(65, 'n')}, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("has at most 64 characters"));
   std::string out;
   CHECK(asn::test::run_to_completion({asnr_bin(), "--help"}, nullptr, &out) == 0);
   // Every option the parser takes is described.

@@ -1,16 +1,13 @@
-// Registry names: what asnd accepts as the name of a registry.
+// Registry names as asnd takes them, and text from the network made printable.
 #pragma once
 
 #include <string>
 
+#include "appcom/registry_name.hpp"
+
 namespace asnd {
 
-inline constexpr std::size_t kMaxNameLength = 64;
-
-// A plain identifier: letters, digits, '-', '_' and '.', 1 to 64 characters,
-// not starting with '-' (it would read as an option of the spawned registry)
-// or '.' (it would name a hidden log file). On refusal why says what is wrong.
-bool valid_registry_name(const std::string& name, std::string& why);
+using appcom::valid_registry_name;  // the rule every program shares
 
 // Text from the network made fit for one log line or one error message:
 // non-printable bytes become \xNN, and anything past max bytes becomes "...".

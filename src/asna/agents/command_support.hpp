@@ -33,14 +33,14 @@ int await_agent(Tcl_Interp* interp, Agent& a);
 // for it (the completion of a skill it never started).
 enum class AfterLoss { fail, resend, replayed };
 
-// Sends command from agent a (once it is not reconnecting) and waits for the registry's
-// answer (no timeout if none). TCL_OK with the answer as interp's result; TCL_ERROR when the
-// registry refused it (the result names the registry and its reason), the connection is gone,
-// or the wait ended.
 // How long a registry has to answer a registration, a sensor's new value or a completion
 // (commands it answers at once); ASNA-send waits as long as its command takes.
 inline constexpr std::chrono::milliseconds kAnswerTimeout{15000};
 
+// Sends command from agent a (once it is not reconnecting) and waits for the registry's
+// answer (no timeout if none). TCL_OK with the answer as interp's result; TCL_ERROR when the
+// registry refused it (the result names the registry and its reason), the connection is gone,
+// or the wait ended.
 int agent_request(Tcl_Interp* interp, Agent& a, Tcl_Obj* command,
                   std::optional<std::chrono::milliseconds> timeout = std::nullopt,
                   AfterLoss after = AfterLoss::fail);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "asn/dispatcher/registry.hpp"
+#include "asn/network/params.hpp"
 
 namespace asn::reg {
 
@@ -109,10 +110,8 @@ void Registry::check_disabled(Clock::time_point now) {
              " misses)");
       }
       if (lost_execute) {
-        char limit[32];
-        std::snprintf(limit, sizeof limit, "%g", tunables_.ping_timeout);
         execution_failed(a, "its ASNA-execute was not answered within the ping-timeout (" +
-                                std::string(limit) + " s)");
+                                asn::net::format_number(tunables_.ping_timeout) + " s)");
       }
     }
     if (a.misses >= tunables_.ping_misses) {

@@ -52,10 +52,10 @@ void tick(Agent& a, Link& link, const appcom::Frame& f, long step) {
 
 }  // namespace
 
-void unregister_tag(Link& link, std::uint32_t tag) {
+void send_unawaited(Link& link, std::uint32_t tag, const std::string& command) {
     appcom::Frame f;
     f.source = tag;
-    f.payload = "ASNR-unregister";
+    f.payload = command;
     std::string why;
     link.request_async(f, [](const appcom::Frame*, const std::string&) {}, why);  // a lost link reports itself
 }
@@ -67,7 +67,7 @@ void handle_agent_message(Manager& m, Agent* a, Link& link, const appcom::Frame&
         if (f.payload.rfind("ASNA-amputated", 0) == 0) return;
         refuse(link, f, "no agent with tag " + std::to_string(f.destination) + " for \"" +
                             f.payload.substr(0, 80) + "\"");
-        return unregister_tag(link, f.destination);
+        return send_unawaited(link, f.destination, "ASNR-unregister");
     }
     Tcl_Obj* msg = Tcl_NewStringObj(f.payload.c_str(), static_cast<int>(f.payload.size()));
     Tcl_IncrRefCount(msg);

@@ -22,7 +22,7 @@ int kill_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
     if (!shared) {
         link->close("its last agent was killed");
     } else if (!link->closed()) {
-        unregister_tag(*link, tag);
+        send_unawaited(*link, tag, "ASNR-unregister");
     }
     Tcl_ResetResult(interp);
     return TCL_OK;

@@ -108,7 +108,8 @@ private:
 
 // Registry messages to an agent (agent_messages.cpp): the fixed set, nothing else runs.
 void handle_agent_message(Manager& m, Agent* a, Link& link, const appcom::Frame& f);
-// Tells the registry that the agent with this tag is gone (ASNR-unregister), answer unawaited.
-void unregister_tag(Link& link, std::uint32_t tag);
+// Sends a registry-side command from the agent with this tag, and does not wait for the answer
+// (ASNR-unregister for a killed agent, ASNR-stop-spreading after Ctrl-C).
+void send_unawaited(Link& link, std::uint32_t tag, const std::string& command);
 
 }  // namespace asna

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <string_view>
 
-#include "appcom/frame.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "manager.hpp"
@@ -21,11 +20,7 @@ void stop_steps(Agent& a, Tcl_Obj* command) {
     if (Tcl_ListObjGetElements(nullptr, command, &n, &w) != TCL_OK || n != 2 ||
         std::string_view(Tcl_GetString(w[0])) != "ASNR-spread-for" || !a.link || a.link->closed())
         return;
-    appcom::Frame f;
-    f.source = a.tag;
-    f.payload = "ASNR-stop-spreading";
-    std::string why;
-    a.link->request_async(f, [](const appcom::Frame*, const std::string&) {}, why);
+    send_unawaited(*a.link, a.tag, "ASNR-stop-spreading");
     std::fprintf(stderr, "asna: interrupted: %s asked registry %s to stop spreading\n", a.handle.c_str(),
                  a.registry.c_str());
 }

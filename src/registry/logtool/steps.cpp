@@ -3,6 +3,7 @@
 // the trace's records, so the wording is the text log's.
 #include <iostream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ class StepPrinter {
         from_(args.number("--from", 1)),
         to_(args.number("--to", UINT64_MAX)),
         skills_(args.values("--skill").begin(), args.values("--skill").end()),
-        text_(std::cout) {
+        text_(skills_.empty() ? std::cout : held_) {
     if (from_ > to_) throw UsageError("--from " + std::to_string(from_) + " is after --to " +
                                       std::to_string(to_));
   }
@@ -92,6 +93,8 @@ class StepPrinter {
 
   bool past_end(std::uint64_t step) const { return step > to_; }
 
+  const std::ostringstream& held() const { return held_; }
+
   // Names given with --skill that the run never registered.
   std::vector<std::string> unknown_skills() const {
     std::vector<std::string> out;
@@ -128,6 +131,8 @@ class StepPrinter {
   std::uint64_t from_, to_;
   std::set<std::string> skills_;
   Mirror mirror_;
+  // With --skill, the text waits until the run shows every skill named exists.
+  std::ostringstream held_;
   asn::logs::TextLog text_;
 };
 
@@ -150,7 +155,9 @@ int cmd_steps(const Words& words) {
   auto unknown = printer.unknown_skills();
   for (const auto& name : unknown)
     std::cerr << "asn-log: " << reader.path() << ": no skill '" << name << "' in this run\n";
-  return unknown.empty() ? finish(reader.errors()) : kFailure;
+  if (!unknown.empty()) return kFailure;
+  std::cout << printer.held().str();
+  return finish(reader.errors());
 }
 
 }  // namespace asn::logtool

@@ -268,7 +268,11 @@ TEST_CASE("steps prints the thesis-style text of a range, for some skills if ask
   CHECK(contains(s.out, "skill <close-window> has been determined to be active.\nresetting threshold to 45.000000"));
   for (const auto& name : skill_names(take2))
     if (name != "close-window") CHECK(!contains(s.out, "skill <" + name + "> = "));
-  CHECK(run("asn-log", {"steps", take2, "--skill", "no-such-skill"}).status == 1);
+  // An unknown skill is said, and nothing of the run is printed before it.
+  const Outcome unknown = run("asn-log", {"steps", take2, "--skill", "no-such-skill"});
+  CHECK(unknown.status == 1);
+  CHECK(unknown.out.empty());
+  CHECK(contains(unknown.err, "no skill 'no-such-skill' in this run"));
   CHECK(run("asn-log", {"steps", take2, "--from", "5", "--to", "2"}).status == 2);
 }
 

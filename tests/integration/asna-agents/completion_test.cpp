@@ -2,8 +2,10 @@
 // The pty driver is the console tests' own (tests/integration/asna-console), compiled in here.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <map>
 #include <string>
+#include <thread>
 
 #include "../asna-console/pty_session.hpp"
 #include "../asna-console/temp_dir.hpp"
@@ -58,6 +60,9 @@ TEST_CASE("Ctrl-C during a long ASNA-send returns to the prompt with asna and it
     asna.expect("asna> ");
     asna.send("ASNA-send $u {ASNR-spread-for 10000}\r");
     asna.expect("ASNA-send $u {ASNR-spread-for 10000}\r\n");
+    // Ctrl-C once the registry has the command (earlier, it would stop ASNA-send before it sends).
+    for (int i = 0; i < 1500 && d.log("slow.log").find("ASNR-spread-for 10000") == std::string::npos; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
     asna.send("\x03");
     asna.expect("asna: interrupted: agent1 asked registry slow to stop spreading");
     asna.expect("interrupted");

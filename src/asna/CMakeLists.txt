@@ -3,6 +3,7 @@
 add_library(asna_shell STATIC
   completion.cpp
   console.cpp
+  console_output.cpp
   evaluate.cpp
   history.cpp
   interrupt.cpp

@@ -14,6 +14,7 @@
 
 #include "asna/completion.hpp"
 #include "asna/interrupt.hpp"
+#include "console_output.hpp"
 #include "evaluate.hpp"
 #include "history.hpp"
 
@@ -140,10 +141,12 @@ int run_console(Tcl_Interp* interp, History& history) {
     set_idle_interrupt_action(discard_line);
     Tcl_CreateExitHandler(on_exit, nullptr);
 
+    redraw_around_output([] { return g.installed; });
     listen_to_stdin(true);
     show_prompt();
     while (!g.done) Tcl_DoOneEvent(TCL_ALL_EVENTS);
     listen_to_stdin(false);
+    plain_output();
     set_idle_interrupt_action(nullptr);
     return 0;
 }

@@ -292,3 +292,20 @@ TEST_CASE("Ctrl-C stops a timer's endless script while the console sits at its p
   asna.expect("2\r\n");
   quit(asna);
 }
+
+TEST_CASE("output from a timer while a line is half typed is printed above it, and the line drawn again") {
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("after 300 {puts TIMER-FIRED}\r");
+  asna.expect(kPrompt);
+  asna.send("set half typed");
+  asna.expect("set half typed");
+  asna.expect("TIMER-FIRED\r\n");
+  // The prompt and the typed text come back after the output, and the line goes on.
+  asna.expect("asna> set half typed");
+  asna.send("\x01");  // Ctrl-A: the cursor to the start of the line, as readline keeps it
+  asna.send("puts [list \x05]\r");  // Ctrl-E: back to the end
+  asna.expect("\r\nset half typed\r\n");
+  quit(asna);
+}

@@ -539,13 +539,15 @@ TEST_CASE("a registry whose logs another registry of its name took over does not
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);
   REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
-  REQUIRE(c.request(1, "ASNR-set ping-interval 0.05").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-interval 60").ok);
   REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
-  // Its logs moved away, and a second registry of the name starts in their place.
+  // Its logs moved away, and a second registry of the name starts in their place before the
+  // first one's next check could open them again.
   std::filesystem::rename(reg.dir / "logs/dude.jsonl", reg.dir / "logs/moved.jsonl");
   std::filesystem::rename(reg.dir / "logs/dude.log", reg.dir / "logs/moved.log");
   ChildProcess other({asnr_bin(), "--name", "dude", "--listen", "127.0.0.1:0", "--log-dir", reg.dir / "logs"});
   other.wait_for_port();
+  REQUIRE(c.request(1, "ASNR-set ping-interval 0.05").ok);  // the check comes now
   REQUIRE(log_gets(reg.dir, "asnr.log", "another registry dude writes it now (this one was replaced)"));
   REQUIRE(c.request(1, "ASNR-spread-for 2").text == "3");
   c.pump(std::chrono::milliseconds(200));

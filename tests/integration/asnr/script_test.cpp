@@ -288,16 +288,19 @@ TEST_CASE("threads: a large network's step shared by two threads gives one threa
 TEST_CASE("a script's long spread is not stopped by the time limit, and a signal stops it cleanly") {
   TempDir dir;
   // Steps run inside one command: the limit is the script's evaluation time, not theirs.
+  // 20,000 steps take about 0.1 s here, five times the limit (far more under the sanitizers);
+  // each command's own evaluation stays well inside it.
   std::string script = dir.file("long.tcl",
-                                "ASNR-set eval-time-limit 0.001\n"
+                                "ASNR-set eval-time-limit 0.02\n"
                                 "ASNR-register-sensor a T\n"
                                 "ASNR-register-skill s {{a T}} {}\n"
                                 "ASNR-spread-for 20000\n"
                                 "ASNR-get step\n");
   std::string err, out;
   CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 0);
+  INFO(err);
   CHECK(err.empty());
-  CHECK(out == "0.001\n20000\n20000\n");
+  CHECK(out == "0.02\n20000\n20000\n");
 
   script = dir.file("stop.tcl",
                     "ASNR-get gamma\n"

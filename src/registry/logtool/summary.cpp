@@ -1,6 +1,7 @@
 // asn-log summary RUN: the story of a run, printed as it is read (memory
 // stays proportional to the number of agents, not of steps), then one
 // line per skill.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -129,6 +130,11 @@ void Story::record(const Record& rec) {
     if (agent == "sensor") sensors_[text_of(j, "proposition")] = text_of(j, "value");
     if (agent == "goal") {
       Goal g{text_of(j, "proposition"), text_of(j, "value")};
+      // Agents that register a goal already held share it: one goal, told once.
+      if (std::any_of(goals_.begin(), goals_.end(), [&](const Goal& o) {
+            return !o.removed && o.proposition == g.proposition && o.value == g.value;
+          }))
+        return;
       goals_.push_back(g);
     }
     if (!started_) {

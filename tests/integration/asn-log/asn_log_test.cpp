@@ -643,3 +643,23 @@ TEST_CASE("plot refuses a PNG too tall for its legend and says how to draw one")
   CHECK(some.status == 0);
   CHECK(png_of(read_file(dir.file("w.png"))).signature);
 }
+
+TEST_CASE("summary tells a goal two agents registered once: it is one goal") {
+  Scratch dir;
+  std::string trace = dir.file("shared.jsonl");
+  write_file(trace,
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"sensor\",\"proposition\":\"door\",\"value\":\"F\"}\n"
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"goal\",\"proposition\":\"door\",\"value\":\"T\"}\n"
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"goal\",\"proposition\":\"door\",\"value\":\"T\"}\n"
+             "{\"type\":\"step\",\"step\":1,\"before\":{},\"after\":null,\"selected\":null,\"threshold\":40.5}\n"
+             "{\"type\":\"register\",\"step\":1,\"agent\":\"goal\",\"proposition\":\"door\",\"value\":\"T\"}\n");
+  Outcome r = run("asn-log", {"summary", trace});
+  INFO(r.out << r.err);
+  CHECK(r.status == 0);
+  CHECK(contains(r.out, "registered 1 sensor, 1 goal, 0 skills"));
+  CHECK(!contains(r.out, "registered goal door = T"));
+  const auto at = r.out.find("goals:\n");
+  REQUIRE(at != std::string::npos);
+  const std::string goals = r.out.substr(at);
+  CHECK(goals.find("door = T") == goals.rfind("door = T"));
+}

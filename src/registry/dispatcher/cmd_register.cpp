@@ -26,6 +26,11 @@ int RegisterSensorCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* cons
   if (!reg.script_mode() && reg.agent_named(Role::sensor, p)) {
     return cmd_error(interp, objv[0], "a sensor agent for <" + p + "> is already registered");
   }
+  // A script declares each sensor once, as agents do; later values are updates.
+  if (reg.script_mode() && reg.net().sensor_value(p)) {
+    return cmd_error(interp, objv[0], "a sensor for <" + p + "> is already declared: use ASNR-update-sensor-value {" +
+                                          p + " " + v + "}");
+  }
   auto st = reg.net().register_sensor(p, v);
   if (!st.ok()) return cmd_error(interp, objv[0], st.error);
   reg.add_agent(reg.caller(), Role::sensor, p, v);

@@ -355,3 +355,14 @@ TEST_CASE("a script whose logs cannot be written says so, once a log, and exits 
   CHECK_THAT(err, Catch::Contains("full.jsonl: No space left on device"));
   CHECK(std::count(err.begin(), err.end(), '\n') == 2);
 }
+
+TEST_CASE("a script declares a sensor once; a second declaration is refused with the update to use") {
+  TempDir dir;
+  std::string script = dir.file("twice.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-sensor a F\n");
+  std::string err;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 1);
+  CHECK_THAT(err, Catch::Contains("twice.tcl:2: ASNR-register-sensor: a sensor for <a> is already declared: "
+                                  "use ASNR-update-sensor-value {a F}"));
+}

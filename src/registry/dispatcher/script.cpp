@@ -3,6 +3,7 @@
 #include <tcl.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 
 #include "appcom/log.hpp"
@@ -51,7 +52,12 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
   watch.add(paths[0], reg.text_file(), nullptr);
   watch.add(paths[1], reg.jsonl_file(), nullptr);
   bool logs_lost = false;
+  // After a command that stepped, and every 256 others: a check flushes and stats both files,
+  // too dear for each of a script's thousands of registrations.
+  std::uint64_t checked_at_step = 0, unchecked = 0;
   auto check_logs = [&] {
+    checked_at_step = reg.steps();
+    unchecked = 0;
     for (const LogWatch::Finding& f : watch.check(reg.steps())) {
       if (!f.fault) continue;
       std::fprintf(err, "asnr: %s\n", f.text.c_str());
@@ -105,7 +111,7 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     }
     p = parse.commandStart + parse.commandSize;
     Tcl_FreeParse(&parse);
-    check_logs();
+    if (reg.steps() != checked_at_step || ++unchecked == 256) check_logs();
     if (reg.stopping()) {
       std::fprintf(err, "%s:%d: stopped by a signal at step %llu; the logs hold the run until then\n",
                    opt.file.c_str(), line, static_cast<unsigned long long>(reg.steps()));

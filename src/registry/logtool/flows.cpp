@@ -132,7 +132,7 @@ int cmd_flows(const Words& words) {
   std::string only_to = args.value("--to");
   RunReader reader(resolve_run(args.positional[0]));
 
-  double threshold = 45.0;  // in force for the next step
+  ThresholdInForce threshold;
   std::uint64_t last = 0;
   StepRecord s;
   bool found = false;
@@ -143,10 +143,7 @@ int cmd_flows(const Words& words) {
     if (rec.type == "amputated") executing.erase(text_of(rec.json, "name"));
     std::string why = mirror.apply(rec);
     if (!why.empty() && rec.type != "param") reader.complain(rec.line, rec.type + " record: " + why);
-    auto v = rec.json.find("value");
-    if (rec.type == "param" && text_of(rec.json, "name") == "theta" && v != rec.json.end() &&
-        v->is_number())
-      threshold = v->get<double>();
+    threshold.record(rec);
   };
   while (next_step(reader, s, params)) {
     last = s.step;
@@ -154,7 +151,7 @@ int cmd_flows(const Words& words) {
       found = true;
       break;
     }
-    threshold = s.threshold;
+    threshold.stepped(s);
     if (!s.selected.empty()) executing.insert(s.selected);
   }
   if (!found) {
@@ -183,7 +180,7 @@ int cmd_flows(const Words& words) {
   std::printf("step %llu of %s%s\n", static_cast<unsigned long long>(wanted), reader.path().c_str(),
               only_to.empty() ? "" : (", flows into " + only_to).c_str());
   print_flows(s, only_to, reader);
-  print_ranking(s, only_to, threshold, mirror.net(), executing);
+  print_ranking(s, only_to, threshold.value(), mirror.net(), executing);
   return finish(reader.errors());
 }
 

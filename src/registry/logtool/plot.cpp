@@ -134,7 +134,7 @@ int cmd_plot(const Words& words) {
   sel.precision(9);
   ev << "-10 -10\n";  // one point outside the panel, so the event plot is never empty
   RunReader reader(path, /*skip_flows=*/true);
-  double threshold = 45.0;  // in force for the next step
+  ThresholdInForce threshold;
   std::uint64_t selections = 0;
   std::vector<double> row(skills.size());
   StepRecord s;
@@ -144,16 +144,13 @@ int cmd_plot(const Words& words) {
     if (rec.type == "sensor") ev << x << ' ' << kSensor << '\n';
     if (rec.type == "disabled" || (rec.type == "amputated" && text_of(rec.json, "agent") != "sensor"))
       ev << x << ' ' << kDisabled << '\n';
-    auto v = rec.json.find("value");
-    if (rec.type == "param" && text_of(rec.json, "name") == "theta" && v != rec.json.end() &&
-        v->is_number())
-      threshold = v->get<double>();
+    threshold.record(rec);
   };
   while (next_step(reader, s, event)) {
     std::fill(row.begin(), row.end(), NAN);
     for (const auto& l : final_levels(s))
       if (auto it = column.find(l.skill); it != column.end()) row[it->second] = l.activation;
-    act << s.step << ' ' << threshold;
+    act << s.step << ' ' << threshold.value();
     for (double a : row) {
       if (std::isnan(a)) act << " NaN";
       else act << ' ' << a;
@@ -163,7 +160,7 @@ int cmd_plot(const Words& words) {
       sel << s.step << ' ' << row[it->second] << ' ' << rgb(it->second) << '\n';
       ++selections;
     }
-    threshold = s.threshold;
+    threshold.stepped(s);
   }
   act.close();
   sel.close();

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <unordered_set>
 
 #include "cli.hpp"
@@ -163,6 +164,21 @@ std::string short_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
+}
+
+void ThresholdInForce::record(const Record& rec) {
+  auto number = [&](const char* key) {
+    auto it = rec.json.find(key);
+    return it != rec.json.end() && it->is_number() ? std::optional<double>(it->get<double>()) : std::nullopt;
+  };
+  if (rec.type == "reopened") {
+    if (auto th = number("threshold")) value_ = *th;
+    replay_ = true;
+  } else if (rec.type == "command") {
+    replay_ = false;
+  } else if (rec.type == "param" && !replay_ && text_of(rec.json, "name") == "theta") {
+    if (auto theta = number("value")) value_ = *theta;
+  }
 }
 
 }  // namespace asn::logtool

@@ -116,4 +116,22 @@ bool next_step(RunReader& reader, StepRecord& step, OnOther&& other) {
 // %g-style short text for a number in tables ("12.5", "73.333336").
 std::string short_number(double v);
 
+// The threshold in force for the next step, as the records tell it: theta
+// at the start and after ASNR-set theta, else the last step's. A log opened
+// again mid-run gives its own in its "reopened" record; the parameters
+// replayed after it list theta as the reset value, not as a change.
+class ThresholdInForce {
+ public:
+  void record(const Record& rec);  // every record that is not a step
+  void stepped(const StepRecord& s) {
+    value_ = s.threshold;
+    replay_ = false;
+  }
+  double value() const { return value_; }
+
+ private:
+  double value_ = 45.0;
+  bool replay_ = false;  // between a "reopened" record and the next command or step
+};
+
 }  // namespace asn::logtool

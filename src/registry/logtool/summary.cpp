@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,10 +62,7 @@ class Story {
   std::uint64_t pending_sensors_ = 0, pending_goals_ = 0, pending_skills_ = 0;
   std::string pending_params_;  // "gamma 70, phi 20, ..." set before the first step
   std::uint64_t steps_ = 0, first_step_ = 0, last_step_ = 0, selections_ = 0, commands_ = 0;
-  double threshold_ = 45.0;  // the threshold in force for the next step
-  // A log opened again mid-run gives the threshold in force; the theta it
-  // then lists is the reset value, not a change of the threshold.
-  std::optional<double> reopened_threshold_;
+  ThresholdInForce threshold_;
   std::string start_ = "start";  // when the first registrations happened, as printed
   bool started_ = false;
 };
@@ -124,6 +120,7 @@ void Story::record(const Record& rec) {
   const Json& j = rec.json;
   const std::string& t = rec.type;
   std::string when = after(rec.step);
+  threshold_.record(rec);
   if (t == "register") {
     std::string agent = text_of(j, "agent");
     if (agent == "skill") skill(text_of(j, "name")).amputated = false;
@@ -152,8 +149,6 @@ void Story::record(const Record& rec) {
     return;
   }
   if (t == "reopened") {
-    auto th = j.find("threshold");
-    if (th != j.end() && th->is_number()) reopened_threshold_ = th->get<double>();
     line(when, "the log begins here: " + text_of(j, "note"));
     start_ = when;
     return;
@@ -161,7 +156,6 @@ void Story::record(const Record& rec) {
   if (t == "param" && !started_) {
     auto v = j.find("value");
     std::string name = text_of(j, "name");
-    if (name == "theta" && v != j.end() && v->is_number()) threshold_ = v->get<double>();
     if (!pending_params_.empty()) pending_params_ += ", ";
     pending_params_ += name + " " + (v == j.end() ? "?" : v->is_string() ? v->get<std::string>() : v->dump());
     return;
@@ -201,7 +195,6 @@ void Story::record(const Record& rec) {
     std::string name = text_of(j, "name");
     auto v = j.find("value");
     std::string value = v == j.end() ? "?" : v->is_string() ? v->get<std::string>() : v->dump();
-    if (name == "theta" && v != j.end() && v->is_number()) threshold_ = v->get<double>();
     line(when, "set " + name + " to " + value);
   } else if (t == "run-ended") {
     line(when, "the run ends: " + text_of(j, "reason"));
@@ -216,8 +209,6 @@ void Story::record(const Record& rec) {
 
 void Story::step(const StepRecord& s) {
   if (!started_) flush_registrations();
-  if (reopened_threshold_) threshold_ = *reopened_threshold_;
-  reopened_threshold_.reset();
   started_ = true;
   if (!steps_) first_step_ = s.step;
   ++steps_;
@@ -240,9 +231,9 @@ void Story::step(const StepRecord& s) {
       if (l.skill == s.selected) a = l.activation;
     line("step " + std::to_string(s.step), "selected " + s.selected + " (activation " +
                                                short_number(a) + ", threshold " +
-                                               short_number(threshold_) + ")");
+                                               short_number(threshold_.value()) + ")");
   }
-  threshold_ = s.threshold;
+  threshold_.stepped(s);
 }
 
 void Story::finish(std::uint64_t errors) {

@@ -663,3 +663,33 @@ TEST_CASE("summary tells a goal two agents registered once: it is one goal") {
   const std::string goals = r.out.substr(at);
   CHECK(goals.find("door = T") == goals.rfind("door = T"));
 }
+
+TEST_CASE("flows and summary take a log opened again mid-run at its threshold, not at theta") {
+  Scratch dir;
+  std::string trace = dir.file("reopened.jsonl");
+  // As asnr writes it when its trace was renamed at step 3 (threshold 21.87) and theta is 30.
+  write_file(trace,
+             "{\"type\":\"reopened\",\"step\":3,\"threshold\":21.87,\"note\":\"the log file was removed or renamed\"}\n"
+             "{\"type\":\"param\",\"step\":3,\"name\":\"theta\",\"value\":30}\n"
+             "{\"type\":\"register\",\"step\":3,\"agent\":\"sensor\",\"proposition\":\"a\",\"value\":\"T\"}\n"
+             "{\"type\":\"register\",\"step\":3,\"agent\":\"skill\",\"name\":\"s\",\"condition\":[[\"a\",\"T\"]],"
+             "\"add\":[],\"delete\":[],\"max_invocations\":3}\n"
+             "{\"type\":\"command\",\"step\":3,\"command\":\"ASNR-spread-for 2\"}\n"
+             "{\"type\":\"step\",\"step\":4,\"before\":{\"s\":40},\"after\":{\"s\":20},\"selected\":\"s\",\"threshold\":30,"
+             "\"flows\":[{\"from\":\"a\",\"to\":\"s\",\"kind\":\"state\",\"amount\":20,\"via\":\"a\"}]}\n"
+             "{\"type\":\"command\",\"step\":4,\"command\":\"ASNR-set theta 10\"}\n"
+             "{\"type\":\"param\",\"step\":4,\"name\":\"theta\",\"value\":10}\n"
+             "{\"type\":\"step\",\"step\":5,\"before\":{\"s\":40},\"after\":{\"s\":20},\"selected\":null,\"threshold\":9,"
+             "\"flows\":[{\"from\":\"a\",\"to\":\"s\",\"kind\":\"state\",\"amount\":20,\"via\":\"a\"}]}\n");
+  Outcome flows = run("asn-log", {"flows", trace, "--step", "4"});
+  INFO(flows.out << flows.err);
+  CHECK(flows.status == 0);
+  CHECK(contains(flows.out, "threshold in force: 21.87;"));
+  Outcome summary = run("asn-log", {"summary", trace});
+  INFO(summary.out << summary.err);
+  CHECK(contains(summary.out, "selected s (activation 20, threshold 21.87)"));
+  // A theta set after the replay is a change of the threshold, as at any other time.
+  Outcome later = run("asn-log", {"flows", trace, "--step", "5"});
+  INFO(later.out << later.err);
+  CHECK(contains(later.out, "threshold in force: 10;"));
+}

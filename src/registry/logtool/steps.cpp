@@ -54,6 +54,8 @@ class StepPrinter {
     const Json& j = rec.json;
     if (rec.type == "command") {
       text_.command(text_of(j, "command"));
+    } else if (rec.type == "error") {
+      text_.note("error: " + text_of(j, "error"));  // as the registry wrote it
     } else if (rec.type == "reopened") {
       auto th = j.find("threshold");
       text_.reopened(text_of(j, "note"), th != j.end() && th->is_number() ? th->get<double>() : 0.0);

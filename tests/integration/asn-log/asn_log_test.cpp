@@ -693,3 +693,22 @@ TEST_CASE("flows and summary take a log opened again mid-run at its threshold, n
   INFO(later.out << later.err);
   CHECK(contains(later.out, "threshold in force: 10;"));
 }
+
+TEST_CASE("steps tells a command's error where the text log does") {
+  Scratch dir;
+  std::string trace = dir.file("failed.jsonl");
+  write_file(trace,
+             "{\"type\":\"command\",\"step\":0,\"command\":\"ASNR-register-sensor a T\"}\n"
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"sensor\",\"proposition\":\"a\",\"value\":\"T\"}\n"
+             "{\"type\":\"command\",\"step\":0,\"command\":\"ASNR-mark-skill-as-completed s\"}\n"
+             "{\"type\":\"error\",\"step\":0,\"command\":\"ASNR-mark-skill-as-completed s\","
+             "\"error\":\"ASNR-mark-skill-as-completed: no skill \\\"s\\\"\"}\n");
+  Outcome r = run("asn-log", {"steps", trace});
+  INFO(r.out << r.err);
+  CHECK(r.status == 0);
+  CHECK(r.out ==
+        "Evaluating command: ASNR-register-sensor a T\n"
+        "registered sensor <a> with value <T>.\n"
+        "Evaluating command: ASNR-mark-skill-as-completed s\n"
+        "error: ASNR-mark-skill-as-completed: no skill \"s\"\n");
+}

@@ -31,8 +31,11 @@ int SetCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
     if (name == "logging") reg.set_logging(reg.tunables().logging);
     if (name == "log-flow-limit") reg.set_flow_limit(reg.tunables().log_flow_limit);
     if (name == "threads") reg.net().set_threads(reg.tunables().threads);
-    reg.record("tunable", json_field("name", name) + json_field("value", value));
-    return cmd_result(interp, value);
+    // The value taken, as ASNR-get reads it ("1e3" is 1000, "true" is on).
+    std::string took;
+    get_tunable(reg.tunables(), name, took);
+    reg.record("tunable", json_field("name", name) + json_field("value", took));
+    return cmd_result(interp, took);
   }
   if (name == "log-files")
     return cmd_error(interp, objv[0], "log-files cannot be set: the logs are where --log-dir (or ASN_LOG_DIR) put them");

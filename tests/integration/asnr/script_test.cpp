@@ -3,6 +3,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include <catch2/catch.hpp>
@@ -365,4 +366,24 @@ TEST_CASE("a script declares a sensor once; a second declaration is refused with
   CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 1);
   CHECK_THAT(err, Catch::Contains("twice.tcl:2: ASNR-register-sensor: a sensor for <a> is already declared: "
                                   "use ASNR-update-sensor-value {a F}"));
+}
+
+TEST_CASE("ASNR-set of a tunable answers and logs the value it took, as ASNR-get reads it") {
+  TempDir dir;
+  std::string script = dir.file("took.tcl",
+                                "ASNR-set log-flow-limit 1e3\n"
+                                "ASNR-get log-flow-limit\n"
+                                "ASNR-set rate +0.25\n"
+                                "ASNR-set lockstep true\n"
+                                "ASNR-set ping-misses 2.0\n"
+                                "ASNR-get ping-misses\n");
+  std::string err, out;
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err,
+                                       &out) == 0);
+  CHECK(out == "1000\n1000\n0.25\non\n2\n2\n");
+  std::vector<std::string> values;
+  std::istringstream trace(dir.slurp("logs/took.jsonl"));
+  for (std::string line; std::getline(trace, line);)
+    if (json r = json::parse(line); r["type"] == "tunable") values.push_back(r["value"]);
+  CHECK(values == std::vector<std::string>{"1000", "0.25", "on", "2"});
 }

@@ -267,6 +267,8 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
     out.text = "the message is " + bad + ": the registry takes UTF-8 text only";
     if (plog_ && !script_mode()) plog_->info(name_ + ": error: " + out.text);
     if (!run_ended_ && caller.role != Role::daemon && attached_ == Logging::all) text_->note("error: " + out.text);
+    // The trace tells it too, without the text it cannot hold.
+    if (!run_ended_ && caller.role != Role::daemon) record("error", json_field("error", out.text));
     return out;
   }
   if (run_ended_ && caller.role == Role::newcomer) begin_run();

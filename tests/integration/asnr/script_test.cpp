@@ -387,3 +387,23 @@ TEST_CASE("ASNR-set of a tunable answers and logs the value it took, as ASNR-get
     if (json r = json::parse(line); r["type"] == "tunable") values.push_back(r["value"]);
   CHECK(values == std::vector<std::string>{"1000", "0.25", "on", "2"});
 }
+
+TEST_CASE("a line that is not UTF-8 is an error in the trace too, and the trace stays JSON") {
+  TempDir dir;
+  std::string script = dir.file("bytes.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-sensor b\xff T\n"
+                                "ASNR-get gamma\n");
+  std::string err, out;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs", "--keep-going"},
+                                     &err, &out) == 1);
+  CHECK(err.find("bytes.tcl:2: the message is not UTF-8 text") != std::string::npos);
+  std::vector<json> errors;
+  std::istringstream trace(dir.slurp("logs/bytes.jsonl"));
+  for (std::string line; std::getline(trace, line);)
+    if (json r = json::parse(line); r["type"] == "error") errors.push_back(r);
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0]["step"] == 0);
+  CHECK(errors[0]["error"].get<std::string>().find("not UTF-8 text: byte 0xff") != std::string::npos);
+  CHECK(dir.slurp("logs/bytes.log").find("error: the message is not UTF-8 text") != std::string::npos);
+}

@@ -54,10 +54,12 @@ int RegisterGoalCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const 
 
 int RegisterSkillCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Registry& reg = reg_of(cd);
-  // Options may follow the lists; the lists are the words before the first -option.
+  // Options may follow the lists; the lists are the words before the first
+  // -option (a word with a space in it, such as the bare pair {-leg T}, is a list).
   int lists = objc;
   for (int i = 2; i < objc; ++i) {
-    if (Tcl_GetString(objv[i])[0] == '-') {
+    const char* word = Tcl_GetString(objv[i]);
+    if (word[0] == '-' && !std::strpbrk(word, " \t\n\r\v\f")) {
       lists = i;
       break;
     }

@@ -407,3 +407,16 @@ TEST_CASE("a line that is not UTF-8 is an error in the trace too, and the trace 
   CHECK(errors[0]["error"].get<std::string>().find("not UTF-8 text: byte 0xff") != std::string::npos);
   CHECK(dir.slurp("logs/bytes.log").find("error: the message is not UTF-8 text") != std::string::npos);
 }
+
+TEST_CASE("a bare pair whose proposition begins with '-' is a list, not an option") {
+  TempDir dir;
+  std::string script = dir.file("dash.tcl",
+                                "ASNR-register-sensor -leg T\n"
+                                "ASNR-register-skill s {-leg T} {q T} {-leg F} -max-invocations 2\n"
+                                "ASNR-show-agent s\n");
+  std::string err, out;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 0);
+  INFO(err);
+  CHECK(out.find("max-invocations = 2\n  condition list: {-leg T}\n  add list: {q T}\n  delete list: {-leg F}") !=
+        std::string::npos);
+}

@@ -78,6 +78,10 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
       out.keep_going = true;
     } else if (a == "--name") {
       if (!value(out.name)) return false;
+      if (out.name.empty()) {
+        err = "option --name needs a name, not an empty word";
+        return false;
+      }
     } else if (a == "--log-dir") {
       if (!value(out.log_dir)) return false;
     } else if (a == "--log") {

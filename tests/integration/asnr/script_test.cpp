@@ -188,6 +188,9 @@ TEST_CASE("usage errors exit with status 2") {
   CHECK_THAT(err, Catch::Contains("bad registry name \"st*r\": a registry name holds only letters, digits"));
   CHECK(asn::test::run_to_completion({asnr_bin(), "--name", std::string(65, 'n')}, &err) == 2);
   CHECK_THAT(err, Catch::Contains("has at most 64 characters"));
+  // An empty NAME is refused, not taken for no --name at all.
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", "x.tcl", "--name", ""}, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("option --name needs a name, not an empty word"));
   std::string out;
   CHECK(asn::test::run_to_completion({asnr_bin(), "--help"}, nullptr, &out) == 0);
   // Every option the parser takes is described.

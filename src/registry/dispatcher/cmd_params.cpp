@@ -28,7 +28,7 @@ int SetCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   std::string err;
   if (set_tunable(reg.tunables(), name, value, err)) {
     if (!err.empty()) return cmd_error(interp, objv[0], err);
-    if (name == "logging") reg.set_logging(reg.tunables().logging);
+    if (name == "logging") reg.switch_logging(reg.tunables().logging);
     if (name == "log-flow-limit") reg.set_flow_limit(reg.tunables().log_flow_limit);
     if (name == "threads") reg.net().set_threads(reg.tunables().threads);
     // The value taken, as ASNR-get reads it ("1e3" is 1000, "true" is on).

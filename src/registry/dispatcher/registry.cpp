@@ -187,20 +187,12 @@ std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
     jsonl_sink_ = std::make_unique<asn::logs::Sink>(jsonl_file_);
     jsonl_->flush_each_line(false);
     jsonl_sink_->flush_each_line(false);
-    std::string line = "{\"type\":\"reopened\",\"step\":";
-    asn::logs::append_uint(line, net_.steps());
-    line += ",\"threshold\":";
-    asn::logs::append_json_number(line, net_.threshold());
-    line += json_field("note", header) + "}\n";
-    jsonl_sink_->lines(line);
-    net_.replay(*jsonl_);
   } else {
     take(text_file_, text_buf_);
     text_ = std::make_unique<asn::logs::TextLog>(text_file_);
     text_->flush_each_line(false);
-    text_->reopened(header, net_.threshold());
-    net_.replay(*text_);
   }
+  begin_anew(jsonl, header);
   set_flow_limit(tunables_.log_flow_limit);
   set_logging(was);
   flush_logs();
@@ -220,6 +212,30 @@ void Registry::set_logging(Logging l) {
   if (jsonl_was && !jsonl_now) net_.remove_observer(jsonl_.get());
   if (!jsonl_was && jsonl_now) net_.add_observer(jsonl_.get());
   attached_ = !jsonl_now ? Logging::off : text_now ? Logging::all : Logging::jsonl;
+}
+
+void Registry::begin_anew(bool jsonl, const std::string& header) {
+  if (jsonl) {
+    std::string line = "{\"type\":\"reopened\",\"step\":";
+    asn::logs::append_uint(line, net_.steps());
+    line += ",\"threshold\":";
+    asn::logs::append_json_number(line, net_.threshold());
+    line += json_field("note", header) + "}\n";
+    jsonl_sink_->lines(line);
+    net_.replay(*jsonl_);
+  } else {
+    text_->reopened(header, net_.threshold());
+    net_.replay(*text_);
+  }
+}
+
+void Registry::switch_logging(Logging l) {
+  const bool text_was = attached_ == Logging::all, jsonl_was = attached_ != Logging::off;
+  set_logging(l);
+  const std::string header = "logging was switched off and on again; this log goes on at step " +
+                             std::to_string(net_.steps()) + " with the network as it is now";
+  if (!jsonl_was && attached_ != Logging::off) begin_anew(true, header);
+  if (!text_was && attached_ == Logging::all) begin_anew(false, header);
 }
 
 void Registry::set_flow_limit(std::uint64_t limit) {

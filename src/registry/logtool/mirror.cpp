@@ -42,7 +42,10 @@ std::string Mirror::apply(const Record& rec) {
   const std::string& t = rec.type;
   std::string why;
   asn::net::Status st;
-  if (t == "register") {
+  if (t == "reopened") {
+    // The network is told again from here on (a log opened or switched on again mid-run).
+    net_ = asn::net::Network();
+  } else if (t == "register") {
     std::string agent = text_of(j, "agent");
     if (agent == "skill") {
       asn::net::SkillSpec spec;

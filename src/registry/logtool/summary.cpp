@@ -65,6 +65,9 @@ class Story {
   ThresholdInForce threshold_;
   std::string start_ = "start";  // when the first registrations happened, as printed
   bool started_ = false;
+  // After a "reopened" record mid-run (a log switched on again): the network
+  // it goes on with is told again, which is not news, up to the next command or step.
+  bool replay_ = false;
 };
 
 SkillStats& Story::skill(const std::string& name) {
@@ -136,7 +139,7 @@ void Story::record(const Record& rec) {
     }
     if (!started_) {
       (agent == "skill" ? pending_skills_ : agent == "goal" ? pending_goals_ : pending_sensors_)++;
-    } else {
+    } else if (!replay_) {
       std::string name = agent == "skill" ? text_of(j, "name") : text_of(j, "proposition");
       if (agent == "goal") name += " = " + text_of(j, "value");
       line(when, "registered " + agent + " " + name);
@@ -146,13 +149,21 @@ void Story::record(const Record& rec) {
   }
   if (t == "command") {
     ++commands_;
+    replay_ = false;
     return;
   }
   if (t == "reopened") {
-    line(when, "the log begins here: " + text_of(j, "note"));
+    line(when, (started_ ? "the log goes on here: " : "the log begins here: ") + text_of(j, "note"));
     start_ = when;
+    // Every skill there is now is registered again next; the others left meanwhile.
+    for (auto& k : skills_) {
+      if (!k.amputated) k.amputated_after = rec.step;
+      k.amputated = true;
+    }
+    replay_ = started_;
     return;
   }
+  if (replay_ && (t == "param" || t == "weight" || t == "follower" || t == "disabled")) return;
   if (t == "param" && !started_) {
     auto v = j.find("value");
     std::string name = text_of(j, "name");
@@ -210,6 +221,7 @@ void Story::record(const Record& rec) {
 void Story::step(const StepRecord& s) {
   if (!started_) flush_registrations();
   started_ = true;
+  replay_ = false;
   if (!steps_) first_step_ = s.step;
   ++steps_;
   last_step_ = s.step;

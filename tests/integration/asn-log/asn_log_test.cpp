@@ -712,3 +712,56 @@ TEST_CASE("steps tells a command's error where the text log does") {
         "Evaluating command: ASNR-mark-skill-as-completed s\n"
         "error: ASNR-mark-skill-as-completed: no skill \"s\"\n");
 }
+
+TEST_CASE("a log switched on again mid-run: the network it goes on with is rebuilt, not told as news") {
+  Scratch dir;
+  std::string trace = dir.file("gap.jsonl");
+  // As asnr writes it: logging off after step 1, skill u amputated and t registered meanwhile,
+  // the trace switched on again at step 3 (threshold 36.45).
+  write_file(trace,
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"sensor\",\"proposition\":\"a\",\"value\":\"T\"}\n"
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"skill\",\"name\":\"s\",\"condition\":[[\"a\",\"T\"]],"
+             "\"add\":[],\"delete\":[],\"max_invocations\":3}\n"
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"skill\",\"name\":\"u\",\"condition\":[],"
+             "\"add\":[],\"delete\":[],\"max_invocations\":3}\n"
+             "{\"type\":\"step\",\"step\":1,\"before\":{\"s\":20,\"u\":0},\"after\":null,\"selected\":null,\"threshold\":40.5,"
+             "\"flows\":[{\"from\":\"a\",\"to\":\"s\",\"kind\":\"state\",\"amount\":20,\"via\":\"a\"}]}\n"
+             "{\"type\":\"command\",\"step\":1,\"command\":\"ASNR-set logging off\"}\n"
+             "{\"type\":\"reopened\",\"step\":3,\"threshold\":36.45,\"note\":\"logging was switched off and on again\"}\n"
+             "{\"type\":\"param\",\"step\":3,\"name\":\"theta\",\"value\":45}\n"
+             "{\"type\":\"register\",\"step\":3,\"agent\":\"sensor\",\"proposition\":\"a\",\"value\":\"T\"}\n"
+             "{\"type\":\"register\",\"step\":3,\"agent\":\"skill\",\"name\":\"s\",\"condition\":[[\"a\",\"T\"]],"
+             "\"add\":[],\"delete\":[],\"max_invocations\":3}\n"
+             "{\"type\":\"register\",\"step\":3,\"agent\":\"skill\",\"name\":\"t\",\"condition\":[[\"a\",\"T\"]],"
+             "\"add\":[],\"delete\":[],\"max_invocations\":3}\n"
+             "{\"type\":\"tunable\",\"step\":3,\"name\":\"logging\",\"value\":\"jsonl\"}\n"
+             "{\"type\":\"command\",\"step\":3,\"command\":\"ASNR-spread-for 1\"}\n"
+             "{\"type\":\"step\",\"step\":4,\"before\":{\"s\":40,\"t\":30},\"after\":null,\"selected\":\"s\",\"threshold\":45,"
+             "\"flows\":[{\"from\":\"a\",\"to\":\"s\",\"kind\":\"state\",\"amount\":10,\"via\":\"a\"}]}\n");
+  Outcome summary = run("asn-log", {"summary", trace});
+  INFO(summary.out << summary.err);
+  CHECK(summary.status == 0);
+  CHECK(contains(summary.out, "after 3    the log goes on here: logging was switched off and on again"));
+  // The start's registrations are told once, the replayed ones not at all.
+  CHECK(summary.out.find("registered") == summary.out.rfind("registered"));
+  CHECK(contains(summary.out, "start      registered 1 sensor, 0 goals, 2 skills"));
+  CHECK(!contains(summary.out, "set theta"));
+  CHECK(contains(summary.out, "selected s (activation 40, threshold 36.45)"));
+  CHECK(contains(line_starting(summary.out, "u"), "(amputated)"));  // gone meanwhile: not in the replay
+  CHECK(!contains(line_starting(summary.out, "s"), "(amputated)"));
+  Outcome flows = run("asn-log", {"flows", trace, "--step", "4"});
+  INFO(flows.out << flows.err);
+  CHECK(flows.status == 0);
+  CHECK(contains(flows.out, "threshold in force: 36.45;"));
+  Outcome graph = run("asn-log", {"graph", trace, "-o", dir.file("gap.dot")});
+  INFO(graph.err);
+  CHECK(graph.status == 0);
+  const std::string dot = read_file(dir.file("gap.dot"));
+  CHECK(!node_line(dot, "\"skill:t\"").empty());
+  CHECK(node_line(dot, "\"skill:u\"").empty());
+  Outcome steps = run("asn-log", {"steps", trace, "--from", "4"});
+  INFO(steps.out << steps.err);
+  CHECK(steps.status == 0);
+  CHECK(contains(steps.out, "logging was switched off and on again (threshold 36.450000):\n"));
+  CHECK(contains(steps.out, "registered skill <t>."));
+}

@@ -423,3 +423,45 @@ TEST_CASE("a bare pair whose proposition begins with '-' is a list, not an optio
   CHECK(out.find("max-invocations = 2\n  condition list: {-leg T}\n  add list: {q T}\n  delete list: {-leg F}") !=
         std::string::npos);
 }
+
+TEST_CASE("a log switched on again goes on with the network as it is now, as a log opened again begins") {
+  TempDir dir;
+  std::string script = dir.file("gap.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-skill s {{a T}} {}\n"
+                                "ASNR-spread-for 2\n"
+                                "ASNR-set logging off\n"
+                                "ASNR-spread-for 2\n"
+                                "ASNR-register-skill t {{a T}} {}\n"
+                                "ASNR-set gamma 50\n"
+                                "ASNR-set logging jsonl\n"
+                                "ASNR-spread-for 1\n"
+                                "ASNR-set logging all\n"
+                                "ASNR-spread-for 1\n");
+  std::string err;
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 0);
+  std::vector<json> trace;
+  std::istringstream in(dir.slurp("logs/gap.jsonl"));
+  for (std::string line; std::getline(in, line);) trace.push_back(json::parse(line));
+  auto at = std::find_if(trace.begin(), trace.end(), [](const json& r) { return r["type"] == "reopened"; });
+  REQUIRE(at != trace.end());
+  CHECK((*at)["step"] == 4);
+  CHECK(std::fabs((*at)["threshold"].get<double>() - 29.5245) < 1e-9);  // 45 lowered by 10% four times
+  CHECK((*at)["note"].get<std::string>().find("logging was switched off and on again") == 0);
+  // The network as it is now: every parameter (gamma 50), the sensor and both skills, at step 4.
+  bool gamma = false, t = false;
+  for (auto r = at + 1; r != trace.end() && (*r)["type"] != "step"; ++r) {
+    CHECK((*r)["step"] == 4);
+    gamma = gamma || ((*r)["type"] == "param" && (*r)["name"] == "gamma" && (*r)["value"] == 50);
+    t = t || ((*r)["type"] == "register" && (*r)["agent"] == "skill" && (*r)["name"] == "t");
+  }
+  CHECK(gamma);
+  CHECK(t);
+  // The text log, switched on at step 5, goes on the same way.
+  const std::string text = dir.slurp("logs/gap.log");
+  const auto note = text.find("logging was switched off and on again; this log goes on at step 5 with the network as it is now (threshold ");
+  REQUIRE(note != std::string::npos);
+  CHECK(text.find("registered skill <t>.", note) != std::string::npos);
+  CHECK(text.find("**** Time Step [6]:", note) != std::string::npos);
+  CHECK(text.find("**** Time Step [5]:") == std::string::npos);
+}

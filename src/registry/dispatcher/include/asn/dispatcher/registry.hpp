@@ -133,6 +133,10 @@ class Registry {
   void stop_on(const volatile bool* flag) { stop_ = flag; }
   bool stopping() const { return stop_ != nullptr && *stop_; }
   void set_logging(Logging l);
+  // ASNR-set logging: a log switched on again mid-run goes on, as a log
+  // opened again begins, with a note and the network as it is now (its
+  // "reopened" record in the trace), so that it reads on its own again.
+  void switch_logging(Logging l);
   // Both logs list a step's flows only up to this many (0: all).
   void set_flow_limit(std::uint64_t limit);
 
@@ -159,6 +163,9 @@ class Registry {
   void forget_agent(Agent& a);
   void end_run();
   void begin_run();
+  // Begins what the trace (or the text log) holds from now on with `header`,
+  // the threshold and the network as it is now (Network::replay).
+  void begin_anew(bool jsonl, const std::string& header);
 
   std::string name_;
   Outbox* outbox_;

@@ -39,8 +39,11 @@ std::string colour(std::size_t i) { return kColours[i % 10]; }
 long rgb(std::size_t i) { return std::stol(colour(i).substr(1), nullptr, 16); }
 int dash(std::size_t i) { return static_cast<int>(i / 10 % 5) + 1; }
 
-// A gnuplot single-quoted string: only ' needs escaping, doubled.
+// A gnuplot single-quoted string: only ' needs escaping, doubled. gnuplot
+// reads a leading '' as an empty string and fails on the rest, so a leading
+// ' is joined on as a string expression ("'" . 'rest').
 std::string quote(const std::string& s) {
+  if (!s.empty() && s[0] == '\'') return "(\"'\" . " + quote(s.substr(1)) + ")";
   std::string out = "'";
   for (char c : s) {
     out += c;

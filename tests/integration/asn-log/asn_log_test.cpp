@@ -765,3 +765,22 @@ TEST_CASE("a log switched on again mid-run: the network it goes on with is rebui
   CHECK(contains(steps.out, "logging was switched off and on again (threshold 36.450000):\n"));
   CHECK(contains(steps.out, "registered skill <t>."));
 }
+
+TEST_CASE("plot draws a skill whose name begins with a quote") {
+  Scratch dir;
+  std::string trace = dir.file("quotes.jsonl");
+  // Names may hold ' (and `): gnuplot reads a title that begins '' as an empty string.
+  write_file(trace,
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"skill\",\"name\":\"'q'\",\"condition\":[],"
+             "\"add\":[],\"delete\":[],\"max_invocations\":3}\n"
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"skill\",\"name\":\"it's`x`\",\"condition\":[],"
+             "\"add\":[],\"delete\":[],\"max_invocations\":3}\n"
+             "{\"type\":\"step\",\"step\":1,\"before\":{\"'q'\":0,\"it's`x`\":0},\"after\":null,\"selected\":null,"
+             "\"threshold\":40.5}\n");
+  Outcome r = run("asn-log", {"plot", trace, "-o", dir.file("q.svg")});
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  const std::string svg = svg_text(read_file(dir.file("q.svg")));
+  CHECK(contains(svg, ">'q'<"));
+  CHECK(contains(svg, ">it's`x`<"));
+}

@@ -68,7 +68,7 @@ bool check_text(std::string_view text, std::string& err) {
     std::size_t len = 1;
     unsigned cp = c;
     if (c == 0) {
-      err = "a NUL byte at byte " + std::to_string(i);
+      err = "holds a NUL byte at byte " + std::to_string(i);
       return false;
     }
     if (c >= 0x80) {
@@ -84,7 +84,7 @@ bool check_text(std::string_view text, std::string& err) {
       if (!ok) {
         char b[8];
         std::snprintf(b, sizeof b, "0x%02x", c);
-        err = std::string("not UTF-8 text: byte ") + b + " at byte " + std::to_string(i) +
+        err = std::string("is not UTF-8 text: byte ") + b + " at byte " + std::to_string(i) +
               (cp == 0 && len == 2 ? " (a NUL byte written as two)" : "");
         return false;
       }

@@ -280,7 +280,7 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
   // a message is refused before it is evaluated or logged.
   if (std::string bad; !check_text(script, bad)) {
     out.ok = false;
-    out.text = "the message is " + bad + ": the registry takes UTF-8 text only";
+    out.text = "the message " + bad + ": the registry takes UTF-8 text only";
     if (plog_ && !script_mode()) plog_->info(name_ + ": error: " + out.text);
     if (!run_ended_ && caller.role != Role::daemon && attached_ == Logging::all) text_->note("error: " + out.text);
     // The trace tells it too, without the text it cannot hold.

@@ -40,7 +40,7 @@ TEST_CASE("bad names, numbers, lists and Tcl get error replies and hurt no other
       {28, "ASNR-register-sensor {} T", "proposition \"\" is empty"},
       {0, "ASNR-register-sensor zero T", "frames from tag 0 come from the process itself, not an agent"},
       // bytes that are not UTF-8 text, a NUL in the message or in a Tcl escape
-      {33, std::string("ASNR-register-sensor q\0x T", 26), "the message is a NUL byte at byte 22: the registry takes UTF-8 text only"},
+      {33, std::string("ASNR-register-sensor q\0x T", 26), "the message holds a NUL byte at byte 22: the registry takes UTF-8 text only"},
       {34, "ASNR-register-sensor \xff T", "the message is not UTF-8 text: byte 0xff at byte 21"},
       {35, "ASNR-register-sensor \xc0\x80 T", "byte 0xc0 at byte 21 (a NUL byte written as two)"},
       {36, "ASNR-register-sensor a\\x00b T", "proposition \"a\\xc0\\x80b\" is not UTF-8 text"},

@@ -31,7 +31,8 @@ inline constexpr std::size_t kMaxNameLength = 256;
 bool check_name(std::string_view word, std::string_view what, std::string& err);
 // Text the registry evaluates, logs and writes into JSON: UTF-8 (no
 // overlong forms, surrogates or bytes past U+10FFFF) without a NUL byte.
-// On failure err says what is wrong and where (a byte offset).
+// On failure err says what is wrong and where, as a predicate of the
+// text ("holds a NUL byte at byte 3", "is not UTF-8 text: byte 0xff ...").
 bool check_text(std::string_view text, std::string& err);
 // check_name() for every proposition and value in a parsed list.
 bool check_names(const asn::net::PvList& list, std::string_view what, std::string& err);

@@ -14,7 +14,7 @@
 namespace asnd {
 namespace {
 
-const char* const kPlaceholders[] = {"name", "host", "daemon", "daemon-host", "daemon-port", "asnr", "log-dir"};
+const char* const kPlaceholders[] = {"name", "host", "daemon", "daemon-host", "daemon-port", "asnr", "log-dir", "secret-file"};
 
 bool split_words(const std::string& line, std::vector<std::string>& words, std::string& err) {
   std::size_t i = 0;
@@ -67,7 +67,22 @@ std::vector<std::string> Config::template_for(const std::string& host) const {
 }
 
 std::vector<std::string> default_remote_template() {
-  return {"ssh", "{host}", "asnr", "--name", "{name}", "--daemon", "{daemon}", "--listen", "0.0.0.0:0"};
+  // Listening beyond loopback, the registry needs the secret; the other host holds it at the same path.
+  return {"ssh", "{host}", "asnr", "--name", "{name}", "--daemon", "{daemon}",
+          "--listen", "0.0.0.0:0", "--secret-file", "{secret-file}"};
+}
+
+std::string Config::host_passing_secret_file() const {
+  auto passes = [](const std::vector<std::string>& tmpl) {
+    for (const std::string& word : tmpl)
+      if (word.find("{secret-file}") != std::string::npos) return true;
+    return false;
+  };
+  for (const auto& [host, tmpl] : spawns)
+    if (passes(tmpl)) return host;
+  for (const Placement& p : placements)
+    if (passes(template_for(p.host))) return p.host;
+  return "";
 }
 
 bool check_placeholders(const std::string& word, std::string& err) {
@@ -83,7 +98,8 @@ bool check_placeholders(const std::string& word, std::string& err) {
     for (const char* k : kPlaceholders) known = known || key == k;
     if (!known) {
       err = "unknown placeholder {" + key +
-            "}: use {name}, {host}, {daemon}, {daemon-host}, {daemon-port}, {asnr} or {log-dir}";
+            "}: use {name}, {host}, {daemon}, {daemon-host}, {daemon-port}, {asnr}, {log-dir} or "
+            "{secret-file}";
       return false;
     }
     pos = end + 1;
@@ -147,7 +163,8 @@ bool load_config(const std::string& path, Config& out, std::string& err) {
 std::vector<std::string> expand_template(const std::vector<std::string>& tmpl, const SpawnVars& v) {
   const std::pair<const char*, const std::string*> vars[] = {
       {"{name}", &v.name},     {"{host}", &v.host}, {"{daemon}", &v.daemon},   {"{daemon-host}", &v.daemon_host},
-      {"{daemon-port}", &v.daemon_port}, {"{asnr}", &v.asnr}, {"{log-dir}", &v.log_dir}};
+      {"{daemon-port}", &v.daemon_port}, {"{asnr}", &v.asnr}, {"{log-dir}", &v.log_dir},
+      {"{secret-file}", &v.secret_file}};
   std::vector<std::string> argv;
   for (const std::string& word : tmpl) {
     std::string out;

@@ -499,6 +499,7 @@ void Daemon::spawn(const std::string& name, std::vector<Waiter> waiters) {
     v.daemon = appcom::format_endpoint(v.daemon_host, local.port);
     v.asnr = settings_.asnr;
     v.log_dir = settings_.log_dir;
+    v.secret_file = settings_.secret_file;
     argv = expand_template(tmpl, v);
   }
   std::string err;

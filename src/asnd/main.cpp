@@ -102,6 +102,17 @@ int main(int argc, char** argv) {
                        ", beyond loopback, needs --secret-file FILE: every connection must then prove it "
                        "holds the secret");
   }
+  if (settings.secret_file.empty()) {
+    const std::string host = settings.config.host_passing_secret_file();
+    if (!host.empty()) {
+      if (settings.config.spawns.count(host))
+        return fail(2, "the spawn line for " + host + " in " + opt.config +
+                           " passes {secret-file}, and asnd has no --secret-file to pass");
+      return fail(2, "the default spawn command, which registries on " + host +
+                         " take, passes {secret-file}, and asnd has no --secret-file to pass (a registry "
+                         "listening beyond loopback needs the secret; or give " + host + " a spawn line)");
+    }
+  }
 
   if (!opt.log_dir.empty()) {
     std::string dir = absolute(opt.log_dir);

@@ -64,9 +64,18 @@ TEST_CASE("the config file places registries and gives templates per host") {
 
   Config empty;
   CHECK(empty.template_for("anywhere") == default_remote_template());
+  v.secret_file = "/etc/asn/secret";
   CHECK(expand_template(default_remote_template(), v) ==
         std::vector<std::string>{"ssh", "farm", "asnr", "--name", "dude-1", "--daemon", "studio:9500", "--listen",
-                                 "0.0.0.0:0"});
+                                 "0.0.0.0:0", "--secret-file", "/etc/asn/secret"});
+  // Which template passes {secret-file}: the default one, for hosts without a spawn line of their own.
+  CHECK(empty.host_passing_secret_file().empty());
+  CHECK(c.host_passing_secret_file().empty());  // zoo takes "spawn *"
+  Config zoo;
+  REQUIRE(parse_config("registry cat on zoo\n", "z.conf", zoo, err));
+  CHECK(zoo.host_passing_secret_file() == "zoo");
+  REQUIRE(parse_config("spawn local {asnr} --secret-file={secret-file}\n", "l.conf", zoo, err));
+  CHECK(zoo.host_passing_secret_file() == "local");
 }
 
 TEST_CASE("config errors name the file, the line and what is wrong") {

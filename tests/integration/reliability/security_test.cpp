@@ -140,3 +140,42 @@ TEST_CASE("the handshake's response is the HMAC-SHA256 of the challenge, compare
   CHECK_FALSE(appcom::is_loopback_host("0.0.0.0"));
   CHECK_FALSE(appcom::is_loopback_host(""));
 }
+
+TEST_CASE("a spawn template passes asnd's secret with {secret-file}, so a registry beyond loopback calls back") {
+  rel::TempDir keys;
+  std::string secret = secret_file(keys, kSecret, 0600);
+  // ssh's stand-in: drops the host and runs the rest here, as ssh would run it there.
+  std::string ssh = keys.write("ssh-here", "#!/bin/sh\nshift\nexec \"$@\"\n");
+  chmod(ssh.c_str(), 0755);
+  std::string conf = keys.write("dudes.conf",
+                                "registry far-* on render-3\n"
+                                "spawn render-3 " + ssh + " {host} {asnr} --name {name} --daemon {daemon}"
+                                " --listen 0.0.0.0:0 --secret-file {secret-file}\n"
+                                "advertise 127.0.0.1\n");
+  rel::Asnd d({"--secret-file", secret, "--listen", "0.0.0.0:0", "--config", conf});
+  auto a = authenticated(d.port);
+  Reply r = a->request(0, "ASND-registry-info far-1", std::chrono::seconds(30));
+  INFO(r.text << "\n" << d.log());
+  REQUIRE(r.ok);
+  CHECK(d.log().find("--listen 0.0.0.0:0 --secret-file " + secret) != std::string::npos);
+  auto port = static_cast<std::uint16_t>(std::stoi(r.text.substr(r.text.rfind(' ') + 1)));
+  auto agent = authenticated(port);
+  CHECK(agent->request(1, "ASNR-register-unregistered-agent").ok);
+  std::string row = a->request(0, "ASND-list").text;
+  kill(static_cast<pid_t>(std::stol(row.substr(row.rfind(' ') + 1))), SIGTERM);
+}
+
+TEST_CASE("a template that passes {secret-file} to an asnd without one stops it at start-up") {
+  rel::TempDir dir;
+  std::string err;
+  std::string own = dir.write("own.conf", "registry * on farm\nspawn farm ssh {host} asnr --secret-file {secret-file}\n");
+  CHECK(asn::test::run_to_completion({rel::bin("asnd"), "--foreground", "--listen", "127.0.0.1:0", "--config", own},
+                                     &err) == 2);
+  CHECK(err.find("asnd: the spawn line for farm in " + own + " passes {secret-file}, and asnd has no --secret-file") ==
+        0);
+  // The default command for other hosts listens beyond loopback, so it passes the secret too.
+  std::string plain = dir.write("plain.conf", "registry * on farm\n");
+  CHECK(asn::test::run_to_completion({rel::bin("asnd"), "--foreground", "--listen", "127.0.0.1:0", "--config", plain},
+                                     &err) == 2);
+  CHECK(err.find("asnd: the default spawn command, which registries on farm take, passes {secret-file}") == 0);
+}

@@ -32,9 +32,12 @@ struct Config {
   // The template for host: its own "spawn" line, else "spawn *", else the
   // default (ssh). Empty for the local host without a "spawn local" line.
   std::vector<std::string> template_for(const std::string& host) const;
+  // The first host (or "*") whose template passes {secret-file}, the default
+  // template included for hosts that take it; "" if none does.
+  std::string host_passing_secret_file() const;
 };
 
-// `ssh {host} asnr --name {name} --daemon {daemon} --listen 0.0.0.0:0`
+// `ssh {host} asnr --name {name} --daemon {daemon} --listen 0.0.0.0:0 --secret-file {secret-file}`
 std::vector<std::string> default_remote_template();
 
 // Parses the text of a configuration file; source names it in errors
@@ -44,7 +47,7 @@ bool load_config(const std::string& path, Config& out, std::string& err);
 
 // Values of the placeholders a template may use.
 struct SpawnVars {
-  std::string name, host, daemon, daemon_host, daemon_port, asnr, log_dir;
+  std::string name, host, daemon, daemon_host, daemon_port, asnr, log_dir, secret_file;
 };
 
 // Replaces every {placeholder} in every word of tmpl.

@@ -34,6 +34,12 @@ int fail(int status, const std::string& message) {
   return status;
 }
 
+// A bad option or option value: the reason, then where to read more.
+int bad_usage(const std::string& message) {
+  std::fprintf(stderr, "asnd: %s\nTry 'asnd --help'.\n", message.c_str());
+  return 2;
+}
+
 std::string absolute(const std::string& path) {
   std::error_code ec;
   fs::path p = fs::absolute(path, ec);
@@ -71,8 +77,7 @@ int main(int argc, char** argv) {
       std::printf("asnd %s\n", asn::kVersion);
       return 0;
     case asnd::Options::Action::bad:
-      std::fprintf(stderr, "asnd: %s\nTry 'asnd --help'.\n", opt.error.c_str());
-      return 2;
+      return bad_usage(opt.error);
     case asnd::Options::Action::run:
       break;
   }
@@ -80,12 +85,12 @@ int main(int argc, char** argv) {
   appcom::Log log("asnd");
   appcom::Log::Level level;
   if (!appcom::Log::parse_level(opt.log_level, level))
-    return fail(2, "bad log level '" + opt.log_level + "': expected debug, info, warn or error");
+    return bad_usage("bad log level '" + opt.log_level + "': expected debug, info, warn or error");
   log.set_level(level);
 
   appcom::Endpoint at;
   std::string err;
-  if (!appcom::parse_endpoint(opt.listen, at, err)) return fail(2, "bad --listen address: " + err);
+  if (!appcom::parse_endpoint(opt.listen, at, err)) return bad_usage("bad --listen address: " + err);
 
   asnd::Settings settings;
   if (!opt.config.empty() && !asnd::load_config(opt.config, settings.config, err)) return fail(2, err);

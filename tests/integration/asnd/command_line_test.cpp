@@ -52,6 +52,7 @@ TEST_CASE("bad command lines are refused with status 2 and the reason") {
     INFO(o.err);
     CHECK(o.status == 2);
     CHECK(o.err.find(c.message) == 0);
+    CHECK(o.err.find("\nTry 'asnd --help'.\n") != std::string::npos);
     CHECK(o.out.empty());
   }
   Outcome extra = run({bin("asnd"), "--help", "extra"});

@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <utility>
 
 #include "appcom/endpoint.hpp"
 #include "appcom/errors.hpp"
@@ -107,6 +108,8 @@ std::error_code Connection::on_readable(std::vector<Frame>& out) {
     detail_.clear();
     return errc::connection_closed;
   }
+  if (deferred_) return fail(std::exchange(deferred_, {}), detail_);
+  const std::size_t delivered = out.size();
   char buf[65536];
   std::size_t total = 0;
   while (total < kReadCapPerCall) {
@@ -114,8 +117,17 @@ std::error_code Connection::on_readable(std::vector<Frame>& out) {
     if (n > 0) {
       total += static_cast<std::size_t>(n);
       std::size_t before = out.size();
-      if (auto ec = parser_.feed(buf, static_cast<std::size_t>(n), out))
-        return fail(ec, parser_.error_detail());
+      if (auto ec = parser_.feed(buf, static_cast<std::size_t>(n), out)) {
+        if (out.size() == delivered) return fail(ec, parser_.error_detail());
+        // Whole frames came before the bad bytes: they are handed over now and can still be
+        // answered. The error, and the close, come with the next call, which the read side
+        // shut down makes the next poll ask for at once.
+        deferred_ = ec;
+        detail_ = parser_.error_detail();
+        partial_since_.reset();
+        ::shutdown(fd_, SHUT_RD);
+        return {};
+      }
       // A completed frame restarts the clock for whatever follows it.
       if (parser_.buffered() == 0) partial_since_.reset();
       else if (out.size() != before || !partial_since_) partial_since_ = std::chrono::steady_clock::now();

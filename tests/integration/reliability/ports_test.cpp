@@ -9,6 +9,7 @@
 
 #include "appcom/frame.hpp"
 #include "appcom/limits.hpp"
+#include "appcom/parser.hpp"
 #include "rel.hpp"
 #include "support/agent_client.hpp"
 
@@ -36,7 +37,52 @@ bool asnd_serves(std::uint16_t port) {
   return r.ok && r.text == "pong";
 }
 
+// The frames a raw peer receives until the daemon closes its end.
+std::vector<appcom::Frame> frames_until_closed(rel::RawSocket& s) {
+  timeval tv{30, 0};
+  setsockopt(s.fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  std::string bytes;
+  char buf[4096];
+  ssize_t n;
+  while ((n = ::recv(s.fd, buf, sizeof buf, 0)) > 0) bytes.append(buf, static_cast<std::size_t>(n));
+  appcom::Parser p;
+  std::vector<appcom::Frame> got;
+  p.feed(bytes.data(), bytes.size(), got);
+  return got;
+}
+
 }  // namespace
+
+TEST_CASE("both daemons answer the whole frames that came before garbage, then close that connection") {
+  const std::string garbage = "GET / HTTP/1.0\r\n\r\n";
+  rel::Asnd d;
+  AgentClient good("127.0.0.1", d.port);  // a well-behaved client all along
+  {
+    rel::RawSocket s(d.port);
+    REQUIRE(s.put(frame_bytes("ASND-ping", 0) + frame_bytes("ASND-list", 0) + garbage));
+    auto got = frames_until_closed(s);
+    REQUIRE(got.size() == 2);
+    CHECK(got[0].has(appcom::kReply));
+    CHECK(got[0].payload == "pong");
+    CHECK(got[1].payload == "");  // no registry yet
+  }
+  CHECK(good.request(0, "ASND-ping").text == "pong");
+  CHECK(rel::eventually([&] { return d.log().find("is not appcom (bad magic)") != std::string::npos; }));
+
+  rel::Asnr reg;
+  AgentClient agent("127.0.0.1", reg.port);
+  REQUIRE(agent.request(1, "ASNR-register-unregistered-agent").ok);
+  {
+    rel::RawSocket s(reg.port);
+    REQUIRE(s.put(frame_bytes("ASNR-register-unregistered-agent") + garbage));
+    auto got = frames_until_closed(s);
+    REQUIRE_FALSE(got.empty());
+    CHECK(got[0].has(appcom::kReply));
+    CHECK_FALSE(got[0].has(appcom::kError));
+  }
+  CHECK(agent.request(1, "ASNR-spread-for 2").text == "2");
+  CHECK(rel::eventually([&] { return reg.plog().find("is not appcom (bad magic)") != std::string::npos; }));
+}
 
 TEST_CASE("asnr: a frame cut short closes that connection only, with a line naming it") {
   rel::Asnr reg;

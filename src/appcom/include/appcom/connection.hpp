@@ -68,7 +68,9 @@ class Connection {
   // Reads what is available (at most kReadCapPerCall bytes per call) and
   // appends complete frames to out. Returns connection_closed at a clean EOF,
   // truncated_frame at EOF mid-frame, or the parser's error; each closes the
-  // connection after the frames before it are appended.
+  // connection after the frames before it are appended. A parser error after
+  // whole frames of the same call is returned by the next call instead, so
+  // the owner can still answer them (the read side is shut down meanwhile).
   std::error_code on_readable(std::vector<Frame>& out);
 
   // Blocking helpers. request() sets kReplyExpected and a fresh seq (if f.seq
@@ -112,6 +114,7 @@ class Connection {
   std::deque<Frame> pending_;
   std::vector<Frame> scratch_;
   std::string detail_;
+  std::error_code deferred_;  // a parser error held back for the next on_readable()
   std::optional<std::chrono::steady_clock::time_point> partial_since_;
 };
 

@@ -26,8 +26,16 @@ bool write_pidfile(const std::string& path, std::string& err) {
   return true;
 }
 
+// Only while it names this process: another asnd given the same file since
+// has written its own pid there, and keeps it.
 void remove_pidfile(const std::string& path) {
-  if (!path.empty()) std::remove(path.c_str());
+  if (path.empty()) return;
+  long pid = 0;
+  if (std::FILE* f = std::fopen(path.c_str(), "r")) {
+    if (std::fscanf(f, "%ld", &pid) != 1) pid = 0;
+    std::fclose(f);
+  }
+  if (pid == static_cast<long>(getpid())) std::remove(path.c_str());
 }
 
 }  // namespace asnd

@@ -94,6 +94,31 @@ TEST_CASE("without --foreground asnd returns once the daemon listens, and the pi
   CHECK(dir.read("asnd.log").find("info: stopped") != std::string::npos);
 }
 
+TEST_CASE("an asnd that stops leaves a pid file another asnd has written since") {
+  TempDir dir;
+  const std::string pidfile = dir.path + "/asnd.pid";
+  auto start = [&] {
+    Outcome o = run({bin("asnd"), "--listen", "127.0.0.1:0", "--pidfile", pidfile, "--log", dir.path + "/asnd.log"});
+    INFO(o.err);
+    REQUIRE(o.status == 0);
+    long pid = 0;
+    std::ifstream(pidfile) >> pid;
+    REQUIRE(pid > 0);
+    return static_cast<pid_t>(pid);
+  };
+  pid_t first = start();
+  pid_t second = start();
+  REQUIRE(second != first);
+  kill(first, SIGTERM);
+  REQUIRE(eventually([&] { return !process_exists(first); }));
+  long named = 0;
+  std::ifstream(pidfile) >> named;
+  CHECK(named == second);
+  kill(second, SIGTERM);
+  CHECK(eventually([&] { return !std::filesystem::exists(pidfile); }));
+  CHECK(eventually([&] { return !process_exists(second); }));
+}
+
 TEST_CASE("an unwritable pid file or log file stops asnd at start-up") {
   TempDir dir;
   Outcome o = run({bin("asnd"), "--listen", "127.0.0.1:0", "--pidfile", dir.path + "/missing/asnd.pid"});

@@ -1,4 +1,5 @@
-// The pid file: written once asnd runs as itself, removed when it exits.
+// The pid file: written once asnd runs as itself, removed when it exits
+// (unless another asnd has written its own pid there since).
 #pragma once
 
 #include <string>

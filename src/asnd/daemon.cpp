@@ -131,7 +131,8 @@ void Daemon::drop_stalled() {
     if (since && now - *since >= settings_.frame_timeout) stalled.push_back(id);
     else if (!c.authenticated && now - c.since >= settings_.frame_timeout) silent.push_back(id);
   }
-  for (ConnId id : silent) drop(id, "refused: no answer to the secret's challenge within the frame timeout", true);
+  for (ConnId id : silent)
+    drop(id, "refused: it did not answer the secret's challenge within the frame timeout", true);
   for (ConnId id : stalled)
     drop(id, "no complete frame within the frame timeout of " + seconds(settings_.frame_timeout) +
                  " (--frame-timeout)",

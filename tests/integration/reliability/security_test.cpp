@@ -117,6 +117,19 @@ TEST_CASE("asnd with a secret: only proven connections are served, and its regis
   kill(static_cast<pid_t>(std::stol(row.substr(row.rfind(' ') + 1))), SIGTERM);
 }
 
+TEST_CASE("asnd closes a connection that leaves the secret's challenge unanswered, in the words of the docs") {
+  rel::TempDir keys;
+  std::string secret = secret_file(keys, kSecret, 0600);
+  rel::Asnd d({"--secret-file", secret, "--frame-timeout", "1"});
+  rel::RawSocket silent(d.port);
+  REQUIRE(silent.fd >= 0);
+  CHECK(silent.closed_by_peer(std::chrono::milliseconds(60000)));
+  CHECK(rel::eventually([&] {
+    return d.log().find("refused: it did not answer the secret's challenge within the frame timeout") !=
+           std::string::npos;
+  }));
+}
+
 TEST_CASE("the handshake's response is the HMAC-SHA256 of the challenge, compared in full") {
   std::string c1 = appcom::make_challenge(), c2 = appcom::make_challenge();
   CHECK(c1.size() == 64);

@@ -5,6 +5,9 @@
 #include <openssl/evp.h>
 #include <openssl/hmac.h>
 #include <openssl/rand.h>
+#include <arpa/inet.h>
+#include <netdb.h>
+#include <netinet/in.h>
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -63,8 +66,24 @@ bool load_secret(const std::string& path, std::string& secret, std::string& err)
   return true;
 }
 
+// By the addresses the name resolves to, not by its spelling: "127.example.org" may be anywhere,
+// and a host name the hosts file puts on 127.0.1.1 is on loopback.
 bool is_loopback_host(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+  addrinfo hints{};
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* found = nullptr;
+  if (host.empty() || getaddrinfo(host.c_str(), nullptr, &hints, &found) != 0) return false;
+  bool loopback = true;
+  for (addrinfo* ai = found; ai != nullptr; ai = ai->ai_next) {
+    if (ai->ai_family == AF_INET) {
+      loopback = loopback && (ntohl(reinterpret_cast<sockaddr_in*>(ai->ai_addr)->sin_addr.s_addr) >> 24) == 127;
+    } else {
+      loopback = loopback && ai->ai_family == AF_INET6 &&
+                 IN6_IS_ADDR_LOOPBACK(&reinterpret_cast<sockaddr_in6*>(ai->ai_addr)->sin6_addr);
+    }
+  }
+  freeaddrinfo(found);
+  return loopback;
 }
 
 std::string make_challenge() {

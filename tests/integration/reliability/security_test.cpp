@@ -152,6 +152,21 @@ TEST_CASE("the handshake's response is the HMAC-SHA256 of the challenge, compare
   CHECK(appcom::is_loopback_host("::1"));
   CHECK_FALSE(appcom::is_loopback_host("0.0.0.0"));
   CHECK_FALSE(appcom::is_loopback_host(""));
+  CHECK_FALSE(appcom::is_loopback_host("no-such-host.invalid"));
+}
+
+TEST_CASE("loopback is judged by the address a host resolves to, not by its spelling") {
+  // 2130706433 is 127.0.0.1 written as one number, as the C library reads it.
+  CHECK(appcom::is_loopback_host("2130706433"));
+  rel::Asnd d({"--listen", "2130706433:0"});
+  CHECK(d.port != 0);
+  rel::Asnr reg({"--listen", "2130706433:0"});
+  AgentClient c("127.0.0.1", reg.port);
+  CHECK(c.request(1, "ASNR-register-unregistered-agent").ok);
+  // 2130706432 + 2^24 is 128.0.0.0, beyond loopback.
+  std::string err;
+  CHECK(asn::test::run_to_completion({rel::bin("asnd"), "--foreground", "--listen", "2147483648:0"}, &err) == 2);
+  CHECK(err.find("beyond loopback, needs --secret-file FILE") != std::string::npos);
 }
 
 TEST_CASE("a spawn template passes asnd's secret with {secret-file}, so a registry beyond loopback calls back") {

@@ -24,7 +24,9 @@ inline constexpr std::size_t kMinSecretBytes = 16;
 // newline is dropped. False with err naming the file and what is wrong.
 bool load_secret(const std::string& path, std::string& secret, std::string& err);
 
-// True for 127.0.0.0/8, ::1 and "localhost": the addresses that need no secret.
+// True when every address host resolves to is in 127.0.0.0/8 or is ::1
+// ("localhost", "127.0.0.1", "::1"): the addresses that need no secret.
+// A name that does not resolve is not loopback.
 bool is_loopback_host(const std::string& host);
 
 // 32 random bytes from the system's generator, as 64 lowercase hex digits.

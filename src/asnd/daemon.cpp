@@ -84,7 +84,7 @@ void Daemon::on_accept() {
       return;
     }
     if (!conn) return;
-    if (clients_.size() >= settings_.max_connections) {
+    if (clients_.size() >= settings_.max_connections + started_registries()) {
       refuse(*conn);
       continue;
     }
@@ -106,6 +106,15 @@ void Daemon::on_accept() {
   }
 }
 
+// A registry asnd started keeps a place beyond the connection limit: for its
+// call back while the spawn is under way, then for its channel. Without it a
+// small limit (or descriptor budget) refuses the very registries asnd waits for.
+std::size_t Daemon::started_registries() const {
+  std::size_t n = 0;
+  for (const auto& [name, r] : registries_) n += r.child > 0 ? 1 : 0;
+  return n;
+}
+
 // Over the limit: closed at once (the unique_ptr goes out of scope in the
 // caller), so idle connections cannot use up the descriptors. One log line
 // a second at most, with the count.
@@ -114,7 +123,7 @@ void Daemon::refuse(appcom::Connection& conn) {
   auto now = std::chrono::steady_clock::now();
   if (now - refused_logged_ < std::chrono::seconds{1}) return;
   log_.warn("refused " + std::to_string(refused_) + " connection(s), the last from " + conn.peer() + ": " +
-            std::to_string(settings_.max_connections) + " connections open, the limit (--max-connections)");
+            std::to_string(clients_.size()) + " connections open, the limit (--max-connections)");
   refused_ = 0;
   refused_logged_ = now;
 }

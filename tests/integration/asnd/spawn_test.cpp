@@ -22,6 +22,20 @@ using namespace std::chrono_literals;
 
 namespace {
 
+// ASND-ping on a fresh connection; false, not a failed test, when refused.
+bool answers_ping(const std::string& address) {
+  appcom::Endpoint ep;
+  std::string err;
+  std::error_code ec;
+  if (!appcom::parse_endpoint(address, ep, err)) return false;
+  auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
+  if (!c) return false;
+  appcom::Frame req, reply;
+  req.flags = appcom::kString;
+  req.payload = "ASND-ping";
+  return !c->request(req, reply, 10s) && reply.payload == "pong";
+}
+
 // registry-info that must succeed: {host, port}.
 std::vector<std::string> locate(const std::string& daemon, const std::string& name) {
   appcom::Frame reply = ask(daemon, "ASND-registry-info " + name);
@@ -267,6 +281,14 @@ TEST_CASE("a registry listening on every address is relayed at its channel's add
   auto second = locate(d.address, "wild-1");  // through ASNR-info this time
   CHECK(second == first);
   CHECK(d.spawns("wild-1").size() == 1);
+}
+
+TEST_CASE("a registry asnd starts calls back past the connection limit, and its channel keeps no one out") {
+  Asnd d({"--max-connections", "1"});
+  auto first = locate(d.address, "crowded");  // the asker holds the one place meanwhile
+  d.check_is_registry(first, "crowded");
+  // The registry's channel stays; the place is free again once asnd has seen the asker leave.
+  CHECK(eventually([&] { return answers_ping(d.address); }));
 }
 
 TEST_CASE("registry names that are not plain identifiers are refused") {

@@ -85,6 +85,7 @@ class Daemon {
 
   void on_accept();
   void refuse(appcom::Connection& conn);
+  std::size_t started_registries() const;
   void drop_stalled();
   void on_io(ConnId id, int mask);
   void on_frame(ConnId id, appcom::Frame f);

@@ -9,6 +9,7 @@
 
 #include <asn/version.hpp>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -44,6 +45,11 @@ std::string absolute(const std::string& path) {
   std::error_code ec;
   fs::path p = fs::absolute(path, ec);
   return ec ? path : p.lexically_normal().string();
+}
+
+// Whole milliseconds, rounded up: a timeout above 0 s never becomes 0 ms.
+std::chrono::milliseconds milliseconds_of(double seconds) {
+  return std::chrono::milliseconds{static_cast<long>(std::ceil(seconds * 1000))};
 }
 
 // The registry executable beside this one: the two are built and installed together.
@@ -95,9 +101,9 @@ int main(int argc, char** argv) {
   asnd::Settings settings;
   if (!opt.config.empty() && !asnd::load_config(opt.config, settings.config, err)) return fail(2, err);
   settings.asnr = opt.asnr.empty() ? default_asnr() : absolute(opt.asnr);
-  settings.spawn_timeout = std::chrono::milliseconds{static_cast<long>(opt.spawn_timeout * 1000)};
-  settings.info_timeout = std::chrono::milliseconds{static_cast<long>(opt.info_timeout * 1000)};
-  settings.frame_timeout = std::chrono::milliseconds{static_cast<long>(opt.frame_timeout * 1000)};
+  settings.spawn_timeout = milliseconds_of(opt.spawn_timeout);
+  settings.info_timeout = milliseconds_of(opt.info_timeout);
+  settings.frame_timeout = milliseconds_of(opt.frame_timeout);
   settings.max_connections = opt.max_connections;
   if (!opt.secret_file.empty()) {
     settings.secret_file = absolute(opt.secret_file);

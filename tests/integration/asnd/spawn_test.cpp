@@ -181,6 +181,12 @@ TEST_CASE("a registry that exits before calling back fails every waiting request
   CHECK(d.spawns("fail-1").size() == before + 1);
 }
 
+TEST_CASE("a timeout under a millisecond is a millisecond, not none") {
+  Asnd d({"--spawn-timeout", "0.0001"}, Registries::faulty);
+  std::string msg = error_of(d.address, "ASND-registry-info hang-1");
+  CHECK(msg.find("asnd: registry hang-1 did not call back within 0.001 s (spawned: ") == 0);
+}
+
 TEST_CASE("a registry that never calls back is stopped at the spawn timeout") {
   Asnd d({"--spawn-timeout", "2"}, Registries::faulty);
   Process other({bin("asnd-ask"), d.address, "ASND-registry-info hang-1"});

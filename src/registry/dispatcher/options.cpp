@@ -1,7 +1,9 @@
 #include "asn/dispatcher/options.hpp"
 
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 #include "appcom/registry_name.hpp"
 #include "appcom/secret.hpp"
@@ -41,6 +43,7 @@ const char kHelp[] =
     "  --keep-going           (with --script) report a failing command and go on\n"
     "  --help                 show this text\n"
     "  --version              show the version\n"
+    "Every --opt VALUE may be written --opt=VALUE.\n"
     "\n"
     "Exit status: 0 ok; 1 a runtime failure or (with --script) a failing command,\n"
     "reported as FILE:LINE: message; 2 a usage error. SIGINT and SIGTERM stop it cleanly.\n"
@@ -52,7 +55,18 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
   out.log_dir = env && *env ? env : "./asn-logs";
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
+    // --opt=VALUE is --opt VALUE, as asnd and asna take it.
+    std::optional<std::string> inline_value;
+    if (const auto eq = a.find('='); a.rfind("--", 0) == 0 && eq != std::string::npos) {
+      inline_value = a.substr(eq + 1);
+      a.resize(eq);
+    }
     auto value = [&](std::string& dst) {
+      if (inline_value) {
+        dst = *inline_value;
+        inline_value.reset();
+        return true;
+      }
       if (i + 1 >= argc) {
         err = "option " + a + " needs a value";
         return false;
@@ -97,7 +111,8 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
       if (!value(text)) return false;
       char* end = nullptr;
       unsigned long long n = std::strtoull(text.c_str(), &end, 10);
-      if (text.empty() || text[0] == '-' || *end != '\0' || n < 1 || n > 1000000) {
+      if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || *end != '\0' || n < 1 ||
+          n > 1000000) {
         err = "--max-connections expects a whole number from 1 to 1000000, not \"" + text + "\"";
         return false;
       }
@@ -107,7 +122,8 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
       if (!value(text)) return false;
       char* end = nullptr;
       double v = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || !(v > 0) || v > 86400) {
+      if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) || *end != '\0' || !(v > 0) ||
+          v > 86400) {
         err = "--frame-timeout expects seconds above 0 and at most 86400, not \"" + text + "\"";
         return false;
       }
@@ -117,7 +133,11 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
       if (!endpoint(d)) return false;
       out.daemon = d;
     } else {
-      err = "unknown argument \"" + a + "\"";
+      err = "unknown argument \"" + std::string(argv[i]) + "\"";
+      return false;
+    }
+    if (inline_value) {
+      err = "option " + a + " takes no value";
       return false;
     }
   }

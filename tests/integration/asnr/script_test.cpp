@@ -202,6 +202,28 @@ TEST_CASE("usage errors exit with status 2") {
   CHECK(out.find("Exit status: 0 ok; 1 ") != std::string::npos);
 }
 
+TEST_CASE("options may be written --opt=VALUE, and numbers with blanks are refused") {
+  TempDir dir;
+  std::string script = dir.file("eq.tcl", "ASNR-register-sensor a T\n");
+  std::string err;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script=" + script, "--name=other", "--log-dir=" + (dir / "logs")},
+                                     &err) == 0);
+  INFO(err);
+  CHECK(std::filesystem::exists(dir.path / "logs/other.jsonl"));
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--keep-going=yes"}, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("option --keep-going takes no value"));
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--bogus=1"}, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("unknown argument \"--bogus=1\""));
+  for (const char* bad : {" 5", "+5", "5 "}) {
+    CHECK(asn::test::run_to_completion({asnr_bin(), "--name", "x", "--max-connections", bad}, &err) == 2);
+    CHECK_THAT(err, Catch::Contains("--max-connections expects a whole number"));
+  }
+  for (const char* bad : {" 5", "\t1", "5 "}) {
+    CHECK(asn::test::run_to_completion({asnr_bin(), "--name", "x", "--frame-timeout", bad}, &err) == 2);
+    CHECK_THAT(err, Catch::Contains("--frame-timeout expects seconds"));
+  }
+}
+
 TEST_CASE("log-flow-limit: a step over it lists no flow in either log, and says how many") {
   TempDir dir;
   std::string script = dir.file("limit.tcl",

@@ -76,3 +76,11 @@ TEST_CASE("the scripts' --help is answered without running anything") {
     CHECK(out.find("scripts/") != std::string::npos);
   }
 }
+
+TEST_CASE("scripts/asn-log before a build says to build first") {
+  Copy copy("asn-log");  // a fresh folder: no build/ beside scripts/
+  std::string err, out;
+  CHECK(asn::test::run_to_completion({"/bin/bash", copy.path("asn-log"), "summary", "dude"}, &err, &out) == 1);
+  CHECK_THAT(err, Catch::Contains("is not built yet: run scripts/build first"));
+  CHECK(out.empty());
+}

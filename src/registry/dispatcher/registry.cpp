@@ -299,6 +299,8 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
   out.ok = eval_bounded(role_interp(caller.role), text, tunables_.eval_time_limit, out.text,
                         caller.role == Role::script);
   if (!out.ok) {
+    // Tcl's own words ("missing close-brace") do not say it was the message as a whole.
+    if (!Tcl_CommandComplete(text.c_str())) out.text += " (the message is not a complete Tcl command)";
     if (out.text.rfind("invalid command name", 0) == 0) {
       out.text += caller.role == Role::newcomer
                       ? " (the first message from a new agent must be ASNR-register-sensor, "

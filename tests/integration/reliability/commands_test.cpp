@@ -91,8 +91,9 @@ TEST_CASE("bad names, numbers, lists and Tcl get error replies and hurt no other
       {2, "socket localhost 9", "invalid command name \"socket\""},
       {1, "while 1 {}", "time limit"},
       {1, "set l {}; while 1 {lappend l [string length $l]}", "time limit"},
-      {1, "[", "missing close-bracket"},
+      {1, "[", "missing close-bracket (the message is not a complete Tcl command)"},
       {1, "\"", "missing \""},
+      {1, "ASNR-register-skill u {{a T} {{g T}}", "missing close-brace (the message is not a complete Tcl command)"},
   };
   for (const Bad& k : cases) {
     Reply r = c.request(k.tag, k.cmd, std::chrono::seconds(60));

@@ -55,11 +55,13 @@ void cancel(Tcl_Interp* interp) {
 // Tcl gives the interpreter that is evaluating, or none when it is only waiting for events
 // (the console idle at its prompt). Code that runs outside a console command, a timer's
 // script or a skill's body started by a registry message, is cancelled too: it may be the
-// very loop that keeps the console from reading the next line.
+// very loop that keeps the console from reading the next line. Only an interpreter that is
+// evaluating is cancelled: on an idle one (the main interpreter while an agent's body runs in
+// its own) the cancellation would stay, and end whatever that interpreter ran next.
 int on_async(ClientData, Tcl_Interp* busy, int code) {
     ++g_count;
     if (g_running > 0 || busy != nullptr) {
-        cancel(g_interp);
+        if (g_running > 0 || busy == g_interp) cancel(g_interp);
         if (busy != nullptr && busy != g_interp) cancel(busy);
     } else if (idle_action()) {
         idle_action()();

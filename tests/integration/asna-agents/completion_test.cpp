@@ -80,3 +80,37 @@ TEST_CASE("Ctrl-C during a long ASNA-send returns to the prompt with asna and it
     asna.send("exit\r");
     CHECK(asna.wait_exit() == 0);
 }
+
+TEST_CASE("Ctrl-C stops a skill's endless body while the console waits, and the skill's next body reports its completion") {
+    Daemons d;
+    TempDir home;
+    PtySession asna = console(d, home);
+    asna.expect("asna> ");
+    asna.send("set u [ASNA-become-unregistered-agent $::asna::daemon_host $::asna::daemon_port spinner]; "
+              "set g [ASNA-become-goal $::asna::daemon_host $::asna::daemon_port spinner lamp-is-lit T]; "
+              "set s [ASNA-become-sensor $::asna::daemon_host $::asna::daemon_port spinner power off]\r");
+    asna.expect("asna> ");
+    // The first body never ends; the later ones report completion at once.
+    asna.send("set k [ASNA-become-skill $::asna::daemon_host $::asna::daemon_port spinner spin {{power on}} "
+              "{{lamp-is-lit T}} -body {if {![info exists ::spun]} {set ::spun 1; puts SPINNING; while 1 {}}; "
+              "ASNA-skill-completed [self]}]\r");
+    asna.expect("asna> ");
+    // Two steps a second, and the skill executable only once the console is back at its prompt:
+    // the bodies run while it waits there.
+    asna.send("ASNA-send $u {ASNR-set theta 5; ASNR-set rate 2; ASNR-start-spreading}\r");
+    asna.expect("asna> ");
+    asna.send("ASNA-set-sensor $s on\r");
+    asna.expect("SPINNING\r\n");
+    asna.send("\x03");
+    asna.expect("body failed at step");
+    for (int i = 0; i < 3000 && d.log("spinner.jsonl").find("\"type\":\"completed\"") == std::string::npos; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    asna.send("ASNA-send $u ASNR-stop-spreading\r");
+    asna.expect("asna> ");
+    asna.send("exit\r");
+    CHECK(asna.wait_exit() == 0);
+    // The interruption was the first body's alone: the next one ran to its completion.
+    const std::string trace = d.log("spinner.jsonl");
+    CHECK(trace.find("\"type\":\"completed\"") != std::string::npos);
+    CHECK(trace.find("\"type\":\"execute-failed\"") == trace.rfind("\"type\":\"execute-failed\""));
+}

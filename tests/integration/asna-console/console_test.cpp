@@ -293,6 +293,23 @@ TEST_CASE("Ctrl-C stops a timer's endless script while the console sits at its p
   quit(asna);
 }
 
+TEST_CASE("Ctrl-C stops an endless script in another interpreter, and the console's commands still run") {
+  // As a skill's body runs in its agent's own interpreter while the console waits.
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("interp create c1; interp eval c1 {after 100 {puts spinning; while 1 {}}}\r");
+  asna.expect(kPrompt);
+  asna.expect("spinning\r\n");
+  asna.send(kCtrlC);
+  asna.expect("interrupted");
+  asna.send("expr 1+1\r");
+  asna.expect("\r\n2\r\n");
+  asna.send("puts [string toupper second]\r");
+  asna.expect("\r\nSECOND\r\n");
+  quit(asna);
+}
+
 TEST_CASE("output from a timer while a line is half typed is printed above it, and the line drawn again") {
   Home home;
   PtySession asna({}, home.env());

@@ -46,6 +46,7 @@ TEST_CASE("the help and version options print and exit 0") {
     CHECK(help.status == 0);
     CHECK(help.out.find("Usage: asna") == 0);
     CHECK(help.out.find("ASNA_HISTORY") != std::string::npos);
+    CHECK(help.out.find("ASN_LOG_DIR") != std::string::npos);
     const Outcome version = run_asna({"--version"});
     CHECK(version.status == 0);
     CHECK(version.out == std::string("asna ") + asn::kVersion + "\n");

@@ -59,7 +59,10 @@ int agent_request(Tcl_Interp* interp, Agent& a, Tcl_Obj* command,
         f.payload = Tcl_GetString(command);
         auto link = a.link;  // the agent may be retired, or moved to a new link, while we wait
         const std::string what = "registry " + a.registry + " to answer " + a.handle;
-        if (link->request(interp, f, reply, timeout, what) == TCL_OK) break;
+        // An agent killed or amputated meanwhile gets no answer: its wait ends with it.
+        const auto gone = [&a] { return !a.gone.empty(); };
+        if (link->request(interp, f, reply, timeout, what, gone) == TCL_OK) break;
+        if (!link->closed() && gone()) return gone_error(interp, a);
         // The connection broke under the request, and asna is reaching the registry again.
         const bool lost = link->closed() && a.reconnecting && a.gone.empty();
         if (!lost) return TCL_ERROR;

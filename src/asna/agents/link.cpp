@@ -114,7 +114,8 @@ bool Link::post(appcom::Frame f, std::string& why) {
 }
 
 int Link::request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
-                  std::optional<std::chrono::milliseconds> timeout, const std::string& what) {
+                  std::optional<std::chrono::milliseconds> timeout, const std::string& what,
+                  const std::function<bool()>& abandon) {
     auto keep = shared_from_this();  // a handler may drop the last other reference meanwhile
     if (!closed_) {
         f.flags |= appcom::kReplyExpected;
@@ -127,15 +128,16 @@ int Link::request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
     }
     const std::uint32_t seq = f.seq;
     waiting_[seq];
-    auto done = [&] { return closed_ || waiting_[seq].has_value(); };
+    auto done = [&] { return closed_ || waiting_[seq].has_value() || (abandon && abandon()); };
     serve_directly(done);
     const int code = timeout ? wait_until(interp, done, *timeout, what) : wait_until(interp, done);
     std::optional<appcom::Frame> got = std::move(waiting_[seq]);
     waiting_.erase(seq);  // a late reply to an abandoned wait is dropped on arrival
     if (code != TCL_OK) return code;
     if (!got) {
-        const std::string m = "connection to " + peer_ + " lost while waiting for " + what +
-                              ": " + close_reason_;
+        const std::string m = closed_ ? "connection to " + peer_ + " lost while waiting for " + what +
+                                            ": " + close_reason_
+                                      : "stopped waiting for " + what;
         Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
         Tcl_SetErrorCode(interp, "ASNA", "CONNECTION", nullptr);
         return TCL_ERROR;

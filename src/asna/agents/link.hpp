@@ -48,10 +48,12 @@ public:
     bool post(appcom::Frame f, std::string& why);
 
     // Sends f as a request and serves events until its reply arrives, the link goes down,
-    // Ctrl-C, or the timeout (none if empty). TCL_OK with the reply in reply (which may carry
-    // kError); TCL_ERROR with the reason in interp's result. what names the wait in messages.
+    // Ctrl-C, the timeout (none if empty), or abandon() holds. TCL_OK with the reply in reply
+    // (which may carry kError); TCL_ERROR with the reason in interp's result. what names the
+    // wait in messages.
     int request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
-                std::optional<std::chrono::milliseconds> timeout, const std::string& what);
+                std::optional<std::chrono::milliseconds> timeout, const std::string& what,
+                const std::function<bool()>& abandon = {});
 
     // Sends f as a request without waiting: done runs once, from the event loop, with the
     // reply or with nullptr when the link goes down first. False, with why, if it could not

@@ -224,6 +224,22 @@ TEST_CASE("ASNA-kill of one of several agents on a connection: the registry ampu
   CHECK_THAT(s.eval(std::string("ASNA-become-sensor ") + kAt + " crowd door-is-open F"), Catch::StartsWith("agent"));
 }
 
+TEST_CASE("ASNA-kill of an agent whose ASNA-send waits: the wait ends, the agent gone") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " waiting]");
+  s.eval(std::string("set u2 [ASNA-become-unregistered-agent ") + kAt + " waiting]");
+  // Two steps a second: the spread cannot end by itself while the test runs.
+  s.eval("ASNA-send $u {ASNR-set rate 2}");
+  // Were the wait to go on, the last agent on the connection closes it in a minute.
+  s.eval("after 0 {ASNA-kill $u}; set guard [after 60000 {ASNA-kill $u2}]");
+  CHECK(s.error("ASNA-send $u {ASNR-spread-for 1000000}") == "agent agent1 is gone: killed by ASNA-kill");
+  s.eval("after cancel $guard");
+  CHECK(s.eval("ASNA-agents") == "agent2");
+  CHECK(s.eval("ASNA-send $u2 {ASNR-get rate}") == "2");
+}
+
 TEST_CASE("A daemon asked for a bad registry name: the daemon's reason in the error") {
     Daemons d;
     EnvVar daemon("ASN_DAEMON", d.address().c_str());

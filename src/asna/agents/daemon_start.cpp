@@ -57,15 +57,19 @@ std::string daemon_program() {
 // The daemon outlives this asna, so its log (and the process logs of the
 // registries it spawns) goes beside the registries' own logs, in
 // ASN_LOG_DIR: asnd@PORT.log, a name no registry's logs can take ('@' is
-// not allowed in a registry name). Empty when that folder cannot be made.
-std::string daemon_log(std::uint16_t port) {
+// not allowed in a registry name). Empty, with why, when that folder cannot be made: the
+// registries could not write their logs there either.
+std::string daemon_log(std::uint16_t port, std::string& why) {
     const char* env = std::getenv("ASN_LOG_DIR");
     const std::filesystem::path dir = env != nullptr && *env != 0 ? env : "asn-logs";
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) return {};
-    const std::filesystem::path abs = std::filesystem::absolute(dir, ec);
-    if (ec) return {};
+    const std::filesystem::path abs = ec ? dir : std::filesystem::absolute(dir, ec);
+    if (ec) {
+        why = "cannot start the daemon: cannot make its log folder " + dir.string() +
+              " (ASN_LOG_DIR): " + ec.message();
+        return {};
+    }
     return (abs / ("asnd@" + std::to_string(port) + ".log")).string();
 }
 
@@ -84,17 +88,15 @@ bool start_daemon(const std::string& host, std::uint16_t port, std::string& why)
         argv.push_back("--secret-file");
         argv.push_back(client_secret_file().c_str());
     }
-    const std::string log = daemon_log(port);
-    if (!log.empty()) {
-        argv.push_back("--log");
-        argv.push_back(log.c_str());
-    }
+    const std::string log = daemon_log(port, why);
+    if (log.empty()) return false;
+    argv.push_back("--log");
+    argv.push_back(log.c_str());
     argv.push_back(nullptr);
     // What asnd says before it detaches (why it cannot start) goes into the error. With a log
-    // file the detached daemon's stderr is /dev/null, so nothing holds the pipe once it runs;
-    // without one it keeps asna's stderr.
+    // file the detached daemon's stderr is /dev/null, so nothing holds the pipe once it runs.
     int said[2] = {-1, -1};
-    if (!log.empty() && pipe2(said, O_CLOEXEC) != 0) said[0] = said[1] = -1;
+    if (pipe2(said, O_CLOEXEC) != 0) said[0] = said[1] = -1;
     const pid_t pid = fork();
     if (pid < 0) {
         why = std::string("cannot start the daemon: fork: ") + std::strerror(errno);

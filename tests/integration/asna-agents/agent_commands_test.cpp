@@ -1,6 +1,13 @@
 // The agent commands' argument checks and failures that need no daemon.
 #include <catch2/catch.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstdlib>
+
 #include "tcl_session.hpp"
 
 TEST_CASE("ASNA- commands check their arguments") {
@@ -76,4 +83,27 @@ TEST_CASE("A daemon that cannot be reached is a clear error") {
     const std::string e = s.error("ASNA-become-sensor no-such-host.invalid 9500 r p T");
     CHECK_THAT(e, Catch::StartsWith("cannot reach the daemon at no-such-host.invalid:9500: "));
     CHECK(s.eval("ASNA-agents") == "");
+}
+
+TEST_CASE("A log folder that cannot be made stops asna starting a daemon, with the reason") {
+    // A file where ASN_LOG_DIR names a folder: the daemon and its registries could write no log.
+    char path[] = "/tmp/asna-log-dir-XXXXXX";
+    const int fd = mkstemp(path);
+    REQUIRE(fd >= 0);
+    close(fd);
+    int s = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    socklen_t len = sizeof a;
+    getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
+    close(s);  // a port nothing listens on
+    EnvVar logs("ASN_LOG_DIR", path);
+    TclSession t;
+    const std::string e = t.error("ASNA-become-sensor 127.0.0.1 " + std::to_string(ntohs(a.sin_port)) + " r p T");
+    CHECK_THAT(e, Catch::Contains(std::string("cannot start the daemon: cannot make its log folder ") + path +
+                                  " (ASN_LOG_DIR): "));
+    CHECK(t.eval("ASNA-agents") == "");
+    unlink(path);
 }

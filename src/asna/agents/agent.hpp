@@ -26,6 +26,8 @@ struct Agent {
     std::uint32_t tag = 0;
     std::string proposition;  // sensor and goal
     std::string value;        // sensor and goal: the value registered or last set
+    std::uint64_t values_sent = 0;  // sensor: values ASNA-set-sensor has sent, in order
+    std::uint64_t value_sent = 0;   // sensor: which of them value is (0: the registered one)
     bool withdrawn = false;   // goal: ASNR-withdraw-goal was sent
     std::string skill;        // skill: its name
     std::string lists[3];     // skill: condition, add and delete lists, as plain lists of pairs

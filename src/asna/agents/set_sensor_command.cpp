@@ -22,10 +22,16 @@ int set_sensor_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const
     Tcl_Obj* cmd = Tcl_NewListObj(2, words);
     Tcl_IncrRefCount(cmd);
     // Setting a value twice does no harm: lost in flight, it is sent again.
+    const std::uint64_t order = ++a->values_sent;
     const int code = agent_request(interp, *a, cmd, kAnswerTimeout, AfterLoss::resend);
     Tcl_DecrRefCount(cmd);
     if (code != TCL_OK) return code;
-    a->value = value;
+    // Calls made while another waits (from timers) return last sent first; the registry holds
+    // the value sent last.
+    if (order > a->value_sent) {
+        a->value = value;
+        a->value_sent = order;
+    }
     Tcl_ResetResult(interp);
     return TCL_OK;
 }

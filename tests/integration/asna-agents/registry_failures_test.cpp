@@ -4,8 +4,10 @@
 #include <catch2/catch.hpp>
 
 #include <csignal>
+#include <sstream>
 
 #include "../scenarios/daemons.hpp"
+#include "support/agent_client.hpp"
 #include "tcl_session.hpp"
 
 namespace {
@@ -238,6 +240,34 @@ TEST_CASE("ASNA-kill of an agent whose ASNA-send waits: the wait ends, the agent
   s.eval("after cancel $guard");
   CHECK(s.eval("ASNA-agents") == "agent2");
   CHECK(s.eval("ASNA-send $u2 {ASNR-get rate}") == "2");
+}
+
+TEST_CASE("ASNA-set-sensor calls made while another waits: asna keeps the value the registry holds") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " nested]");
+  s.eval(std::string("set v [ASNA-become-sensor ") + kAt + " nested lamp off]");
+  s.eval("ASNA-send $u {ASNR-set eval-time-limit 0.2}");
+  // Another control agent keeps the registry busy, so c's answer waits, and the timers' values
+  // are sent while it does: they are answered in the order sent, and return before c.
+  std::istringstream where(s.eval("ASNA-send $u ASNR-info"));
+  std::string host;
+  int port = 0;
+  where >> host >> port;
+  asn::test::AgentClient busy(host, static_cast<std::uint16_t>(port));
+  REQUIRE(busy.request(7, "ASNR-register-unregistered-agent").ok);
+  busy.send_request(7, "while 1 {}");
+  s.eval("after 0 {ASNA-set-sensor $v a}; after 0 {ASNA-set-sensor $v b}; ASNA-set-sensor $v c");
+  s.wait_for("[llength [after info]] == 0");
+  const std::string trace = d.log("nested.jsonl");
+  const std::size_t last = trace.rfind("\"type\":\"sensor\"");
+  REQUIRE(last != std::string::npos);
+  const std::string held = trace.substr(last, trace.find('\n', last) - last);
+  // What a restarted registry would be given again, and what ASNA-agents -long shows.
+  const std::string kept = s.eval("lindex [ASNA-agents -long] 1 3 1");
+  CHECK_THAT(held, Catch::Contains("\"value\":\"" + kept + "\""));
+  CHECK(kept == "b");
 }
 
 TEST_CASE("A daemon asked for a bad registry name: the daemon's reason in the error") {

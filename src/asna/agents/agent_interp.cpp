@@ -30,6 +30,11 @@ Tcl_Interp* agent_interp(Agent& a, std::string& why) {
         why = "the agent is gone";
         return nullptr;
     }
+    if (a.interp != nullptr && Tcl_InterpDeleted(a.interp)) {
+        // A script deleted it (interp delete [ASNA-interp agent3]): the agent gets a new one.
+        Tcl_Release(a.interp);
+        a.interp = nullptr;
+    }
     if (a.interp != nullptr) return a.interp;
     Tcl_Interp* main = a.owner;
     Tcl_Interp* child = Tcl_CreateSlave(main, a.handle.c_str(), 0);

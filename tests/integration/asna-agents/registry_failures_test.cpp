@@ -64,6 +64,24 @@ TEST_CASE("Agents register through the daemon and share one connection per regis
     CHECK_THAT(jsonl, Catch::Contains("-max-invocations 2"));
 }
 
+TEST_CASE("An agent whose interpreter a script deleted gets a new one") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " fresh]");
+  s.eval(std::string("set k [ASNA-become-skill ") + kAt + " fresh work {} {{done T}} -body {main [list set ::ran [self]]}]");
+  s.eval("interp eval [ASNA-interp $k] {set ::old 1}");
+  s.eval("interp delete [ASNA-interp $k]");
+  CHECK(s.eval("interp eval [ASNA-interp $k] {list [self] [info exists ::old]}") == "agent2 0");
+  s.eval("interp delete [ASNA-interp $k]");
+  // Its body runs in the new one.
+  s.eval(std::string("ASNA-become-goal ") + kAt + " fresh done T");
+  s.eval("ASNA-send $u {ASNR-set theta 1}");
+  s.eval("ASNA-send $u {ASNR-spread-for 1}");
+  s.wait_for("[info exists ::ran]");
+  CHECK(s.eval("set ::ran") == "agent2");
+}
+
 TEST_CASE("A registry killed with SIGKILL: its agents are registered again, as they are now, and the run goes on") {
     Daemons d;
     EnvVar daemon("ASN_DAEMON", d.address().c_str());

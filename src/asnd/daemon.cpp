@@ -533,21 +533,21 @@ void Daemon::spawn(const std::string& name, std::vector<Waiter> waiters) {
     it->second.timer = 0;
     // The whole group: a template's wrapper script would otherwise leave what it started running.
     signal_group(pid, SIGTERM);
-    spawn_failed(name, "still running; asnd stopped it");
+    spawn_failed(name, "still running; asnd stopped it", true);
   });
   log_.info("spawning registry " + name + (host == kLocalHost ? "" : " on " + host) + " (pid " +
             std::to_string(pid) + "): " + format_command(argv));
 }
 
-void Daemon::spawn_failed(const std::string& name, const std::string& how) {
+void Daemon::spawn_failed(const std::string& name, const std::string& how, bool timed_out) {
   auto it = registries_.find(name);
   if (it == registries_.end() || it->second.live) return;
   Registry r = std::move(it->second);
   registries_.erase(it);
   loop_.cancel(r.timer);
-  const std::string msg = "asnd: registry " + name + " did not call back within " +
-                          seconds(settings_.spawn_timeout) + " (spawned: " + format_command(r.command) +
-                          "; " + how + ")";
+  const std::string msg = "asnd: registry " + name + " did not call back " +
+                          (timed_out ? "within " + seconds(settings_.spawn_timeout) : "before its process ended") +
+                          " (spawned: " + format_command(r.command) + "; " + how + ")";
   fail_waiters(r.waiters, msg);
 }
 
@@ -562,7 +562,7 @@ void Daemon::child_exited(pid_t pid, int status) {
   auto it = registries_.find(name);
   if (it != registries_.end() && it->second.child == pid) {
     if (!it->second.live) {
-      spawn_failed(name, describe_status(status));  // its one line names the status
+      spawn_failed(name, describe_status(status), false);  // its one line names the status
       return;
     }
     registry_died(name, "its process ended (" + describe_status(status) + ")");

@@ -162,7 +162,7 @@ TEST_CASE("a registry that exits before calling back fails every waiting request
   Asnd d({}, Registries::faulty);
   Process a({bin("asnd-ask"), d.address, "ASND-registry-info fail-1"});
   std::string msg = error_of(d.address, "ASND-registry-info fail-1");
-  CHECK(msg.find("asnd: registry fail-1 did not call back within 10 s (spawned: ") == 0);
+  CHECK(msg.find("asnd: registry fail-1 did not call back before its process ended (spawned: ") == 0);
   CHECK(msg.find("--name fail-1") != std::string::npos);
   CHECK(msg.find("; exit status 1)") != std::string::npos);
   std::string line;

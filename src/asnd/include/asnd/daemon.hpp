@@ -110,7 +110,8 @@ class Daemon {
   void registry_died(const std::string& name, const std::string& why);
   // Starts registry `name` for the given waiters; on failure answers them.
   void spawn(const std::string& name, std::vector<Waiter> waiters);
-  void spawn_failed(const std::string& name, const std::string& how);
+  // A spawn that ended (timed_out false) or outlived the spawn timeout: every waiter is told how.
+  void spawn_failed(const std::string& name, const std::string& how, bool timed_out);
   std::string relay_host(const std::string& host, ConnId channel) const;
 
   appcom::EventLoop& loop_;

@@ -37,7 +37,7 @@ int parse_options(Tcl_Interp* interp, int first, int objc, Tcl_Obj* const objv[]
         if (opt == "-max-invocations") {
             if (Tcl_GetIntFromObj(nullptr, v, &o.max_invocations) != TCL_OK || o.max_invocations < 1) {
                 return fail(interp, std::string("bad -max-invocations \"") + Tcl_GetString(v) +
-                                        "\": expected a positive integer");
+                                        "\": expected a whole number from 1 to 2147483647");
             }
         }
     }

@@ -46,7 +46,7 @@ int set_daemon_address(Tcl_Interp* interp) {
         std::string err;
         if (!appcom::parse_endpoint(env, e, err) || e.port == 0) {
             const std::string m = std::string("ASN_DAEMON=") + env + " is not a daemon address (" +
-                                  (err.empty() ? "port 0" : err) + "): expected host:port";
+                                  (err.empty() ? "port 0" : err) + "): expected host:port, the port from 1 to 65535";
             Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
             return TCL_ERROR;
         }

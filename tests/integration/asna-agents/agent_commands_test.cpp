@@ -42,7 +42,9 @@ TEST_CASE("ASNA- commands name what was wrong") {
     CHECK(s.error("ASNA-become-sensor {} 9500 r p T") == "empty daemon host");
     CHECK(s.error("ASNA-become-sensor h 9500 r p T -bogus 1") == "bad option \"-bogus\": must be one of -init");
     CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T}} {} -max-invocations 0") ==
-          "bad -max-invocations \"0\": expected a positive integer");
+          "bad -max-invocations \"0\": expected a whole number from 1 to 2147483647");
+    CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T}} {} -max-invocations 99999999999") ==
+          "bad -max-invocations \"99999999999\": expected a whole number from 1 to 2147483647");
     CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T}} {{d F}} -max-invocations") ==
           "option \"-max-invocations\" needs a value");
     CHECK(s.error("ASNA-become-skill h 9500 r s {{a T}} {{b T}} -init") == "option \"-init\" needs a value");
@@ -74,6 +76,14 @@ TEST_CASE("ASN_DAEMON sets the default daemon address for scripts") {
         Tcl_Interp* interp = Tcl_CreateInterp();
         CHECK(asna::register_agent_commands(interp) == TCL_ERROR);
         CHECK_THAT(Tcl_GetStringResult(interp), Catch::Contains("ASN_DAEMON=nonsense is not a daemon address"));
+        Tcl_DeleteInterp(interp);
+    }
+    {
+        EnvVar zero("ASN_DAEMON", "127.0.0.1:0");
+        Tcl_Interp* interp = Tcl_CreateInterp();
+        CHECK(asna::register_agent_commands(interp) == TCL_ERROR);
+        CHECK_THAT(Tcl_GetStringResult(interp),
+                   Catch::Contains("is not a daemon address (port 0): expected host:port, the port from 1 to 65535"));
         Tcl_DeleteInterp(interp);
     }
 }

@@ -51,12 +51,32 @@ const CommandDef kCommands[] = {
     {"ASNR-shutdown", ShutdownCmd, D},
 };
 
+// A script's commands tell the registry where they failed, so that a failure
+// in a loop's body is reported at its own line.
+struct ScriptCommand {
+  Tcl_ObjCmdProc* proc;
+  Registry* reg;
+};
+
+int ScriptCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  const auto* c = static_cast<const ScriptCommand*>(cd);
+  const int code = c->proc(c->reg, interp, objc, objv);
+  if (code == TCL_ERROR) c->reg->command_failed(interp);
+  return code;
+}
+
+void DeleteScriptCmd(ClientData cd) { delete static_cast<ScriptCommand*>(cd); }
+
 }  // namespace
 
 void add_role_commands(Tcl_Interp* interp, Role role, Registry* reg) {
   unsigned bit = 1u << static_cast<int>(role);
   for (const CommandDef& c : kCommands) {
-    if (c.roles & bit) Tcl_CreateObjCommand(interp, c.name, c.proc, reg, nullptr);
+    if (!(c.roles & bit)) continue;
+    if (role == Role::script)
+      Tcl_CreateObjCommand(interp, c.name, ScriptCmd, new ScriptCommand{c.proc, reg}, DeleteScriptCmd);
+    else
+      Tcl_CreateObjCommand(interp, c.name, c.proc, reg, nullptr);
   }
 }
 

@@ -296,9 +296,13 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
   const bool in_run = caller.role != Role::daemon;
   if (in_run && attached_ == Logging::all) text_->command(text);
   if (in_run && attached_ != Logging::off) jsonl_->command(net_, text);
+  evaluating_ = text;
+  failed_line_ = 0;
   out.ok = eval_bounded(role_interp(caller.role), text, tunables_.eval_time_limit, out.text,
                         caller.role == Role::script);
+  evaluating_ = {};
   if (!out.ok) {
+    out.line = failed_line_;
     // Tcl's own words ("missing close-brace") do not say it was the message as a whole.
     if (!Tcl_CommandComplete(text.c_str())) out.text += " (the message is not a complete Tcl command)";
     if (out.text.rfind("invalid command name", 0) == 0) {
@@ -319,6 +323,10 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
   }
   caller_ = Caller{};
   return out;
+}
+
+void Registry::command_failed(Tcl_Interp* interp) {
+  if (failed_line_ == 0) failed_line_ = running_line(interp, evaluating_);
 }
 
 Agent* Registry::agent(std::uint64_t id) {

@@ -2,6 +2,10 @@
 
 #include <tcl.h>
 
+#include <initializer_list>
+#include <optional>
+#include <vector>
+
 
 namespace asn::reg {
 
@@ -31,6 +35,8 @@ const char* const kDelete[] = {
 
 // The helper that lists variables: kept hidden, so only the registry can call it.
 constexpr const char* kVars = "asn_vars";
+// The helper that tells where the running command is (info frame), hidden too.
+constexpr const char* kFrame = "asn_frame";
 
 }  // namespace
 
@@ -38,13 +44,68 @@ Tcl_Interp* make_safe_interp(Tcl_Interp* master, const char* name) {
   Tcl_Interp* child = Tcl_CreateChild(master, name, 1);
   if (!child) return nullptr;
   Tcl_Eval(child, "rename ::tcl::info::vars ::asn_vars");
+  Tcl_Eval(child, "rename ::tcl::info::frame ::asn_frame");
   Tcl_Eval(child, kStrip);
   Tcl_HideCommand(child, kVars, kVars);
+  Tcl_HideCommand(child, kFrame, kFrame);
   for (const char* const* c = kDelete; *c; ++c) Tcl_DeleteCommand(child, *c);
   // Commands that are hidden already (exec, open, source, file, ...) stay
   // hidden; the child cannot expose them.
   Tcl_ResetResult(child);
   return child;
+}
+
+namespace {
+
+// {path invokehidden helper args...} in interp's parent: the result, or nullopt.
+std::optional<std::string> invoke_hidden(Tcl_Interp* interp, std::initializer_list<const char*> words) {
+  Tcl_Interp* parent = Tcl_GetMaster(interp);
+  if (!parent || Tcl_GetInterpPath(parent, interp) != TCL_OK) return std::nullopt;
+  std::vector<Tcl_Obj*> objv{Tcl_NewStringObj(Tcl_GetStringResult(parent), -1), Tcl_NewStringObj("invokehidden", -1)};
+  for (const char* w : words) objv.push_back(Tcl_NewStringObj(w, -1));
+  for (Tcl_Obj* o : objv) Tcl_IncrRefCount(o);
+  std::optional<std::string> out;
+  if (Tcl_EvalObjv(parent, static_cast<int>(objv.size()), objv.data(), 0) == TCL_OK)
+    out = Tcl_GetStringResult(parent);
+  Tcl_ResetResult(parent);
+  for (Tcl_Obj* o : objv) Tcl_DecrRefCount(o);
+  return out;
+}
+
+}  // namespace
+
+int running_line(Tcl_Interp* interp, std::string_view script) {
+  // Tcl counts the lines of literal bodies (foreach, while, if) on from the script's own.
+  // The failing command's error stays in interp: asking sets its result.
+  Tcl_InterpState state = Tcl_SaveInterpState(interp, TCL_ERROR);
+  const std::optional<std::string> frame = invoke_hidden(interp, {kFrame, "0"});
+  Tcl_RestoreInterpState(interp, state);
+  if (!frame) return 0;
+  Tcl_Obj* dict = Tcl_NewStringObj(frame->c_str(), -1);
+  Tcl_Obj* line_key = Tcl_NewStringObj("line", -1);
+  Tcl_Obj* cmd_key = Tcl_NewStringObj("cmd", -1);
+  for (Tcl_Obj* o : {dict, line_key, cmd_key}) Tcl_IncrRefCount(o);
+  Tcl_Obj *line_obj = nullptr, *cmd_obj = nullptr;
+  int line = 0;
+  if (Tcl_DictObjGet(nullptr, dict, line_key, &line_obj) != TCL_OK || !line_obj ||
+      Tcl_GetIntFromObj(nullptr, line_obj, &line) != TCL_OK ||
+      Tcl_DictObjGet(nullptr, dict, cmd_key, &cmd_obj) != TCL_OK || !cmd_obj)
+    line = 0;
+  // A script built at run time (eval of a string) counts its own lines: the command must be
+  // on that line of this script for the line to be its.
+  if (line > 0) {
+    std::size_t at = 0;
+    for (int n = 1; n < line && at != std::string_view::npos; ++n) {
+      at = script.find('\n', at);
+      if (at != std::string_view::npos) ++at;
+    }
+    std::string_view cmd = Tcl_GetString(cmd_obj);
+    cmd = cmd.substr(0, cmd.find('\n'));
+    const std::string_view text = at == std::string_view::npos ? std::string_view{} : script.substr(at);
+    if (cmd.empty() || text.substr(0, text.find('\n')).find(cmd) == std::string_view::npos) line = 0;
+  }
+  for (Tcl_Obj* o : {dict, line_key, cmd_key}) Tcl_DecrRefCount(o);
+  return line;
 }
 
 namespace {

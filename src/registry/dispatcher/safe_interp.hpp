@@ -14,6 +14,11 @@ namespace asn::reg {
 // (list, lindex, expr, string, dict, format, if, foreach, set, ...).
 Tcl_Interp* make_safe_interp(Tcl_Interp* master, const char* name);
 
+// Called from inside a command: the line of `script` (the message under
+// evaluation) the running command is on, bodies of loops included; 0 when
+// Tcl cannot say (a command in a script built at run time).
+int running_line(Tcl_Interp* interp, std::string_view script);
+
 // Evaluates `script` at global level with a time limit of `seconds`, then
 // unsets every variable the script left, so nothing carries over to the
 // next message (unless keep_variables: a script's commands share theirs).

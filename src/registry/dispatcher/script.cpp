@@ -105,6 +105,8 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
         std::fflush(stdout);  // whoever reads it sees each answer as it comes
       }
       if (!out.ok) {
+        // A command failing inside a loop's body is on a line of its own.
+        if (out.line > 1) line += out.line - 1;
         std::fprintf(err, "%s:%d: %s\n", opt.file.c_str(), line, out.text.c_str());
         status = 1;
       }

@@ -202,6 +202,31 @@ TEST_CASE("usage errors exit with status 2") {
   CHECK(out.find("Exit status: 0 ok; 1 ") != std::string::npos);
 }
 
+TEST_CASE("a command failing inside a loop's body is named by its own line") {
+  TempDir dir;
+  struct Case {
+    std::string text;
+    std::string says;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"ASNR-register-sensor a T\nforeach x {1 2} {\n  ASNR-register-sensor b$x T\n  ASNR-register-sensor a T\n}\n",
+            ":4: ASNR-register-sensor: a sensor for <a> is already declared"},
+           {"# nested\n\nforeach x {1 2} {\n  if {$x == 2} {\n\n    ASNR-set gamma -1\n  }\n}\n",
+            ":6: ASNR-set: gamma must be > 0"},
+           {"set i 0\nwhile {$i < 3} {\n  incr i\n  set g [\n    ASNR-get gamma$i\n  ]\n}\n",
+            ":5: ASNR-get: unknown parameter \"gamma1\""},
+           // A script built at run time counts its own lines: the command that ran it is named.
+           {"\neval \"set y 1\\nASNR-set gamma -1\"\n", ":2: ASNR-set: gamma must be > 0"},
+           // Tcl's own commands are named by the line their top-level command begins on.
+           {"foreach x {1} {\n  expr {1/0}\n}\n", ":1: divide by zero"}}) {
+    std::string script = dir.file("loop.tcl", c.text);
+    std::string err;
+    CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 1);
+    INFO(c.text);
+    CHECK_THAT(err, Catch::StartsWith(script + c.says));
+  }
+}
+
 TEST_CASE("options may be written --opt=VALUE, and numbers with blanks are refused") {
   TempDir dir;
   std::string script = dir.file("eq.tcl", "ASNR-register-sensor a T\n");

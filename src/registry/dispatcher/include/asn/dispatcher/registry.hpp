@@ -43,6 +43,7 @@ struct Outcome {
   bool ok = true;
   std::string text;                // the answer, or the error message
   std::uint64_t reply_at_step = 0; // non-zero: answer once this step has run
+  int line = 0;                    // failed: the line of the message the failing command is on (0: unknown)
 };
 
 // ,"key":"value" with the value escaped for JSON.
@@ -121,6 +122,9 @@ class Registry {
   void add_agent(const Caller& caller, Role role, std::string name, std::string value);
   const Caller& caller() const { return caller_; }
   Outbox* outbox() { return outbox_; }
+  // A script's command failing in interp: the line it is on, for the script's error (the first
+  // failure of a message counts; a failure inside a loop's body is on a line of its own).
+  void command_failed(Tcl_Interp* interp);
 
   // Spreading control.
   // ASNR-spread-for from an agent: answer when this step has run.
@@ -174,6 +178,8 @@ class Registry {
   Tunables tunables_;
   Caller caller_;
   std::uint64_t reply_step_ = 0;
+  std::string_view evaluating_;  // the message under evaluation
+  int failed_line_ = 0;          // where in it a command failed first (0: none known)
 
   // Ordered by id, which is registration order: no sorting to walk them.
   // A map's nodes stay put, so the name indexes below can view the names.

@@ -18,6 +18,7 @@ add_library(asna_agents STATIC
   link.cpp
   manager.cpp
   message_history.cpp
+  note.cpp
   pv_lists.cpp
   reconnecting.cpp
   reconnection.cpp

@@ -7,6 +7,7 @@
 #include "agent_interp.hpp"
 #include "appcom/frame.hpp"
 #include "manager.hpp"
+#include "note.hpp"
 
 namespace asna {
 namespace {
@@ -18,7 +19,7 @@ void answer(Link& link, const appcom::Frame& request, const std::string& text, b
 }
 
 void refuse(Link& link, const appcom::Frame& f, const std::string& why) {
-    std::fprintf(stderr, "asna: refused a message from %s: %s\n", link.peer().c_str(), why.c_str());
+    note("asna: refused a message from %s: %s\n", link.peer().c_str(), why.c_str());
     answer(link, f, "asna: " + why, true);
 }
 
@@ -33,7 +34,7 @@ void execute(Agent& a, Link& link, const appcom::Frame& f, long step) {
     a.executing = true;
     if (!a.body.empty() && run_agent_script(a, a.body, step, error) != TCL_OK) {
         a.executing = false;
-        std::fprintf(stderr, "asna: %s: body failed at step %ld: %s\n", a.describe().c_str(), step,
+        note("asna: %s: body failed at step %ld: %s\n", a.describe().c_str(), step,
                      error.c_str());
         return answer(link, f, "body of " + a.skill + " failed: " + error, true);
     }
@@ -43,7 +44,7 @@ void execute(Agent& a, Link& link, const appcom::Frame& f, long step) {
 void tick(Agent& a, Link& link, const appcom::Frame& f, long step) {
     std::string error;
     if (!a.on_tick.empty() && run_agent_script(a, a.on_tick, step, error) != TCL_OK) {
-        std::fprintf(stderr, "asna: %s: tick script failed at step %ld: %s\n", a.describe().c_str(),
+        note("asna: %s: tick script failed at step %ld: %s\n", a.describe().c_str(),
                      step, error.c_str());
         return answer(link, f, "tick script failed: " + error, true);
     }
@@ -83,7 +84,7 @@ void handle_agent_message(Manager& m, Agent* a, Link& link, const appcom::Frame&
     if (what == "ASNA-amputated") {
         // Not answered: the registry forgets the tag.
         const std::string reason = n > 1 ? Tcl_GetString(w[1]) : "no reason given";
-        std::fprintf(stderr, "asna: %s amputated: %s\n", a->describe().c_str(), reason.c_str());
+        note("asna: %s amputated: %s\n", a->describe().c_str(), reason.c_str());
         m.retire(*a, "amputated by registry " + a->registry + ": " + reason);
     } else if (a->disabled) {
         // A disabled agent ignores the registry, as a broken one would.

@@ -6,6 +6,7 @@
 #include "appcom/endpoint.hpp"
 #include "manager.hpp"
 #include "registration.hpp"
+#include "note.hpp"
 
 namespace asna {
 namespace {
@@ -34,7 +35,7 @@ double Manager::reconnect_seconds() {
     Tcl_Obj* v = Tcl_GetVar2Ex(interp_, "::asna::reconnect_seconds", nullptr, TCL_GLOBAL_ONLY);
     double s = kDefaultReconnectSeconds;
     if (v != nullptr && (Tcl_GetDoubleFromObj(nullptr, v, &s) != TCL_OK || !(s >= 0 && s <= 86400))) {
-        std::fprintf(stderr, "asna: ::asna::reconnect_seconds is \"%s\", not a number of seconds from 0 to 86400: using %g\n",
+        note("asna: ::asna::reconnect_seconds is \"%s\", not a number of seconds from 0 to 86400: using %g\n",
                      Tcl_GetString(v), kDefaultReconnectSeconds);
         s = kDefaultReconnectSeconds;
     }
@@ -54,7 +55,7 @@ void Manager::on_close(Link* link, const std::string& key, const std::string& wh
     const double limit = reconnect_seconds();
     if (limit <= 0) {
         for (Agent* a : lost) retire(*a, r.lost);
-        std::fprintf(stderr, "asna: %s (%zu agents gone)\n", r.lost.c_str(), lost.size());
+        note("asna: %s (%zu agents gone)\n", r.lost.c_str(), lost.size());
         return;
     }
     using namespace std::chrono;
@@ -68,7 +69,7 @@ void Manager::on_close(Link* link, const std::string& key, const std::string& wh
         if (a->executing) a->completion_lost = true;
         a->executing = false;
     }
-    std::fprintf(stderr, "asna: %s; reconnecting through the daemon at %s for up to %g s (%zu agents)\n",
+    note("asna: %s; reconnecting through the daemon at %s for up to %g s (%zu agents)\n",
                  r.lost.c_str(), appcom::format_endpoint(r.daemon_host, r.daemon_port).c_str(), limit,
                  lost.size());
     r.reconnection = std::make_shared<Reconnection>(
@@ -118,7 +119,7 @@ void Manager::resume(const std::string& key, std::shared_ptr<Link> link) {
             if (by == nullptr && a->role == Role::unregistered) by = a;
         }
         if (by == nullptr) {
-            std::fprintf(stderr, "asna: \"%s\" not sent again to registry %s: no control agent of this asna is left on it\n",
+            note("asna: \"%s\" not sent again to registry %s: no control agent of this asna is left on it\n",
                          s.command.c_str(), r.name.c_str());
             continue;
         }
@@ -145,7 +146,7 @@ void Manager::replayed(Agent& a, const std::shared_ptr<Replay>& replay, bool reg
         return;
     }
     if (reply->has(appcom::kError) && a.gone.empty()) {
-        std::fprintf(stderr, "asna: registry %s refused %s when it was sent again: %s\n",
+        note("asna: registry %s refused %s when it was sent again: %s\n",
                      replay->registry.c_str(), what.c_str(), reply->payload.c_str());
         if (registration) {
             retire(a, "registry " + replay->registry + " refused to register it again: " + reply->payload);
@@ -159,7 +160,7 @@ void Manager::replayed(Agent& a, const std::shared_ptr<Replay>& replay, bool reg
         ++replay->registered;
     }
     if (!replay->unanswered.empty() || replay->broken) return;
-    std::fprintf(stderr, "asna: registry %s back at %s after %.2f s, %d agents registered again%s\n",
+    note("asna: registry %s back at %s after %.2f s, %d agents registered again%s\n",
                  replay->registry.c_str(), replay->where.c_str(), seconds_since(replay->lost_at),
                  replay->registered,
                  replay->refused > 0 ? (", " + std::to_string(replay->refused) + " refused").c_str() : "");
@@ -173,7 +174,7 @@ void Manager::give_up(const std::string& key, const std::string& why) {
                              std::to_string(static_cast<int>(seconds_since(r.lost_at) + 0.5)) +
                              " s (last attempt: " + why + ")";
     for (Agent* a : agents) retire(*a, gone);
-    std::fprintf(stderr, "asna: %s (%zu agents gone)\n", gone.c_str(), agents.size());
+    note("asna: %s (%zu agents gone)\n", gone.c_str(), agents.size());
 }
 
 }  // namespace asna

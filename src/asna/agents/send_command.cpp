@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "manager.hpp"
 #include "sent_commands.hpp"
+#include "note.hpp"
 
 namespace asna {
 namespace {
@@ -21,7 +22,7 @@ void stop_steps(Agent& a, Tcl_Obj* command) {
         std::string_view(Tcl_GetString(w[0])) != "ASNR-spread-for" || !a.link || a.link->closed())
         return;
     send_unawaited(*a.link, a.tag, "ASNR-stop-spreading");
-    std::fprintf(stderr, "asna: interrupted: %s asked registry %s to stop spreading\n", a.handle.c_str(),
+    note("asna: interrupted: %s asked registry %s to stop spreading\n", a.handle.c_str(),
                  a.registry.c_str());
 }
 

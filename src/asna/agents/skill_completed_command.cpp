@@ -5,6 +5,7 @@
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "manager.hpp"
+#include "note.hpp"
 
 namespace asna {
 
@@ -22,7 +23,7 @@ int skill_completed_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* 
     // refuse the report as "not executing".
     if (a->completion_lost && !a->executing) {
         a->completion_lost = false;
-        std::fprintf(stderr, "asna: %s completed after its registry restarted; the new registry did "
+        note("asna: %s completed after its registry restarted; the new registry did "
                              "not start it, so there is nothing to report\n", a->describe().c_str());
         Tcl_ResetResult(interp);
         return TCL_OK;

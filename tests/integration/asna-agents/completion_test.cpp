@@ -114,3 +114,29 @@ TEST_CASE("Ctrl-C stops a skill's endless body while the console waits, and the 
     CHECK(trace.find("\"type\":\"completed\"") != std::string::npos);
     CHECK(trace.find("\"type\":\"execute-failed\"") == trace.rfind("\"type\":\"execute-failed\""));
 }
+
+TEST_CASE("asna's own notes, such as a failed body's, are printed above a half-typed line, which is drawn again") {
+    Daemons d;
+    TempDir home;
+    PtySession asna = console(d, home);
+    asna.expect("asna> ");
+    asna.send("set u [ASNA-become-unregistered-agent $::asna::daemon_host $::asna::daemon_port noisy]; "
+              "set g [ASNA-become-goal $::asna::daemon_host $::asna::daemon_port noisy lamp-is-lit T]; "
+              "set s [ASNA-become-sensor $::asna::daemon_host $::asna::daemon_port noisy power on]; "
+              "set k [ASNA-become-skill $::asna::daemon_host $::asna::daemon_port noisy light {{power on}} "
+              "{{lamp-is-lit T}} -body {error no-bulb}]\r");
+    asna.expect("asna> ");
+    // The steps start once the line below is half typed.
+    asna.send("after 300 {ASNA-send $u {ASNR-set theta 5; ASNR-set rate 2; ASNR-start-spreading}}\r");
+    asna.expect("asna> ");
+    asna.send("set half typed");
+    asna.expect("set half typed");
+    asna.expect("asna: agent4 (skill light of registry noisy): body failed at step");
+    asna.expect("no-bulb\r\n");
+    asna.expect("asna> set half typed");
+    asna.send("\x15");  // Ctrl-U: the typed line is readline's still, and goes
+    asna.send("ASNA-send $u ASNR-stop-spreading\r");
+    asna.expect("asna> ");
+    asna.send("exit\r");
+    CHECK(asna.wait_exit() == 0);
+}

@@ -55,11 +55,11 @@ void Registry::answered(std::uint64_t id, std::uint32_t seq, bool error, const s
   a->waiting.erase(w);
   step_waiting_.erase({id, seq});
   a->misses = 0;
-  if (error) note(a->label() + " answered with an error: " + text);
+  if (error) note("agent <" + a->log_name() + "> answered with an error: " + text);
   if (error && execute) execution_failed(*a, "its ASNA-execute was answered with an error");
   if (a->disabled) {
     a->disabled = false;
-    note(a->label() + " has responded again - marking it enabled");
+    note("agent <" + a->log_name() + "> has responded again - marking it enabled");
     record("enabled-agent", json_field("agent", a->label()));
     if (a->role == Role::skill && !a->held_disabled) net_.enable(a->name);
   }

@@ -497,7 +497,7 @@ TEST_CASE("an ASNA-execute answered with an error, or not in time, ends that exe
     }
     return false;
   };
-  REQUIRE(answering_until("skill <s> has responded again", "marking it enabled", 1));
+  REQUIRE(answering_until("agent <s> has responded again", "marking it enabled", 1));
   CHECK(c.request(1, "ASNR-show-agent s").text.find("executing") == std::string::npos);
   REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
   CHECK(executes() == 4);
@@ -509,7 +509,7 @@ TEST_CASE("an ASNA-execute answered with an error, or not in time, ends that exe
   c.mute(3);
   REQUIRE(answering_until("agent <s> has not responded", "marking it disabled", 2));
   c.mute(3, false);
-  REQUIRE(answering_until("skill <s> has responded again", "marking it enabled", 2));
+  REQUIRE(answering_until("agent <s> has responded again", "marking it enabled", 2));
   CHECK(c.request(1, "ASNR-show-agent s").text.find("disabled") != std::string::npos);
 }
 

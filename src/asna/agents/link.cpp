@@ -57,7 +57,8 @@ void Link::watch() {
 // Serves this socket alone for up to kDirectWait, while done() is false. A reply on loopback
 // comes within tens of microseconds; waiting for it through Tcl's notifier costs a hand-off to
 // and from the notifier thread each time, which halved the rate of closed loops. Whatever else
-// arrives meanwhile (timers, the console, other connections) waits at most that long.
+// arrives meanwhile (timers, the console, other connections) waits at most that long, or, in a
+// loop of requests answered that fast, until the loop's next turn of Tcl's event loop (request).
 void Link::serve_directly(const std::function<bool()>& done) {
     constexpr auto kDirectWait = std::chrono::milliseconds(2);
     constexpr auto kSpin = std::chrono::microseconds(200);  // awake this long first
@@ -117,6 +118,11 @@ int Link::request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
                   std::optional<std::chrono::milliseconds> timeout, const std::string& what,
                   const std::function<bool()>& abandon) {
     auto keep = shared_from_this();  // a handler may drop the last other reference meanwhile
+    // Every 16th request gives Tcl's event loop a turn first: requests answered within
+    // serve_directly's wait never reach the notifier, and a loop of them would starve timers,
+    // channels and the other connections.
+    static unsigned requests = 0;
+    if (++requests % 16 == 0) Tcl_DoOneEvent(TCL_ALL_EVENTS | TCL_DONT_WAIT);
     if (!closed_) {
         f.flags |= appcom::kReplyExpected;
         f.seq = conn_->next_seq();

@@ -260,6 +260,23 @@ TEST_CASE("ASNA-kill of an agent whose ASNA-send waits: the wait ends, the agent
   CHECK(s.eval("ASNA-send $u2 {ASNR-get rate}") == "2");
 }
 
+TEST_CASE("A loop of ASNA-send calls the registry answers at once still lets timers run") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " loop]");
+  // Most answers come within asna's direct wait on the socket; a timer due at once must still
+  // run before 32 of them are done, every time (an answer that came later would let it run too,
+  // so one try could pass by luck).
+  s.eval("set late 0\n"
+         "for {set t 0} {$t < 20} {incr t} {\n"
+         "  set fired 0; set id [after 0 {set fired 1}]\n"
+         "  for {set i 0} {$i < 32} {incr i} {ASNA-send $u {ASNR-get theta}}\n"
+         "  if {!$fired} {incr late; after cancel $id}\n"
+         "}");
+  CHECK(s.eval("set late") == "0");
+}
+
 TEST_CASE("ASNA-set-sensor calls made while another waits: asna keeps the value the registry holds") {
   Daemons d;
   EnvVar daemon("ASN_DAEMON", d.address().c_str());

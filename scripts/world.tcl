@@ -24,12 +24,15 @@ namespace eval ::world {
     variable actor "the dude"       ;# who chooses, in the story
 }
 
+# A {proposition value} pair: two words (a list of two pairs has two elements too).
+proc world::is-pair {x} {
+    expr {[llength $x] == 2 && [llength [lindex $x 0]] == 1 && [llength [lindex $x 1]] == 1}
+}
+
 # The thesis' lists, with or without their extra braces, as a plain list of pairs.
 proc world::pairs {list} {
-    if {[llength $list] == 2 && [llength [lindex $list 0]] == 1 && [llength [lindex $list 1]] == 1} {
-        return [list $list]
-    }
-    while {[llength $list] == 1 && [llength [lindex $list 0]] != 2} {
+    if {[world::is-pair $list]} {return [list $list]}
+    while {[llength $list] == 1 && ![world::is-pair [lindex $list 0]]} {
         set list [lindex $list 0]
     }
     return $list

@@ -160,6 +160,12 @@ TEST_CASE("The robot sprayer/sander reaches both goals") {
     CHECK_THAT(r.out, Catch::Contains("board-sanded T and self-painted T after"));
     const auto chosen = selections(d.log("dtrt.jsonl"));
     CHECK(std::find(chosen.begin(), chosen.end(), "spray-paint-self") != chosen.end());
+    // The world applies every entry of the thesis' wrapped lists: picking up the sander
+    // empties the robot's one hand, so it puts the sander down to pick up the board.
+    CHECK(chosen == std::vector<std::string>{"pick-up-sander", "put-down-sander", "pick-up-board",
+                                             "place-board-in-vise", "pick-up-sander", "sand-board-in-vise",
+                                             "put-down-sander", "pick-up-sprayer", "spray-paint-self"});
+    CHECK_THAT(d.log("dtrt.jsonl"), Catch::Contains(R"("type":"sensor","step":6,"proposition":"hand-is-empty","value":"F")"));
 }
 
 TEST_CASE("A scenario run twice in lockstep gives byte-identical JSONL") {

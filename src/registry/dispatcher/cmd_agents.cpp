@@ -80,7 +80,7 @@ int UnregisterCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const ob
     Tcl_WrongNumArgs(interp, 1, objv, "");
     return TCL_ERROR;
   }
-  reg.amputate_agent(reg.caller().agent, "unregistered by its agent");
+  reg.amputate_agent(reg.caller().agent, "unregistered by its agent", false);
   return cmd_result(interp, "ok");
 }
 

@@ -141,7 +141,7 @@ void Registry::peer_lost(std::uint64_t peer, const std::string& reason) {
   for (std::uint64_t id : ids) amputate_agent(id, reason);
 }
 
-void Registry::amputate_agent(std::uint64_t id, const std::string& reason) {
+void Registry::amputate_agent(std::uint64_t id, const std::string& reason, bool tell) {
   Agent* a = agent(id);
   if (!a) return;
   const std::string who = a->log_name();
@@ -150,7 +150,7 @@ void Registry::amputate_agent(std::uint64_t id, const std::string& reason) {
   if (a->role == Role::skill && net_.has_skill(a->name)) net_.amputate(a->name);
   if (a->role == Role::sensor) net_.amputate_sensor(a->name);
   release_goal(*a);
-  if (outbox_ && a->peer != 0) {
+  if (tell && outbox_ && a->peer != 0) {
     outbox_->send(*a, "ASNA-amputated {" + reason + "}", false);
   }
   forget_agent(*a);

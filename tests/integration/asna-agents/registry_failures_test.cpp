@@ -244,6 +244,18 @@ TEST_CASE("ASNA-kill of one of several agents on a connection: the registry ampu
   CHECK_THAT(s.eval(std::string("ASNA-become-sensor ") + kAt + " crowd door-is-open F"), Catch::StartsWith("agent"));
 }
 
+TEST_CASE("An agent that sends ASNR-unregister itself is answered ok, and is gone") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " leaving]");
+  s.eval(std::string("set u2 [ASNA-become-unregistered-agent ") + kAt + " leaving]");
+  CHECK(s.eval("ASNA-send $u ASNR-unregister") == "ok");
+  s.wait_for("[llength [ASNA-send $u2 ASNR-list-agents]] == 1");
+  CHECK(s.eval("ASNA-send $u2 ASNR-list-agents") == "{control {} 2 0}");
+  CHECK_THAT(d.log("leaving.log"), Catch::Contains("amputating agent <control-1>: unregistered by its agent"));
+}
+
 TEST_CASE("ASNA-kill of an agent whose ASNA-send waits: the wait ends, the agent gone") {
   Daemons d;
   EnvVar daemon("ASN_DAEMON", d.address().c_str());

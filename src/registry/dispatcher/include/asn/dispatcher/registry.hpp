@@ -99,7 +99,8 @@ class Registry {
   void answered(std::uint64_t agent, std::uint32_t seq, bool error, const std::string& text);
   // Its connection broke or sent garbage: every agent on it goes at once.
   void peer_lost(std::uint64_t peer, const std::string& reason);
-  void amputate_agent(std::uint64_t id, const std::string& reason);
+  // tell: send the agent ASNA-amputated (not when it asked to leave: its answer says so).
+  void amputate_agent(std::uint64_t id, const std::string& reason, bool tell = true);
   // A goal registered by several agents is one goal: it leaves the network
   // with the last agent that holds it. Called before holder lets go.
   void release_goal(const Agent& holder);

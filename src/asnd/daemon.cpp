@@ -5,9 +5,15 @@
 // asnd never relays a registry that stopped answering.
 #include "asnd/daemon.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <utility>
 
 #include "appcom/endpoint.hpp"
@@ -70,7 +76,35 @@ Daemon::~Daemon() {
 
 // ---- connections -----------------------------------------------------------
 
+// A user clearing the log folder between two runs takes asnd's log with it; asnd
+// would go on writing into the removed file, unseen. Checked before what asnd does
+// on an event (a connection, a frame, a child that ended) logs anything.
+void Daemon::reopen_moved_log() {
+  const std::string& path = settings_.log_file;
+  struct stat named, open_now;
+  if (path.empty() || (stat(path.c_str(), &named) == 0 && fstat(2, &open_now) == 0 &&
+                       named.st_dev == open_now.st_dev && named.st_ino == open_now.st_ino))
+    return;
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    if (!log_reopen_failed_)
+      log_.error("the log " + path + " was removed or renamed, and cannot be opened again: " +
+                 std::strerror(errno) + "; asnd tries again at every event");
+    log_reopen_failed_ = true;
+    return;
+  }
+  dup2(fd, 2);
+  close(fd);
+  log_reopen_failed_ = false;
+  log_.warn("the log " + path + " was removed or renamed (or its directory was); it is open again (what "
+            "was logged meanwhile went to the old file, and is lost if that was removed; registries "
+            "already running write their lines there still, those spawned from now on write here)");
+}
+
 void Daemon::on_accept() {
+  reopen_moved_log();
   for (;;) {
     std::error_code ec;
     auto conn = listener_.accept(ec);
@@ -151,6 +185,7 @@ void Daemon::drop_stalled() {
 void Daemon::on_io(ConnId id, int mask) {
   auto it = clients_.find(id);
   if (it == clients_.end()) return;
+  reopen_moved_log();
   appcom::Connection& c = *it->second.conn;
   if (mask & EventLoop::kWritable) {
     if (auto ec = c.on_writable()) {
@@ -552,6 +587,7 @@ void Daemon::spawn_failed(const std::string& name, const std::string& how, bool 
 }
 
 void Daemon::child_exited(pid_t pid, int status) {
+  reopen_moved_log();
   auto cit = children_.find(pid);
   if (cit == children_.end()) {
     log_.debug("reaped process " + std::to_string(pid) + ": " + describe_status(status));

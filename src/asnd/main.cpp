@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
 
   int log_fd = -1;
   const std::string log_path = opt.log_file.empty() ? std::string() : absolute(opt.log_file);
+  settings.log_file = log_path;
   if (!log_path.empty()) {
     log_fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (log_fd < 0) return fail(1, "cannot open log file " + log_path + ": " + std::strerror(errno));

@@ -114,6 +114,32 @@ TEST_CASE("a registry killed with SIGKILL is noticed and respawned on the next r
   CHECK(d.log().find("registry cat (pid " + std::to_string(old)) != std::string::npos);
 }
 
+TEST_CASE("asnd's log folder removed while it runs: the log is opened again, and tells the respawn") {
+  TempDir outside;
+  const std::string folder = outside.path + "/logs-of-asnd";
+  std::filesystem::create_directories(folder);
+  Asnd d({"--log", folder + "/asnd.log"});
+  locate(d.address, "cat");
+  auto rows = list_registries(d.address);
+  REQUIRE(rows.size() == 1);
+  const pid_t old = std::stoi(rows[0][3]);
+  std::filesystem::remove_all(folder);  // a user clearing the logs between two runs
+  kill(old, SIGKILL);
+  CHECK(eventually([&] { return !listed(d.address, "cat"); }));
+  auto again = locate(d.address, "cat");
+  d.check_is_registry(again, "cat");
+  // The log is back at its path, saying so, with what asnd and the new registry logged since.
+  std::string log;
+  CHECK(eventually([&] {
+    log = outside.read("logs-of-asnd/asnd.log");
+    return log.find("registry cat listening on") != std::string::npos;
+  }));
+  INFO(log);
+  CHECK(log.find("the log " + folder + "/asnd.log was removed or renamed") != std::string::npos);
+  CHECK(log.find("registry cat (pid " + std::to_string(old) + " at ") != std::string::npos);
+  CHECK(log.find("spawning registry cat") != std::string::npos);
+}
+
 TEST_CASE("simultaneous first requests for a new registry spawn exactly one") {
   Asnd d;
   appcom::Endpoint ep;

@@ -29,6 +29,7 @@ struct Settings {
   std::string daemon_address;  // "HOST:PORT" local registries call back
   std::string advertise_host;  // the host remote registries call back
   std::string log_dir;         // for {log-dir}
+  std::string log_file;        // --log, absolute; empty: no log file (it is on fd 2)
   std::chrono::milliseconds spawn_timeout{10000};
   std::chrono::milliseconds info_timeout{5000};
   std::chrono::milliseconds frame_timeout{10000};  // a peer mid-frame longer is dropped
@@ -84,6 +85,8 @@ class Daemon {
   };
 
   void on_accept();
+  // The log file removed or renamed: opened again at its path, on fd 2.
+  void reopen_moved_log();
   void refuse(appcom::Connection& conn);
   std::size_t started_registries() const;
   void drop_stalled();
@@ -123,6 +126,7 @@ class Daemon {
   std::map<pid_t, std::string> children_;  // pid -> the registry it was started for
   ConnId next_id_ = 1;
   std::size_t refused_ = 0;  // connections refused since the last log line
+  bool log_reopen_failed_ = false;  // said once, until it can be opened again
   std::chrono::steady_clock::time_point refused_logged_{};
   appcom::EventLoop::TimerId stall_timer_ = 0;
 };

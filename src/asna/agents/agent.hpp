@@ -34,7 +34,7 @@ struct Agent {
     int max_invocations = -1; // skill: -max-invocations, or the registry's default
     std::string body;         // skill: run on ASNA-execute
     bool executing = false;   // skill: told to execute, completion not reported yet
-    bool completion_lost = false;  // skill: the registry that started it died meanwhile
+    int completions_lost = 0;  // skill: executions whose registry died before they completed
     std::string on_tick;      // unregistered: run on ASNA-tick (subscribes to ticks)
     bool ticks = false;       // subscribed to ticks
     Tcl_Interp* owner = nullptr;   // asna's main interpreter, the parent of interp

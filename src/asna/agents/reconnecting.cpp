@@ -66,7 +66,7 @@ void Manager::on_close(Link* link, const std::string& key, const std::string& wh
         a->reconnecting = true;
         a->back_by = r.back_by;
         // The new registry will not be waiting for this skill to complete.
-        if (a->executing) a->completion_lost = true;
+        if (a->executing) ++a->completions_lost;
         a->executing = false;
     }
     note("asna: %s; reconnecting through the daemon at %s for up to %g s (%zu agents)\n",

@@ -20,9 +20,11 @@ int skill_completed_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* 
         return TCL_ERROR;
     }
     // The registry that started it died; the one that replaced it never did, and would
-    // refuse the report as "not executing".
-    if (a->completion_lost && !a->executing) {
-        a->completion_lost = false;
+    // refuse the report as "not executing". Completions come in the order of the executions,
+    // so this one is the lost execution's even when the new registry has started the skill
+    // again meanwhile: that execution's completion is the next one.
+    if (a->completions_lost > 0) {
+        --a->completions_lost;
         note("asna: %s completed after its registry restarted; the new registry did "
                              "not start it, so there is nothing to report\n", a->describe().c_str());
         Tcl_ResetResult(interp);
@@ -32,11 +34,12 @@ int skill_completed_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* 
                          Tcl_NewStringObj(a->skill.c_str(), -1)};
     Tcl_Obj* cmd = Tcl_NewListObj(2, words);
     Tcl_IncrRefCount(cmd);
+    const int lost = a->completions_lost;
     const int code = agent_request(interp, *a, cmd, kAnswerTimeout, AfterLoss::replayed);
     Tcl_DecrRefCount(cmd);
     if (code != TCL_OK) return code;
     a->executing = false;
-    a->completion_lost = false;
+    a->completions_lost = lost;  // a registry lost under this report counted this execution
     Tcl_ResetResult(interp);
     return TCL_OK;
 }

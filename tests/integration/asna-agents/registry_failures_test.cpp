@@ -160,6 +160,36 @@ TEST_CASE("A registry killed with SIGKILL: its agents are registered again, as t
     CHECK_THAT(d.log("first.jsonl"), Catch::Contains("\"command\":\"ASNR-start-spreading 100\""));
 }
 
+TEST_CASE("A skill executing when its registry is killed, started again before it completes: each completion goes to its own execution") {
+    Daemons d;
+    EnvVar daemon("ASN_DAEMON", d.address().c_str());
+    TclSession s;
+    s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " again]");
+    s.eval(std::string("ASNA-become-sensor ") + kAt + " again door-is-open F");
+    s.eval(std::string("ASNA-become-goal ") + kAt + " again door-is-open T");
+    s.eval(std::string("set k [ASNA-become-skill ") + kAt +
+           " again open-door {{door-is-open F}} {{door-is-open T}} -body {main [list lappend ::ran $step]}]");
+    s.eval("ASNA-send $u {ASNR-set theta 1}");
+    REQUIRE(s.eval("ASNA-send $u {ASNR-spread-for 1}") == "1");
+    s.wait_for("[info exists ::ran]");
+    const std::string old_address = s.eval("ASNA-send $u ASNR-info");
+    const int pid = pid_of(d, "again");
+    REQUIRE(pid > 0);
+    kill(pid, SIGKILL);
+    s.wait_for("![catch {ASNA-send $u ASNR-info} ::a] && $::a ne {" + old_address + "}");
+    // The new registry starts the skill before the old execution's body reports completion
+    // (a body that completes from a timer, slower than the restart).
+    REQUIRE(s.eval("ASNA-send $u {ASNR-spread-for 1}") == "1");
+    s.wait_for("[llength $::ran] == 2");
+    // The old execution's completion is noted and kept from the new registry; the new
+    // execution's is reported to it, and accepted.
+    s.eval("ASNA-skill-completed $k");
+    CHECK_THAT(d.log("again.jsonl"), !Catch::Contains("\"type\":\"completed\""));
+    s.eval("ASNA-skill-completed $k");
+    CHECK_THAT(d.log("again.jsonl"), Catch::Contains("\"type\":\"completed\""));
+    CHECK_THAT(s.error("ASNA-skill-completed $k"), Catch::Contains("is not executing"));
+}
+
 TEST_CASE("A registry that cannot come back: its agents are retired with a clear error, the others carry on") {
     Daemons d;
     EnvVar daemon("ASN_DAEMON", d.address().c_str());

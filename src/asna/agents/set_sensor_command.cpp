@@ -1,10 +1,29 @@
 // ASNA-set-sensor handle value: the sensor agent reports a new value for its proposition and
 // returns once the registry has it.
+#include <string>
+
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "manager.hpp"
 
 namespace asna {
+namespace {
+
+// The errorCode of the error the interpreter holds ("ASNA TIMEOUT", say).
+std::string error_code(Tcl_Interp* interp) {
+    Tcl_Obj* options = Tcl_GetReturnOptions(interp, TCL_ERROR);
+    Tcl_IncrRefCount(options);
+    Tcl_Obj* key = Tcl_NewStringObj("-errorcode", -1);
+    Tcl_IncrRefCount(key);
+    Tcl_Obj* code = nullptr;
+    Tcl_DictObjGet(nullptr, options, key, &code);
+    std::string text = code != nullptr ? Tcl_GetString(code) : "";
+    Tcl_DecrRefCount(key);
+    Tcl_DecrRefCount(options);
+    return text;
+}
+
+}  // namespace
 
 int set_sensor_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
     if (objc != 3) {
@@ -25,13 +44,17 @@ int set_sensor_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const
     const std::uint64_t order = ++a->values_sent;
     const int code = agent_request(interp, *a, cmd, kAnswerTimeout, AfterLoss::resend);
     Tcl_DecrRefCount(cmd);
-    if (code != TCL_OK) return code;
+    // A wait that timed out or was interrupted ends the call, not the registry's work: a
+    // registry that was only slow (stopped, swapping) takes the value when it gets to it.
+    const std::string why = code == TCL_OK ? "" : error_code(interp);
+    const bool unanswered = why == "ASNA TIMEOUT" || why == "ASNA INTERRUPTED";
     // Calls made while another waits (from timers) return last sent first; the registry holds
     // the value sent last.
-    if (order > a->value_sent) {
+    if ((code == TCL_OK || unanswered) && order > a->value_sent) {
         a->value = value;
         a->value_sent = order;
     }
+    if (code != TCL_OK) return code;
     Tcl_ResetResult(interp);
     return TCL_OK;
 }

@@ -347,6 +347,27 @@ TEST_CASE("ASNA-set-sensor calls made while another waits: asna keeps the value 
   CHECK(kept == "b");
 }
 
+TEST_CASE("An ASNA-set-sensor whose answer timed out: asna keeps the value the registry takes later") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " slow]");
+  s.eval(std::string("set v [ASNA-become-sensor ") + kAt + " slow door-is-open T]");
+  const int pid = pid_of(d, "slow");
+  REQUIRE(pid > 0);
+  // A registry stopped (swapping, SIGSTOP) answers nothing, and reads the value once it goes on.
+  kill(pid, SIGSTOP);
+  CHECK_THAT(s.error("ASNA-set-sensor $v F"), Catch::Contains("timed out after 15000 ms waiting for registry slow"));
+  kill(pid, SIGCONT);
+  s.wait_for("[string match {*proposition = door-is-open value = F*} [ASNA-send $u ASNR-show-network]]");
+  CHECK(s.eval("lindex [ASNA-agents -long] 1") == "agent2 sensor slow {door-is-open F} enabled 0");
+  // So a restarted registry is given the value the old one held.
+  const std::string old_address = s.eval("ASNA-send $u ASNR-info");
+  kill(pid, SIGKILL);
+  s.wait_for("![catch {ASNA-send $u ASNR-info} ::a] && $::a ne {" + old_address + "}");
+  CHECK_THAT(d.log("slow.jsonl"), Catch::Contains("\"command\":\"ASNR-register-sensor door-is-open F\""));
+}
+
 TEST_CASE("A daemon asked for a bad registry name: the daemon's reason in the error") {
     Daemons d;
     EnvVar daemon("ASN_DAEMON", d.address().c_str());

@@ -26,7 +26,7 @@ int skill_completed_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* 
     if (a->completions_lost > 0) {
         --a->completions_lost;
         note("asna: %s completed after its registry restarted; the new registry did "
-                             "not start it, so there is nothing to report\n", a->describe().c_str());
+             "not start it, so there is nothing to report\n", a->describe().c_str());
         Tcl_ResetResult(interp);
         return TCL_OK;
     }

@@ -40,8 +40,7 @@ int skill_completed_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* 
     if (code != TCL_OK) return code;
     a->executing = false;
     a->completions_lost = lost;  // a registry lost under this report counted this execution
-    Tcl_ResetResult(interp);
-    return TCL_OK;
+    return TCL_OK;  // the registry's answer, the skill's activation after the completion's reset
 }
 
 }  // namespace asna

@@ -50,7 +50,10 @@ TEST_CASE("Agents register through the daemon and share one connection per regis
     CHECK(s.eval("set ::ran") == "agent4 1");
     CHECK(s.eval("interp exists agent4") == "1");
     s.eval("ASNA-set-sensor $v T");
-    s.eval("ASNA-skill-completed $k");
+    // The answer is the skill's activation after the completion's reset.
+    const std::string activation = s.eval("ASNA-skill-completed $k");
+    CHECK(s.eval("string is double -strict {" + activation + "}") == "1");
+    CHECK_THAT(s.eval("ASNA-send $u {ASNR-show-agent open-door}"), Catch::Contains("activation = " + activation + ","));
     // A registry error becomes a Tcl error with the registry's reason.
     CHECK_THAT(s.error("ASNA-send $u {ASNR-set gamma -1}"), Catch::StartsWith("registry dude: "));
     CHECK_THAT(s.error("ASNA-set-sensor $u T"),

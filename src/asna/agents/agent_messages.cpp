@@ -35,7 +35,7 @@ void execute(Agent& a, Link& link, const appcom::Frame& f, long step) {
     if (!a.body.empty() && run_agent_script(a, a.body, step, error) != TCL_OK) {
         a.executing = false;
         note("asna: %s: body failed at step %ld: %s\n", a.describe().c_str(), step,
-                     error.c_str());
+             error.c_str());
         return answer(link, f, "body of " + a.skill + " failed: " + error, true);
     }
     answer(link, f, "ok", false);
@@ -45,7 +45,7 @@ void tick(Agent& a, Link& link, const appcom::Frame& f, long step) {
     std::string error;
     if (!a.on_tick.empty() && run_agent_script(a, a.on_tick, step, error) != TCL_OK) {
         note("asna: %s: tick script failed at step %ld: %s\n", a.describe().c_str(),
-                     step, error.c_str());
+             step, error.c_str());
         return answer(link, f, "tick script failed: " + error, true);
     }
     answer(link, f, "ok", false);

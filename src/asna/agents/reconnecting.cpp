@@ -36,7 +36,7 @@ double Manager::reconnect_seconds() {
     double s = kDefaultReconnectSeconds;
     if (v != nullptr && (Tcl_GetDoubleFromObj(nullptr, v, &s) != TCL_OK || !(s >= 0 && s <= 86400))) {
         note("asna: ::asna::reconnect_seconds is \"%s\", not a number of seconds from 0 to 86400: using %g\n",
-                     Tcl_GetString(v), kDefaultReconnectSeconds);
+             Tcl_GetString(v), kDefaultReconnectSeconds);
         s = kDefaultReconnectSeconds;
     }
     return s;
@@ -70,8 +70,8 @@ void Manager::on_close(Link* link, const std::string& key, const std::string& wh
         a->executing = false;
     }
     note("asna: %s; reconnecting through the daemon at %s for up to %g s (%zu agents)\n",
-                 r.lost.c_str(), appcom::format_endpoint(r.daemon_host, r.daemon_port).c_str(), limit,
-                 lost.size());
+         r.lost.c_str(), appcom::format_endpoint(r.daemon_host, r.daemon_port).c_str(), limit,
+         lost.size());
     r.reconnection = std::make_shared<Reconnection>(
         r.daemon_host, r.daemon_port, r.name, deadline,
         [this, key](std::shared_ptr<Link> l) { resume(key, std::move(l)); },
@@ -120,7 +120,7 @@ void Manager::resume(const std::string& key, std::shared_ptr<Link> link) {
         }
         if (by == nullptr) {
             note("asna: \"%s\" not sent again to registry %s: no control agent of this asna is left on it\n",
-                         s.command.c_str(), r.name.c_str());
+                 s.command.c_str(), r.name.c_str());
             continue;
         }
         plan.push_back({by, s.command, false, "\"" + s.command + "\" (set through " + by->handle + ")"});
@@ -147,7 +147,7 @@ void Manager::replayed(Agent& a, const std::shared_ptr<Replay>& replay, bool reg
     }
     if (reply->has(appcom::kError) && a.gone.empty()) {
         note("asna: registry %s refused %s when it was sent again: %s\n",
-                     replay->registry.c_str(), what.c_str(), reply->payload.c_str());
+             replay->registry.c_str(), what.c_str(), reply->payload.c_str());
         if (registration) {
             retire(a, "registry " + replay->registry + " refused to register it again: " + reply->payload);
             ++replay->refused;
@@ -161,9 +161,9 @@ void Manager::replayed(Agent& a, const std::shared_ptr<Replay>& replay, bool reg
     }
     if (!replay->unanswered.empty() || replay->broken) return;
     note("asna: registry %s back at %s after %.2f s, %d agents registered again%s\n",
-                 replay->registry.c_str(), replay->where.c_str(), seconds_since(replay->lost_at),
-                 replay->registered,
-                 replay->refused > 0 ? (", " + std::to_string(replay->refused) + " refused").c_str() : "");
+         replay->registry.c_str(), replay->where.c_str(), seconds_since(replay->lost_at),
+         replay->registered,
+         replay->refused > 0 ? (", " + std::to_string(replay->refused) + " refused").c_str() : "");
 }
 
 void Manager::give_up(const std::string& key, const std::string& why) {

@@ -23,7 +23,7 @@ void stop_steps(Agent& a, Tcl_Obj* command) {
         return;
     send_unawaited(*a.link, a.tag, "ASNR-stop-spreading");
     note("asna: interrupted: %s asked registry %s to stop spreading\n", a.handle.c_str(),
-                 a.registry.c_str());
+         a.registry.c_str());
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "asn/network/params.hpp"
+
 namespace asn::logtool {
 
 // Object keys keep the order the registry wrote them in (skill order).
@@ -130,7 +132,7 @@ class ThresholdInForce {
   double value() const { return value_; }
 
  private:
-  double value_ = 45.0;
+  double value_ = asn::net::Params{}.theta;  // the registry's default, if no record says
   bool replay_ = false;  // between a "reopened" record and the next command or step
 };
 

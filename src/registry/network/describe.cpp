@@ -36,8 +36,9 @@ void sensor_block(const Network::Impl& m, Id p, std::string& out) {
     std::vector<Ref> l(refs.begin(), refs.end());
     for (Id pos = 0; pos < refs.size(); ++pos) {
       const auto entries = m.list(refs[pos].slot, k);
+      const auto at = m.places_of(refs[pos].slot, k);
       std::size_t i = 0;
-      while (entries[i].prop != p || entries[i].pos != pos) ++i;
+      while (entries[i].prop != p || at[i] != pos) ++i;
       key[pos] = {m.skills[refs[pos].slot].id, i};
     }
     std::vector<Id> by(refs.size());

@@ -48,14 +48,14 @@ struct Ref {
 };
 
 // One pv entry of a skill's condition / add / delete / effect list (its
-// value is pvs[pv].value); `pos` is where it sits in its proposition's
-// list, for O(1) removal; `truth` is whether the sensor measures it now,
+// value is pvs[pv].value); `truth` is whether the sensor measures it now,
 // kept up to date by the sensor events so the step tests it without a
-// lookup. Twelve bytes: the step streams every skill's entries.
+// lookup. Eight bytes: the step streams every skill's entries. Where the
+// entry sits in its proposition's list (for O(1) removal) is kept beside
+// it, in Impl::places, which the step never reads.
 struct Entry {
   Id prop;
-  Id pv;
-  std::uint32_t pos : 31;
+  std::uint32_t pv : 31;
   std::uint32_t truth : 1;
 };
 
@@ -173,6 +173,10 @@ struct Network::Impl {
   // Each skill's condition / add / delete / effect entries, by slot.
   Segments<Entry> entries[4] = {Segments<Entry>(false), Segments<Entry>(false),
                                 Segments<Entry>(false), Segments<Entry>(false)};
+  // Where each of those entries sits in its proposition's list: the same
+  // segments, entry for entry (both are only ever added and removed together).
+  Segments<Id> places[4] = {Segments<Id>(false), Segments<Id>(false), Segments<Id>(false),
+                            Segments<Id>(false)};
   std::vector<double> act;       // a(t)
   std::vector<double> inc;       // this step's sum of flows
   std::vector<double> weight;
@@ -215,6 +219,8 @@ struct Network::Impl {
   void sense(Id prop, Id value);  // a sensor's new value (kNone: none), entries updated
   std::span<Entry> list(Id slot, int k) { return entries[k].at(slot); }
   std::span<const Entry> list(Id slot, int k) const { return entries[k].at(slot); }
+  std::span<Id> places_of(Id slot, int k) { return places[k].at(slot); }
+  std::span<const Id> places_of(Id slot, int k) const { return places[k].at(slot); }
   const std::vector<Id>& slots_in_order() const;
   void reset_stamps_if_needed();
 

@@ -117,8 +117,10 @@ void Network::Impl::sense(Id p, Id v) {
       const Ref& r = pl[i];
       if (r.value != old && r.value != v) continue;
       const bool now = r.value == v;
-      for (Entry& e : list(r.slot, k))
-        if (e.prop == p && e.pos == i) e.truth = now;
+      const auto es = list(r.slot, k);
+      const auto at = places_of(r.slot, k);
+      for (std::size_t j = 0; j < es.size(); ++j)
+        if (es[j].prop == p && at[j] == i) es[j].truth = now;
       if (k == kCond) {
         now ? --false_conds[r.slot] : ++false_conds[r.slot];
         true_bits[r.slot] = bits_of_true(list(r.slot, kCond));

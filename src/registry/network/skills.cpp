@@ -55,19 +55,20 @@ Status Network::register_skill(const SkillSpec& spec) {
       Id pv = m.intern_pv(p, v);
       auto& l = list[k];
       if (std::any_of(l.begin(), l.end(), [&](const Entry& x) { return x.pv == pv; })) continue;
-      l.push_back(Entry{p, pv, 0, m.props[p].sensor_value == v});
+      l.push_back(Entry{p, pv, m.props[p].sensor_value == v});
     }
   // Effects: add and delete entries together, distinct.
   for (int k = kAdd; k <= kDel; ++k)
     for (const Entry& e : list[k]) {
       auto& l = list[kEff];
       if (std::none_of(l.begin(), l.end(), [&](const Entry& x) { return x.pv == e.pv; }))
-        l.push_back(Entry{e.prop, e.pv, 0, e.truth});
+        l.push_back(Entry{e.prop, e.pv, e.truth});
     }
   // Hook every entry onto its proposition's list and count it.
+  std::vector<Id> at[4];
   for (int k = 0; k < 4; ++k)
-    for (Entry& e : list[k]) {
-      e.pos = static_cast<Id>(m.lists[k].size(e.prop));
+    for (const Entry& e : list[k]) {
+      at[k].push_back(static_cast<Id>(m.lists[k].size(e.prop)));
       m.lists[k].push(e.prop, Ref{slot, m.value_of(e), static_cast<std::uint32_t>(list[k].size())});
       ++counter(m.pvs[e.pv], k);
     }
@@ -87,7 +88,10 @@ Status Network::register_skill(const SkillSpec& spec) {
   m.skill_ids.emplace(sk.name, sk.id);
   m.slot_of.emplace(sk.id, slot);
   m.skills.push_back(std::move(sk));
-  for (int k = 0; k < 4; ++k) m.entries[k].add(list[k]);
+  for (int k = 0; k < 4; ++k) {
+    m.entries[k].add(list[k]);
+    m.places[k].add(at[k]);
+  }
   m.act.push_back(0.0);
   m.inc.push_back(0.0);
   m.weight.push_back(1.0);
@@ -125,20 +129,27 @@ Status Network::amputate(std::string_view name) {
                               [&](const Entry& x) { return x.prop == eff[i].prop; });
     if (same == 1) --m.pvs[eff[i].pv].single;
   }
-  for (int k = 0; k < 4; ++k)
-    for (const Entry& e : m.list(slot, k)) {
+  for (int k = 0; k < 4; ++k) {
+    const auto es = m.list(slot, k);
+    const auto at = m.places_of(slot, k);
+    for (std::size_t i = 0; i < es.size(); ++i) {
+      const Entry& e = es[i];
+      const Id pos = at[i];
       --counter(m.pvs[e.pv], k);
       const auto pl = m.lists[k].at(e.prop);
       const Id end = static_cast<Id>(pl.size() - 1);
-      if (e.pos != end) {
+      if (pos != end) {
         // The last reference fills the hole; its entry learns where it went.
         const Ref last = pl[end];
-        for (Entry& moved : m.list(last.slot, k))
-          if (moved.prop == e.prop && moved.pos == end) moved.pos = e.pos;
-        pl[e.pos] = last;
+        const auto moved = m.list(last.slot, k);
+        const auto moved_at = m.places_of(last.slot, k);
+        for (std::size_t j = 0; j < moved.size(); ++j)
+          if (moved[j].prop == e.prop && moved_at[j] == end) moved_at[j] = pos;
+        pl[pos] = last;
       }
       m.lists[k].pop(e.prop);
     }
+  }
   ++m.state_version;  // the condition lists shrank
   // Follower links at either end.
   for (auto& [to, w] : sk.followers) {
@@ -163,7 +174,8 @@ Status Network::amputate(std::string_view name) {
     m.skills[slot] = std::move(m.skills[last]);
     Skill& moved = m.skills[slot];
     for (int k = 0; k < 4; ++k)
-      for (const Entry& e : m.list(last, k)) m.lists[k].at(e.prop)[e.pos].slot = slot;
+      for (std::size_t i = 0; i < m.list(last, k).size(); ++i)
+        m.lists[k].at(m.list(last, k)[i].prop)[m.places_of(last, k)[i]].slot = slot;
     m.slot_of[moved.id] = slot;
     auto move_one = [&](auto& v) { v[slot] = v[last]; };
     move_one(m.act);
@@ -177,7 +189,10 @@ Status Network::amputate(std::string_view name) {
     move_one(m.executing);
     move_one(m.disabled);
   }
-  for (int k = 0; k < 4; ++k) m.entries[k].remove(slot);
+  for (int k = 0; k < 4; ++k) {
+    m.entries[k].remove(slot);
+    m.places[k].remove(slot);
+  }
   auto pop = [](auto& v) { v.pop_back(); };
   m.skills.pop_back();
   pop(m.act);

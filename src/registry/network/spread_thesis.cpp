@@ -289,9 +289,13 @@ void Network::Impl::add_up_shares(unsigned t) {
 void Network::Impl::gather_thesis(unsigned t) {
   const Lane& L = lanes[t];
   const double* back = lanes[0].back.data();
+  // Every lane's flows to x, added in lane order (kLanes at most).
+  const double* in[kLanes];
+  const std::size_t K = lanes.size();
+  for (std::size_t u = 0; u < K; ++u) in[u] = lanes[u].in.data();
   for (Id x = L.lo; x < L.hi; ++x) {
     double got = state_of[x];
-    for (const Lane& M : lanes) got += M.in[x];
+    for (std::size_t u = 0; u < K; ++u) got += in[u][x];
     const auto add = list(x, kAdd);
     double share = 0.0;
     for (const Entry& e : add) share += back[e.prop];

@@ -61,7 +61,8 @@ Result<double> parse_number(std::string_view text) {
   auto r = std::from_chars(b, e, v);
   if (text.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(v))
     return Result<double>::fail(quoted(text) + " is not a finite number");
-  return Result<double>::success(v);
+  // "-0" is 0: a parameter or a weight of -0 would send flows of -0 and log them so.
+  return Result<double>::success(v + 0.0);
 }
 
 }  // namespace asn::net

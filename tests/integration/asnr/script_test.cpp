@@ -512,3 +512,35 @@ TEST_CASE("a log switched on again goes on with the network as it is now, as a l
   CHECK(text.find("**** Time Step [6]:", note) != std::string::npos);
   CHECK(text.find("**** Time Step [5]:") == std::string::npos);
 }
+
+TEST_CASE("a parameter or weight written -0 is 0: no flow, answer or log line says -0") {
+  TempDir dir;
+  std::string script = dir.file("zero.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-goal b T\n"
+                                "ASNR-register-skill s {{a T}} {{b T}} {{a F}}\n"
+                                "ASNR-register-skill t {{a T}} {{c T}}\n"
+                                "ASNR-set phi -0\n"
+                                "ASNR-set delta -0.0\n"
+                                "ASNR-set-weight goal {b T} -0\n"
+                                "ASNR-set-weight skill s -0e0\n"
+                                "ASNR-add-follower s t -0\n"
+                                "ASNR-set rate -0\n"
+                                "ASNR-spread-for 2\n");
+  std::string err, out;
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err,
+                                       &out) == 0);
+  CHECK(out == "0\n0\n0\n2\n");
+  const std::string trace = dir.slurp("logs/zero.jsonl"), text = dir.slurp("logs/zero.log");
+  // Only the commands themselves, as written, hold "-0".
+  std::istringstream in(trace);
+  for (std::string line; std::getline(in, line);) {
+    if (json::parse(line)["type"] == "command") continue;
+    INFO(line);
+    CHECK(line.find(":-0") == std::string::npos);
+    CHECK(line.find("\"-0\"") == std::string::npos);
+  }
+  CHECK(text.find("[-0.") == std::string::npos);
+  CHECK(text.find("set parameter phi to 0.") != std::string::npos);
+  CHECK(text.find("set the weight of goal <b T> to 0.") != std::string::npos);
+}

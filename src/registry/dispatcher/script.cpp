@@ -38,6 +38,15 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     std::fprintf(err, "asnr: cannot read script %s: %s\n", opt.file.c_str(), why.c_str());
     return 1;
   }
+  // Lines end as Tcl's source reads them: CRLF and a lone CR are newlines, so a script
+  // saved with CRLF line endings continues a line with a backslash and logs no CR.
+  std::string lf;
+  lf.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') lf += text[i];
+    else if (i + 1 == text.size() || text[i + 1] != '\n') lf += '\n';
+  }
+  text.swap(lf);
   std::string name = opt.name.empty() ? std::filesystem::path(opt.file).stem().string() : opt.name;
 
   Registry reg(name, nullptr, &plog);

@@ -544,3 +544,32 @@ TEST_CASE("a parameter or weight written -0 is 0: no flow, answer or log line sa
   CHECK(text.find("set parameter phi to 0.") != std::string::npos);
   CHECK(text.find("set the weight of goal <b T> to 0.") != std::string::npos);
 }
+
+TEST_CASE("a script with CRLF line endings reads as Tcl's source reads it") {
+  TempDir dir;
+  std::string script = dir.file("crlf.tcl",
+                                "ASNR-register-sensor a T\r\n"
+                                "# a comment\r\n"
+                                "\r\n"
+                                "ASNR-register-skill s {{a T}} {{b T}} \\\r\n"
+                                "    {{c T}} -max-invocations 2\r\n"
+                                "foreach n {1 2} {\r\n"
+                                "  ASNR-spread-for 1\r\n"
+                                "}\r\n"
+                                "ASNR-show-agent s\r\n"
+                                "foreach p {gamma nope} {\r\n"
+                                "  ASNR-get $p\r\n"
+                                "}\r\n");
+  std::string err, out;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 1);
+  CHECK(out.find("max-invocations = 2\n  condition list: {a T}\n  add list: {b T}\n  delete list: {c T}") !=
+        std::string::npos);
+  CHECK(step_records(dir / "logs/crlf.jsonl").size() == 2);
+  CHECK_THAT(err, Catch::StartsWith(script + ":11: ASNR-get: unknown parameter \"nope\""));
+  CHECK(dir.slurp("logs/crlf.jsonl").find("\\r") == std::string::npos);
+  CHECK(dir.slurp("logs/crlf.log").find('\r') == std::string::npos);
+  // A lone CR ends a line too.
+  script = dir.file("cr.tcl", "ASNR-register-sensor a T\rASNR-get n\r");
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 0);
+  CHECK(out == "0\n");
+}

@@ -165,8 +165,10 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
     err = "bad registry name \"" + out.name + "\": " + why;
     return false;
   }
-  if (!out.name.empty() && out.name.find_first_of(" \t\n/{}\\") != std::string::npos) {
-    err = "registry name \"" + out.name + "\" may not contain spaces, braces, slashes or backslashes";
+  // A script's name may be anything FILE's base name may be: its logs stay in the log folder.
+  if (out.name.find('/') != std::string::npos) {
+    err = "--name \"" + out.name + "\": a script's NAME names its logs in the log folder, so it "
+          "may not contain '/' (--log-dir says where the logs go)";
     return false;
   }
   return true;

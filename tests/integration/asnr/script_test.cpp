@@ -573,3 +573,25 @@ TEST_CASE("a script with CRLF line endings reads as Tcl's source reads it") {
   CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 0);
   CHECK(out == "0\n");
 }
+
+TEST_CASE("a script's --name is taken as FILE's base name would be, and only a '/' is refused") {
+  TempDir dir;
+  std::string script = dir.file("take 2.tcl", "ASNR-register-sensor a T\nASNR-get log-files\n");
+  std::string err, out, named_out;
+  // The name FILE gives, and the same name given by --name.
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "a"}, &err, &out) == 0);
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "b", "--name", "take 2"},
+                                       &err, &named_out) == 0);
+  INFO(err);
+  CHECK(std::filesystem::exists(dir.path / "a/take 2.jsonl"));
+  CHECK(std::filesystem::exists(dir.path / "b/take 2.jsonl"));
+  CHECK(named_out.find("/b/take 2.log}") != std::string::npos);
+  for (const char* name : {"x{y}", "back\\slash", "tab\there"}) {
+    INFO(name);
+    CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "c", "--name", name}, &err) == 0);
+    CHECK(std::filesystem::exists(dir.path / "c" / (std::string(name) + ".log")));
+  }
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "d", "--name", "../up"}, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("--name \"../up\": a script's NAME names its logs in the log folder, so it may not contain '/'"));
+  CHECK_FALSE(std::filesystem::exists(dir.path / "up.log"));
+}

@@ -67,6 +67,15 @@ int ScriptCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]
 
 void DeleteScriptCmd(ClientData cd) { delete static_cast<ScriptCommand*>(cd); }
 
+// Tcl hands a command the interpreter does not have to `unknown`: in a script
+// it fails as Tcl's own lookup would, named by its own line too (a misspelt
+// ASNR- command in a loop's body, say).
+int UnknownCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Tcl_SetObjResult(interp, Tcl_ObjPrintf("invalid command name \"%s\"", objc > 1 ? Tcl_GetString(objv[1]) : ""));
+  static_cast<Registry*>(cd)->command_failed(interp);
+  return TCL_ERROR;
+}
+
 }  // namespace
 
 void add_role_commands(Tcl_Interp* interp, Role role, Registry* reg) {
@@ -78,6 +87,7 @@ void add_role_commands(Tcl_Interp* interp, Role role, Registry* reg) {
     else
       Tcl_CreateObjCommand(interp, c.name, c.proc, reg, nullptr);
   }
+  if (role == Role::script) Tcl_CreateObjCommand(interp, "unknown", UnknownCmd, reg, nullptr);
 }
 
 int cmd_error(Tcl_Interp* interp, Tcl_Obj* cmd, const std::string& why) {

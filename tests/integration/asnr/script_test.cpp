@@ -595,3 +595,27 @@ TEST_CASE("a script's --name is taken as FILE's base name would be, and only a '
   CHECK_THAT(err, Catch::Contains("--name \"../up\": a script's NAME names its logs in the log folder, so it may not contain '/'"));
   CHECK_FALSE(std::filesystem::exists(dir.path / "up.log"));
 }
+
+TEST_CASE("a misspelt command inside a loop's body is named by its own line") {
+  TempDir dir;
+  std::string script = dir.file("typo.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "catch {ASNR-nothing} m\n"
+                                "set m\n"
+                                "foreach x {1 2} {\n"
+                                "  ASNR-get n\n"
+                                "  if {$x == 2} {\n"
+                                "\n"
+                                "    ASNR-spred-for $x\n"
+                                "  }\n"
+                                "}\n"
+                                "while {[ASNR-get n] < 1} {\n"
+                                "  ASNR-regster-skill s {{a T}} {}\n"
+                                "}\n");
+  std::string err, out;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs", "--keep-going"},
+                                     &err, &out) == 1);
+  CHECK(out == "1\ninvalid command name \"ASNR-nothing\"\n");  // catch answers 1, then the message
+  CHECK(err == script + ":8: invalid command name \"ASNR-spred-for\" (not a registry-side command)\n" + script +
+                   ":12: invalid command name \"ASNR-regster-skill\" (not a registry-side command)\n");
+}

@@ -1,5 +1,6 @@
 // ASNA-become-*: find the registry through the daemon, register a new agent on the shared
 // connection under a fresh tag, give it its interpreter, and return its handle.
+#include <charconv>
 #include <chrono>
 #include <functional>
 #include <string>
@@ -35,7 +36,12 @@ int parse_options(Tcl_Interp* interp, int first, int objc, Tcl_Obj* const objv[]
         if (opt == "-body") o.body = Tcl_GetString(v);
         if (opt == "-on-tick") o.on_tick = Tcl_GetString(v);
         if (opt == "-max-invocations") {
-            if (Tcl_GetIntFromObj(nullptr, v, &o.max_invocations) != TCL_OK || o.max_invocations < 1) {
+            // Decimal, as the registry reads it: to Tcl 010 is 8 and 08 no number at all.
+            const std::string text = Tcl_GetString(v);
+            const char* b = text.c_str() + (text.rfind('+', 0) == 0 ? 1 : 0);
+            const char* e = text.c_str() + text.size();
+            auto r = std::from_chars(b, e, o.max_invocations);
+            if (text.empty() || r.ec != std::errc() || r.ptr != e || o.max_invocations < 1) {
                 return fail(interp, std::string("bad -max-invocations \"") + Tcl_GetString(v) +
                                         "\": expected a whole number from 1 to 2147483647");
             }

@@ -87,13 +87,13 @@ int RegisterSkillCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const
       return cmd_error(interp, objv[0],
                        std::string("unknown option \"") + opt + "\": should be -max-invocations");
     }
-    int n = 0;
-    if (Tcl_GetIntFromObj(nullptr, objv[i + 1], &n) != TCL_OK || n < 1) {
+    Tcl_WideInt n = 0;
+    if (!whole_arg(objv[i + 1], 1, 2147483647, n)) {
       return cmd_error(interp, objv[0],
                        std::string("-max-invocations must be a whole number >= 1, not \"") +
                            Tcl_GetString(objv[i + 1]) + "\"");
     }
-    spec.max_invocations = n;
+    spec.max_invocations = static_cast<int>(n);
   }
   auto st = reg.net().register_skill(spec);
   if (!st.ok()) return cmd_error(interp, objv[0], st.error);

@@ -19,7 +19,7 @@ int SpreadForCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
     return TCL_ERROR;
   }
   Tcl_WideInt n = 0;
-  if (Tcl_GetWideIntFromObj(nullptr, objv[1], &n) != TCL_OK || n < 0) {
+  if (!whole_arg(objv[1], 0, 1000000000000000, n)) {
     return cmd_error(interp, objv[0],
                      std::string("steps must be a whole number >= 0, not \"") +
                          Tcl_GetString(objv[1]) + "\"");

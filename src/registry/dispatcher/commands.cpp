@@ -1,5 +1,8 @@
 #include "commands.hpp"
 
+#include <charconv>
+#include <string_view>
+
 namespace asn::reg {
 
 namespace {
@@ -94,6 +97,16 @@ int cmd_error(Tcl_Interp* interp, Tcl_Obj* cmd, const std::string& why) {
   std::string msg = std::string(Tcl_GetString(cmd)) + ": " + why;
   Tcl_SetObjResult(interp, Tcl_NewStringObj(msg.c_str(), static_cast<int>(msg.size())));
   return TCL_ERROR;
+}
+
+bool whole_arg(Tcl_Obj* obj, long long least, long long most, Tcl_WideInt& out) {
+  std::string_view t = Tcl_GetString(obj);
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  long long v = 0;
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size() || v < least || v > most) return false;
+  out = v;
+  return true;
 }
 
 int cmd_result(Tcl_Interp* interp, const std::string& text) {

@@ -17,6 +17,9 @@ void add_role_commands(Tcl_Interp* interp, Role role, Registry* reg);
 // "CMD: why" as the interpreter's error.
 int cmd_error(Tcl_Interp* interp, Tcl_Obj* cmd, const std::string& why);
 int cmd_result(Tcl_Interp* interp, const std::string& text);
+// A whole number from least to most in decimal digits ("010" is 10), not as Tcl reads
+// integers (where 010 is 8, 08 no number at all and 0x10 is 16).
+bool whole_arg(Tcl_Obj* obj, long long least, long long most, Tcl_WideInt& out);
 
 // cmd_register.cpp
 Tcl_ObjCmdProc RegisterSensorCmd, RegisterGoalCmd, RegisterSkillCmd, RegisterUnregisteredCmd;

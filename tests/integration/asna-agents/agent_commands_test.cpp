@@ -60,6 +60,16 @@ TEST_CASE("ASNA- commands name what was wrong") {
     CHECK(s.eval("ASNA-agents") == "");
 }
 
+TEST_CASE("ASNA-become-skill reads -max-invocations in decimal, as the registry does") {
+    TclSession s;
+    // 08 is a whole number (to Tcl's own integer reading, a bad octal one): the daemon is looked for.
+    CHECK_THAT(s.error("ASNA-become-skill no-such-host.invalid 20001 r s {{a T}} {{b T}} {} -max-invocations 08"),
+               Catch::StartsWith("cannot reach the daemon at no-such-host.invalid:20001: "));
+    CHECK(s.error("ASNA-become-skill h 20001 r s {{a T}} {{b T}} {} -max-invocations 0x10") ==
+          "bad -max-invocations \"0x10\": expected a whole number from 1 to 2147483647");
+    CHECK(s.eval("ASNA-agents") == "");
+}
+
 TEST_CASE("ASN_DAEMON sets the default daemon address for scripts") {
     {
         EnvVar unset("ASN_DAEMON", nullptr);

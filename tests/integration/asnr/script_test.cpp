@@ -619,3 +619,19 @@ TEST_CASE("a misspelt command inside a loop's body is named by its own line") {
   CHECK(err == script + ":8: invalid command name \"ASNR-spred-for\" (not a registry-side command)\n" + script +
                    ":12: invalid command name \"ASNR-regster-skill\" (not a registry-side command)\n");
 }
+
+TEST_CASE("a script's step counts and -max-invocations are decimal, as ASNR-set's numbers are") {
+  TempDir dir;
+  std::string script = dir.file("decimal.tcl",
+                                "ASNR-register-skill s {} {} -max-invocations 010\n"
+                                "ASNR-show-agent s\n"
+                                "ASNR-spread-for 010\n"
+                                "ASNR-spread-for 08\n"
+                                "ASNR-spread-for +10\n"
+                                "ASNR-spread-for 0x10\n");
+  std::string err, out;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 1);
+  CHECK(out.find("max-invocations = 10\n") != std::string::npos);
+  CHECK(out.find("\n10\n18\n28\n") != std::string::npos);
+  CHECK(err == script + ":6: ASNR-spread-for: steps must be a whole number >= 0, not \"0x10\"\n");
+}

@@ -39,7 +39,9 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     return 1;
   }
   // Lines end as Tcl's source reads them: CRLF and a lone CR are newlines, so a script
-  // saved with CRLF line endings continues a line with a backslash and logs no CR.
+  // saved with CRLF line endings continues a line with a backslash and logs no CR. A UTF-8
+  // byte-order mark before the first command is skipped, as source skips it.
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
   std::string lf;
   lf.reserve(text.size());
   for (std::size_t i = 0; i < text.size(); ++i) {

@@ -635,3 +635,13 @@ TEST_CASE("a script's step counts and -max-invocations are decimal, as ASNR-set'
   CHECK(out.find("\n10\n18\n28\n") != std::string::npos);
   CHECK(err == script + ":6: ASNR-spread-for: steps must be a whole number >= 0, not \"0x10\"\n");
 }
+
+TEST_CASE("a script that begins with a UTF-8 byte-order mark reads as Tcl's source reads it") {
+  TempDir dir;
+  std::string script = dir.file("bom.tcl", "\xEF\xBB\xBF" "ASNR-register-sensor a T\nASNR-get n\n");
+  std::string err, out;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 0);
+  INFO(err);
+  CHECK(out == "0\n");
+  CHECK(dir.slurp("logs/bom.jsonl").rfind("{\"type\":\"command\",\"step\":0,\"command\":\"ASNR-register-sensor a T\"}\n", 0) == 0);
+}

@@ -26,11 +26,11 @@ bool positive(std::string_view name, std::string_view text, bool allow_zero, dou
 }
 
 // A whole number: first as positive() has it, then at most `most`; `range`
-// is how the error puts it ("from 1 to 64").
+// is how every error about it puts it ("from 1 to 64"), so a user learns
+// the whole range whichever end was missed.
 bool whole(std::string_view name, std::string_view text, bool allow_zero, double most,
            const char* range, double& out, std::string& err) {
-  if (!positive(name, text, allow_zero, out, err)) return false;
-  if (out == std::floor(out) && out <= most) return true;
+  if (positive(name, text, allow_zero, out, err) && out == std::floor(out) && out <= most) return true;
   err = std::string(name) + " must be a whole number " + range + ", not \"" + std::string(text) + "\"";
   return false;
 }
@@ -100,7 +100,7 @@ bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std
   } else if (name == "eval-time-limit") {
     if (seconds(name, value, d, err)) t.eval_time_limit = d;
   } else if (name == "ping-misses") {
-    if (whole(name, value, false, 1000000, ">= 1", d, err)) t.ping_misses = static_cast<int>(d);
+    if (whole(name, value, false, 1000000, "from 1 to 1000000", d, err)) t.ping_misses = static_cast<int>(d);
   } else {
     return false;
   }

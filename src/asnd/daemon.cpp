@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <utility>
 
 #include "appcom/endpoint.hpp"
@@ -118,7 +119,7 @@ void Daemon::on_accept() {
       return;
     }
     if (!conn) return;
-    if (clients_.size() >= settings_.max_connections + started_registries()) {
+    if (clients_.size() >= settings_.max_connections + started_registries() && !evict_idle()) {
       refuse(*conn);
       continue;
     }
@@ -130,7 +131,7 @@ void Daemon::on_accept() {
     Client& c = clients_[id];
     c.conn = std::move(conn);
     c.fd = fd;
-    c.since = std::chrono::steady_clock::now();
+    c.since = c.active = std::chrono::steady_clock::now();
     loop_.watch(fd, EventLoop::kReadable, [this, id](int, int mask) { on_io(id, mask); });
     if (!settings_.secret.empty()) {
       c.authenticated = false;
@@ -160,6 +161,41 @@ void Daemon::refuse(appcom::Connection& conn) {
             std::to_string(clients_.size()) + " connections open, the limit (--max-connections)");
   refused_ = 0;
   refused_logged_ = now;
+}
+
+// Askers come, ask and go; a connection that holds no request, is no
+// registry's channel and is not sending a frame only holds a place. With the
+// table full, the one idle longest makes room for the newcomer, so
+// connections left open (a leaking client, a flood) do not lock everyone
+// out. Only when every connection is busy is the newcomer refused.
+bool Daemon::evict_idle() {
+  std::set<ConnId> waiting;
+  for (const auto& [name, r] : registries_) {
+    for (const Waiter& w : r.waiters) waiting.insert(w.client);
+    for (const auto& [seq, q] : r.queries) waiting.insert(q.waiter.client);
+  }
+  auto idle = clients_.end();
+  for (auto it = clients_.begin(); it != clients_.end(); ++it) {
+    const Client& c = it->second;
+    if (!c.registry.empty() || waiting.count(it->first) || c.conn->mid_frame_since()) continue;
+    if (idle == clients_.end() || c.active < idle->second.active) idle = it;
+  }
+  if (idle == clients_.end()) return false;
+  auto now = std::chrono::steady_clock::now();
+  const std::string peer = idle->second.conn->peer();
+  const auto quiet = std::chrono::duration_cast<std::chrono::milliseconds>(now - idle->second.active);
+  drop(idle->first, "closed to make room for a new connection: idle for " + seconds(quiet) + " with " +
+                        std::to_string(clients_.size()) + " connections open, the limit (--max-connections)",
+       false);
+  ++evicted_;
+  if (now - evicted_logged_ >= std::chrono::seconds{1}) {
+    log_.warn("closed " + std::to_string(evicted_) + " idle connection(s), the last from " + peer +
+              ", to make room for new ones: " + std::to_string(clients_.size() + 1) +
+              " connections open, the limit (--max-connections)");
+    evicted_ = 0;
+    evicted_logged_ = now;
+  }
+  return true;
 }
 
 // A peer that began a frame and has not finished it within the frame
@@ -197,6 +233,7 @@ void Daemon::on_io(ConnId id, int mask) {
     std::vector<Frame> frames;
     std::error_code ec = c.on_readable(frames);
     std::string why = ec ? c.describe(ec) : std::string();
+    if (!frames.empty()) it->second.active = std::chrono::steady_clock::now();
     for (Frame& f : frames) {
       on_frame(id, std::move(f));
       if (!clients_.count(id)) return;

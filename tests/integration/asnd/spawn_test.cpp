@@ -65,6 +65,12 @@ bool listed(const std::string& daemon, const std::string& name) {
   return false;
 }
 
+// A connection asnd closed: the next receive ends with the close, not with a frame.
+bool closed_by_asnd(appcom::Connection& c) {
+  appcom::Frame f;
+  return c.receive(f, 30s) == appcom::errc::connection_closed;
+}
+
 }  // namespace
 
 TEST_CASE("the first request spawns the registry, the second reaches the same one") {
@@ -321,6 +327,60 @@ TEST_CASE("a registry asnd starts calls back past the connection limit, and its 
   d.check_is_registry(first, "crowded");
   // The registry's channel stays; the place is free again once asnd has seen the asker leave.
   CHECK(eventually([&] { return answers_ping(d.address); }));
+}
+
+TEST_CASE("connections left open do not lock askers out: the one idle longest makes room, a waiting one stays") {
+  Asnd d({"--max-connections", "3", "--spawn-timeout", "86400", "--log-level", "debug"}, Registries::faulty);
+  appcom::Endpoint ep;
+  std::string err;
+  REQUIRE(appcom::parse_endpoint(d.address, ep, err));
+  std::error_code ec;
+  // An asker waiting for a registry that never calls back holds a place asnd must not take.
+  auto waiting = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
+  REQUIRE(waiting);
+  appcom::Frame req;
+  req.flags = appcom::kString | appcom::kReplyExpected;
+  req.seq = waiting->next_seq();
+  req.payload = "ASND-registry-info hang-1";
+  REQUIRE_FALSE(waiting->send(req));
+  REQUIRE(eventually([&] { return d.spawns("hang-1").size() == 1; }));
+  // Three connections that send nothing fill the table: three places, and one kept for hang-1's
+  // call back, which never comes.
+  std::vector<std::unique_ptr<appcom::Connection>> idle;
+  for (int i = 0; i < 3; ++i) {
+    idle.push_back(appcom::Connection::connect(ep.host, ep.port, 10s, ec));
+    REQUIRE(idle.back());
+  }
+  // Full: a newcomer is served, and the connection idle longest is the one closed for it. The
+  // newcomers stay connected, so the table stays full and each one is idle in its turn.
+  std::vector<std::unique_ptr<appcom::Connection>> askers;
+  auto ask_and_stay = [&] {
+    askers.push_back(appcom::Connection::connect(ep.host, ep.port, 10s, ec));
+    REQUIRE(askers.back());
+    appcom::Frame ping = req, pong;
+    ping.seq = askers.back()->next_seq();
+    ping.payload = "ASND-ping";
+    return !askers.back()->request(ping, pong, 30s) && pong.payload == "pong";
+  };
+  CHECK(ask_and_stay());
+  CHECK(closed_by_asnd(*idle[0]));
+  CHECK(ask_and_stay());
+  CHECK(closed_by_asnd(*idle[1]));
+  CHECK(ask_and_stay());
+  CHECK(closed_by_asnd(*idle[2]));
+  CHECK(ask_and_stay());
+  CHECK(closed_by_asnd(*askers[0]));
+  // The waiting asker was never taken: its request is still asnd's.
+  appcom::Frame ping = req, reply;
+  ping.seq = waiting->next_seq();
+  ping.payload = "ASND-ping";
+  REQUIRE_FALSE(waiting->request(ping, reply, 30s));
+  CHECK(reply.payload == "pong");
+  std::string log = d.log();
+  CHECK(log.find("closed to make room for a new connection: idle for ") != std::string::npos);
+  CHECK(log.find("idle connection(s), the last from ") != std::string::npos);
+  CHECK(log.find("the limit (--max-connections)") != std::string::npos);
+  CHECK(log.find("refused ") == std::string::npos);
 }
 
 TEST_CASE("registry names that are not plain identifiers are refused") {

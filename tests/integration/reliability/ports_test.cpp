@@ -211,6 +211,8 @@ TEST_CASE("asnd: truncated frames, a slow-loris and idle connections past the li
   int refused = 0;
   for (auto& s : idle) refused += s->closed_by_peer(std::chrono::milliseconds(20)) ? 1 : 0;
   CHECK(refused >= 950);
+  // The idle ones still open make room: a newcomer is served meanwhile.
+  CHECK(asnd_serves(d.port));
   idle.clear();
   CHECK(rel::eventually([&] { return asnd_serves(d.port); }));
   std::string log = d.log();

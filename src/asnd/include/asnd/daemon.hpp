@@ -58,6 +58,7 @@ class Daemon {
     bool authenticated = true;  // false until the handshake, when there is a secret
     std::string challenge;
     std::chrono::steady_clock::time_point since{};
+    std::chrono::steady_clock::time_point active{};  // accepted, or its last frame
   };
   // A request that waits for a registry's address.
   struct Waiter {
@@ -88,6 +89,8 @@ class Daemon {
   // The log file removed or renamed: opened again at its path, on fd 2.
   void reopen_moved_log();
   void refuse(appcom::Connection& conn);
+  // The table is full: closes the connection idle longest, if one is; false if none.
+  bool evict_idle();
   std::size_t started_registries() const;
   void drop_stalled();
   void on_io(ConnId id, int mask);
@@ -126,6 +129,8 @@ class Daemon {
   std::map<pid_t, std::string> children_;  // pid -> the registry it was started for
   ConnId next_id_ = 1;
   std::size_t refused_ = 0;  // connections refused since the last log line
+  std::size_t evicted_ = 0;  // idle connections closed for newcomers since the last log line
+  std::chrono::steady_clock::time_point evicted_logged_{};
   bool log_reopen_failed_ = false;  // said once, until it can be opened again
   std::chrono::steady_clock::time_point refused_logged_{};
   appcom::EventLoop::TimerId stall_timer_ = 0;

@@ -14,8 +14,10 @@
 namespace {
 
 volatile bool g_stop = false;
+volatile bool g_hangup = false;
 
 void on_signal(int) { g_stop = true; }
+void on_hangup(int) { g_hangup = true; }
 
 }  // namespace
 
@@ -43,6 +45,10 @@ int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  // A hangup (a closed terminal, a log rotation's kill -HUP) used to kill the
+  // registry on the spot, its agents cut off and the turn's log lines lost. A
+  // served registry ignores it, as asnd does; a script stops as on SIGINT.
+  std::signal(SIGHUP, opt.script.empty() ? on_hangup : on_signal);
   if (!opt.script.empty()) {
     asn::reg::ScriptOptions so{opt.script, opt.name, opt.log_dir, opt.keep_going, &g_stop};
     return asn::reg::run_script(so, plog, stderr);
@@ -67,7 +73,7 @@ int main(int argc, char** argv) {
   std::printf("asnr %s listening on %s\n", opt.name.c_str(), where.c_str());
   std::fflush(stdout);
   plog.info("registry " + opt.name + " listening on " + where);
-  server.run(g_stop);
+  server.run(g_stop, &g_hangup);
   plog.info("registry " + opt.name + " stopped");
   return server.refused() ? 1 : 0;
 }

@@ -46,7 +46,8 @@ const char kHelp[] =
     "Every --opt VALUE may be written --opt=VALUE.\n"
     "\n"
     "Exit status: 0 ok; 1 a runtime failure or (with --script) a failing command,\n"
-    "reported as FILE:LINE: message; 2 a usage error. SIGINT and SIGTERM stop it cleanly.\n"
+    "reported as FILE:LINE: message; 2 a usage error. SIGINT and SIGTERM stop it cleanly;\n"
+    "SIGHUP is ignored (logged) by a served registry and stops a --script run.\n"
     "The commands agents send (ASNR-register-skill, ASNR-spread-for, ASNR-set, ...)\n"
     "are listed in docs/asnr.md.\n";
 

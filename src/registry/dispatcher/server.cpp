@@ -439,10 +439,14 @@ std::chrono::milliseconds Server::wait_time(Clock::time_point now) const {
   return wait;
 }
 
-void Server::run(const volatile bool& stop_requested) {
+void Server::run(const volatile bool& stop_requested, volatile bool* hangup) {
   auto now = Clock::now();
   last_check_ = now;
   while (!stopping_ && !stop_requested) {
+    if (hangup && *hangup) {
+      *hangup = false;
+      plog_.info("SIGHUP ignored: the registry serves on (SIGTERM or SIGINT stops it)");
+    }
     now = Clock::now();
     keep_daemon_channel(now);
     sync_masks();

@@ -123,6 +123,20 @@ TEST_CASE("lockstep: the same networked run twice gives byte-identical JSONL") {
   }
 }
 
+TEST_CASE("SIGHUP leaves a served registry serving its agents, with a line in its process log") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(2, "ASNR-register-sensor door T").ok);
+  reg.proc->signal(SIGHUP);
+  CHECK(log_gets(reg.dir, "asnr.log", "SIGHUP ignored: the registry serves on (SIGTERM or SIGINT stops it)"));
+  CHECK(c.request(1, "ASNR-spread-for 3").text == "3");
+  CHECK(c.request(2, "ASNR-update-sensor-value {door F}").ok);
+  reg.proc->signal(SIGTERM);
+  CHECK(reg.proc->wait() == 0);
+  CHECK_THAT(reg.dir.slurp("asnr.log"), Catch::Contains("registry dude stopped"));
+}
+
 TEST_CASE("roles are enforced and a refusal leaves the registry serving") {
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);

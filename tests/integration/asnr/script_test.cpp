@@ -374,6 +374,25 @@ TEST_CASE("a script's long spread is not stopped by the time limit, and a signal
   CHECK(steps.size() < 10000000);
 }
 
+TEST_CASE("SIGHUP stops a script as SIGINT does, the logs holding the run until then") {
+  TempDir dir;
+  std::string script = dir.file("hup.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-skill s {{a T}} {}\n"
+                                "ASNR-spread-for 10000000\n"
+                                "ASNR-get step\n");
+  asn::test::ChildProcess p({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, dir / "hup.err");
+  const std::string trace = dir / "logs/hup.jsonl";
+  while (!std::filesystem::exists(trace) || std::filesystem::file_size(trace) < 20000)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  p.signal(SIGHUP);
+  CHECK(p.wait() == 1);
+  const std::string reached = p.read_line();
+  CHECK(p.read_line() == "");
+  CHECK_THAT(dir.slurp("hup.err"), Catch::Contains("hup.tcl:3: stopped by a signal at step " + reached + ";"));
+  CHECK(step_records(trace).size() == std::stoul(reached));
+}
+
 TEST_CASE("a command that cannot be parsed is named by the line it starts on, past blank and comment lines") {
   TempDir dir;
   std::string script = dir.file("brace.tcl",

@@ -41,7 +41,8 @@ class Server : public Outbox {
   void set_secret(std::string secret) { secret_ = std::move(secret); }
 
   // The inner loop, until ASNR-shutdown or stop_requested() turns true.
-  void run(const volatile bool& stop_requested);
+  // A hangup (SIGHUP) turned true is logged as ignored and turned false.
+  void run(const volatile bool& stop_requested, volatile bool* hangup = nullptr);
   // asnd refused the registry's first registration (its name is taken, or
   // not one asnd takes): run() returned at once, and the process should fail.
   bool refused() const { return daemon_refused_; }

@@ -413,6 +413,13 @@ void Daemon::register_registry(ConnId id, const Frame& req, const std::vector<st
     return;
   }
 
+  if (it != registries_.end() && it->second.ending && it->second.child == static_cast<pid_t>(pid)) {
+    answer(id, req,
+           "asnd: registry " + name + " (pid " + std::to_string(pid) +
+               ") was taken for dead and is being stopped; a new one starts once it has ended",
+           true);
+    return;
+  }
   std::vector<Waiter> waiters;
   pid_t child = children_.count(static_cast<pid_t>(pid)) ? static_cast<pid_t>(pid) : 0;
   Registry fresh;
@@ -519,7 +526,12 @@ void Daemon::info_timed_out(const std::string& name, std::uint32_t seq) {
   Registry& r = it->second;
   log_.warn("registry " + name + " (pid " + std::to_string(r.pid) + ") did not answer ASNR-info within " +
             seconds(settings_.info_timeout) + ": taking it for dead");
-  if (r.child > 0) signal_group(r.child, SIGTERM);
+  if (r.child > 0) {
+    // A stopped process takes SIGTERM only once it runs again: SIGCONT wakes it to end.
+    signal_group(r.child, SIGTERM);
+    signal_group(r.child, SIGCONT);
+    r.ending = children_.count(r.child) > 0;
+  }
   // Dropping the channel lands in registry_died(), which respawns for this request.
   drop(r.channel, "no answer to ASNR-info", true);
 }
@@ -539,6 +551,26 @@ void Daemon::registry_died(const std::string& name, const std::string& why) {
   if (auto cit = clients_.find(r.channel); cit != clients_.end()) {
     cit->second.registry.clear();  // so the drop below does not come back here
     drop(r.channel, "registry " + name + " is gone", false);
+  }
+  if (r.ending) {
+    // Until its process has ended, requests for the name wait here (child_exited() respawns).
+    const pid_t pid = r.child;
+    log_.info("registry " + name + ": waiting for its process " + std::to_string(pid) +
+              " to end before starting a new one (it holds the registry's logs)");
+    Registry& e = registries_[name];
+    e = Registry{};
+    e.waiters = std::move(waiters);
+    e.child = pid;
+    e.ending = true;
+    e.timer = loop_.after(settings_.info_timeout, [this, name, pid] {
+      auto it = registries_.find(name);
+      if (it == registries_.end() || !it->second.ending || it->second.child != pid) return;
+      it->second.timer = 0;
+      log_.warn("registry " + name + "'s process " + std::to_string(pid) + " did not end within " +
+                seconds(settings_.info_timeout) + " of SIGTERM: sending SIGKILL");
+      signal_group(pid, SIGKILL);
+    });
+    return;
   }
   if (!waiters.empty()) {
     log_.info("respawning registry " + name + " for " + std::to_string(waiters.size()) + " waiting request(s)");
@@ -634,6 +666,19 @@ void Daemon::child_exited(pid_t pid, int status) {
   children_.erase(cit);
   auto it = registries_.find(name);
   if (it != registries_.end() && it->second.child == pid) {
+    if (it->second.ending) {
+      std::vector<Waiter> waiters = std::move(it->second.waiters);
+      loop_.cancel(it->second.timer);
+      registries_.erase(it);
+      log_.info("process " + std::to_string(pid) + " (registry " + name + ", taken for dead) ended: " +
+                describe_status(status));
+      if (!waiters.empty()) {
+        log_.info("respawning registry " + name + " for " + std::to_string(waiters.size()) +
+                  " waiting request(s)");
+        spawn(name, std::move(waiters));
+      }
+      return;
+    }
     if (!it->second.live) {
       spawn_failed(name, describe_status(status), false);  // its one line names the status
       return;

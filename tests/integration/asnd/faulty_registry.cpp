@@ -9,8 +9,11 @@
 //   fail-*   exits with status 1 before calling back
 //   hang-*   never calls back
 //   mute-*   calls back, then never answers ASNR-info
+//   stuck-*  calls back, then never answers ASNR-info, ignores SIGTERM and,
+//            once its channel breaks, does nothing more (a stuck process)
 //   wild-*   reports 0.0.0.0 as its host (which the real asnr, listening on
 //            every address, never does: it reports its channel's address)
+#include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -65,7 +68,7 @@ struct FaultyRegistry {
   void on_channel_frame(const appcom::Frame& f) {
     if (f.has(appcom::kReply)) return;
     if (f.payload == "ASNR-info") {
-      if (starts(name, "mute-")) return;
+      if (starts(name, "mute-") || starts(name, "stuck-")) return;
       std::string host = starts(name, "wild-") ? "0.0.0.0" : "127.0.0.1";
       channel->send(appcom::make_reply(f, host + " " + std::to_string(listener->port())));
     } else if (f.payload == "ASNR-shutdown") {
@@ -80,6 +83,9 @@ struct FaultyRegistry {
   void run() {
     for (;;) {
       if (!channel || channel->closed()) {
+        if (channel && starts(name, "stuck-")) {
+          for (;;) pause();
+        }
         channel.reset();
         // A registry whose daemon never comes back does not linger forever.
         if (std::chrono::steady_clock::now() - lost > 60s) std::exit(4);
@@ -122,6 +128,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "faulty-registry %s: failing on purpose\n", s.name.c_str());
     return 1;
   }
+  if (starts(s.name, "stuck-")) signal(SIGTERM, SIG_IGN);
   if (starts(s.name, "hang-")) {
     for (;;) pause();
   }

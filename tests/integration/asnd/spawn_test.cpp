@@ -312,6 +312,18 @@ TEST_CASE("a registry that stops answering ASNR-info is taken for dead and repla
   CHECK(d.log().find("did not answer ASNR-info within 0.5 s") != std::string::npos);
 }
 
+TEST_CASE("a registry taken for dead that ignores SIGTERM is killed, then replaced") {
+  Asnd d({"--info-timeout", "0.5"}, Registries::faulty);
+  auto first = locate(d.address, "stuck-1");
+  pid_t old = d.spawned_pids("stuck-1").at(0);
+  auto second = locate(d.address, "stuck-1");  // waits for the old process to end
+  CHECK(second != first);
+  CHECK_FALSE(process_exists(old));
+  CHECK(d.spawned_pids("stuck-1").size() == 2);
+  CHECK(d.log().find("registry stuck-1's process " + std::to_string(old) +
+                     " did not end within 0.5 s of SIGTERM: sending SIGKILL") != std::string::npos);
+}
+
 TEST_CASE("a registry listening on every address is relayed at its channel's address") {
   Asnd d({}, Registries::faulty);
   auto first = locate(d.address, "wild-1");
@@ -381,6 +393,26 @@ TEST_CASE("connections left open do not lock askers out: the one idle longest ma
   CHECK(log.find("idle connection(s), the last from ") != std::string::npos);
   CHECK(log.find("the limit (--max-connections)") != std::string::npos);
   CHECK(log.find("refused ") == std::string::npos);
+}
+
+TEST_CASE("a registry stopped with SIGSTOP is replaced once its process has ended, and the request gets the new one") {
+  Asnd d({"--info-timeout", "1"});
+  auto first = locate(d.address, "dude");
+  auto pids = d.spawned_pids("dude");
+  REQUIRE(pids.size() == 1);
+  REQUIRE(kill(pids[0], SIGSTOP) == 0);
+  // It does not answer ASNR-info, and holds its logs until it has ended: the new one starts after.
+  auto second = locate(d.address, "dude");
+  CHECK(second != first);
+  d.check_is_registry(second, "dude");
+  CHECK_FALSE(process_exists(pids[0]));
+  CHECK(d.spawns("dude").size() == 2);
+  const std::string log = d.log();
+  CHECK(log.find("did not answer ASNR-info within 1 s: taking it for dead") != std::string::npos);
+  CHECK(log.find("registry dude: waiting for its process " + std::to_string(pids[0]) +
+                 " to end before starting a new one") != std::string::npos);
+  CHECK(log.find("another registry dude is running") == std::string::npos);
+  CHECK(locate(d.address, "dude") == second);
 }
 
 TEST_CASE("registry names that are not plain identifiers are refused") {

@@ -83,6 +83,10 @@ class Daemon {
     appcom::EventLoop::TimerId timer = 0;
     pid_t child = 0;    // the process asnd started for it, if any
     bool templated = false;  // started through a spawn template (child may not be the registry)
+    // Taken for dead while its process still runs (stopped, or stuck): the
+    // next one is started only once that process has ended, as it holds the
+    // registry's logs until then (a second registry of its name refuses them).
+    bool ending = false;
   };
 
   void on_accept();

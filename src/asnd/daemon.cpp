@@ -335,6 +335,9 @@ void Daemon::on_frame(ConnId id, Frame f) {
   } else if (cmd == "ASND-register-registry") {
     if (w.size() != 5) return usage("name host port pid");
     register_registry(id, f, w);
+  } else if (cmd == "ASND-registry-failed") {
+    if (w.size() != 4) return usage("name pid message");
+    registry_failed(id, f, w);
   } else if (cmd == "ASND-list") {
     if (w.size() != 1) return usage("");
     list(id, f);
@@ -344,7 +347,8 @@ void Daemon::on_frame(ConnId id, Frame f) {
   } else {
     answer(id, f,
            "asnd: unknown request \"" + printable(cmd, 60) +
-               "\": expected ASND-registry-info, ASND-register-registry, ASND-list or ASND-ping",
+               "\": expected ASND-registry-info, ASND-register-registry, ASND-registry-failed, ASND-list or "
+               "ASND-ping",
            true);
   }
 }
@@ -460,6 +464,25 @@ void Daemon::register_registry(ConnId id, const Frame& req, const std::vector<st
   for (const Waiter& waiter : waiters) answer(waiter, relayed);
   if (!waiters.empty())
     log_.info("relayed registry " + name + " to " + std::to_string(waiters.size()) + " waiting request(s)");
+}
+
+// A registry asnd is spawning says why it cannot start (its logs taken by
+// another registry of its name, say): the requests waiting for it get that
+// in their answer, not only its exit status.
+void Daemon::registry_failed(ConnId id, const Frame& req, const std::vector<std::string>& w) {
+  const std::string& name = w[1];
+  long pid = 0;
+  auto it = registries_.find(name);
+  if (!parse_number(w[2], 1, 0x7fffffffL, pid) || it == registries_.end() || it->second.live ||
+      it->second.ending || (!it->second.templated && it->second.child != static_cast<pid_t>(pid))) {
+    answer(id, req,
+           "asnd: no spawn of registry " + printable(name, 80) + " by pid " + printable(w[2], 40) +
+               " is under way",
+           true);
+    return;
+  }
+  it->second.failure = printable(w[3], 1000);
+  answer(id, req, "ok");
 }
 
 // ---- live registries -------------------------------------------------------
@@ -651,7 +674,8 @@ void Daemon::spawn_failed(const std::string& name, const std::string& how, bool 
   loop_.cancel(r.timer);
   const std::string msg = "asnd: registry " + name + " did not call back " +
                           (timed_out ? "within " + seconds(settings_.spawn_timeout) : "before its process ended") +
-                          " (spawned: " + format_command(r.command) + "; " + how + ")";
+                          " (spawned: " + format_command(r.command) + "; " + how + ")" +
+                          (r.failure.empty() ? "" : ": " + r.failure);
   fail_waiters(r.waiters, msg);
 }
 

@@ -126,6 +126,7 @@ const char* usage() {
          "Requests (Tcl commands in appcom string frames):\n"
          "  ASND-registry-info NAME                  -> HOST PORT of registry NAME\n"
          "  ASND-register-registry NAME HOST PORT PID -> ok (from a registry)\n"
+         "  ASND-registry-failed NAME PID MESSAGE    -> ok (from a registry that cannot start)\n"
          "  ASND-list                                -> {NAME HOST PORT PID} ...\n"
          "  ASND-ping                                -> pong\n";
 }

@@ -4,6 +4,10 @@
 #include <cstdio>
 #include <string>
 
+#include <tcl.h>
+#include <unistd.h>
+
+#include "appcom/connection.hpp"
 #include "appcom/log.hpp"
 #include "appcom/secret.hpp"
 #include "asn/dispatcher/options.hpp"
@@ -18,6 +22,26 @@ volatile bool g_hangup = false;
 
 void on_signal(int) { g_stop = true; }
 void on_hangup(int) { g_hangup = true; }
+
+// A registry asnd started that cannot start tells asnd why (another registry
+// of its name holds its logs, say), so the agents waiting for it read the
+// reason in their answer, not only an exit status. Best effort: a second at most.
+void tell_daemon(const appcom::Endpoint& daemon, const std::string& secret, const std::string& name,
+                 const std::string& why) {
+  const auto limit = std::chrono::milliseconds(1000);
+  std::error_code ec;
+  auto c = appcom::Connection::connect(daemon.host, daemon.port, limit, ec);
+  if (!c || (!secret.empty() && appcom::authenticate(*c, secret, limit))) return;
+  const std::string pid = std::to_string(::getpid());
+  const char* words[] = {"ASND-registry-failed", name.c_str(), pid.c_str(), why.c_str()};
+  char* list = Tcl_Merge(4, words);
+  appcom::Frame f, reply;
+  f.flags = appcom::kString | appcom::kReplyExpected;
+  f.seq = c->next_seq();
+  f.payload = list;
+  Tcl_Free(list);
+  c->request(f, reply, limit);
+}
 
 }  // namespace
 
@@ -63,6 +87,7 @@ int main(int argc, char** argv) {
   if (!server.listen(opt.listen, err) || !server.open_logs(opt.log_dir, err)) {
     plog.error(err);
     std::fprintf(stderr, "asnr: %s\n", err.c_str());
+    if (opt.daemon) tell_daemon(*opt.daemon, secret, opt.name, err);
     return 1;
   }
   server.set_limits(opt.max_connections, std::chrono::milliseconds(static_cast<long>(opt.frame_timeout * 1000)));

@@ -415,6 +415,25 @@ TEST_CASE("a registry stopped with SIGSTOP is replaced once its process has ende
   CHECK(locate(d.address, "dude") == second);
 }
 
+TEST_CASE("two asnd sharing one log folder: the second one's asker is told why its registry cannot start") {
+  Asnd a;
+  Asnd b({"--log-dir", a.logs});
+  auto first = locate(a.address, "dude");
+  a.check_is_registry(first, "dude");
+  // b's registry dude finds a's holding the logs, and says so to b before it exits.
+  std::string msg = error_of(b.address, "ASND-registry-info dude");
+  CHECK(msg.find("asnd: registry dude did not call back before its process ended (spawned: ") == 0);
+  CHECK(msg.find("; exit status 1): another registry dude is running and writing its logs in ") !=
+        std::string::npos);
+  CHECK(msg.find("two must not share them") != std::string::npos);
+  CHECK(b.log().find("error: " + msg) != std::string::npos);
+  CHECK(locate(a.address, "dude") == first);
+  // Nobody else can put words in a spawn's mouth.
+  CHECK(error_of(a.address, "ASND-registry-failed dude 1 {it failed}") ==
+        "asnd: no spawn of registry dude by pid 1 is under way");
+  CHECK(error_of(a.address, "ASND-registry-failed dude").find("asnd: wrong # args") == 0);
+}
+
 TEST_CASE("registry names that are not plain identifiers are refused") {
   Asnd d;
   const std::string too_long(65, 'a');

@@ -87,6 +87,7 @@ class Daemon {
     // next one is started only once that process has ended, as it holds the
     // registry's logs until then (a second registry of its name refuses them).
     bool ending = false;
+    std::string failure;  // what the spawned registry said before it ended (ASND-registry-failed)
   };
 
   void on_accept();
@@ -111,6 +112,7 @@ class Daemon {
 
   void registry_info(ConnId id, const appcom::Frame& req, const std::string& name);
   void register_registry(ConnId id, const appcom::Frame& req, const std::vector<std::string>& words);
+  void registry_failed(ConnId id, const appcom::Frame& req, const std::vector<std::string>& words);
   void list(ConnId id, const appcom::Frame& req);
 
   // Relays registry `name` to w: asks it if live, joins or starts its spawn if not.

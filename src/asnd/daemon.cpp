@@ -615,6 +615,14 @@ std::string Daemon::relay_host(const std::string& host, ConnId channel) const {
 }
 
 void Daemon::spawn(const std::string& name, std::vector<Waiter> waiters) {
+  // Each registry is a process that stays while asnd runs: names asked for
+  // in a loop (a typo, a generated name) must not start them without end.
+  if (registries_.size() >= settings_.max_registries) {
+    fail_waiters(waiters, "asnd: cannot start registry " + name + ": " + std::to_string(registries_.size()) +
+                              " registries are running or starting, the limit (--max-registries " +
+                              std::to_string(settings_.max_registries) + "); ASND-list names them");
+    return;
+  }
   const std::string host = settings_.config.host_for(name);
   const std::vector<std::string> tmpl = settings_.config.template_for(host);
   std::vector<std::string> argv;

@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
   settings.info_timeout = milliseconds_of(opt.info_timeout);
   settings.frame_timeout = milliseconds_of(opt.frame_timeout);
   settings.max_connections = opt.max_connections;
+  settings.max_registries = opt.max_registries;
   if (!opt.secret_file.empty()) {
     settings.secret_file = absolute(opt.secret_file);
     if (!appcom::load_secret(settings.secret_file, settings.secret, err)) return fail(2, err);

@@ -54,7 +54,8 @@ Options parse_options(int argc, char** argv) {
     }
     static const std::vector<std::string> with_value = {
         "--listen", "--log", "--log-level", "--pidfile", "--config", "--asnr", "--log-dir",
-        "--spawn-timeout", "--info-timeout", "--frame-timeout", "--max-connections", "--secret-file"};
+        "--spawn-timeout", "--info-timeout", "--frame-timeout", "--max-connections", "--max-registries",
+        "--secret-file"};
     bool known = false;
     for (const std::string& k : with_value) known = known || a == k;
     if (!known) return bad("unknown option '" + a + "'");
@@ -71,12 +72,12 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--asnr") o.asnr = value;
     else if (a == "--log-dir") o.log_dir = value;
     else if (a == "--secret-file") o.secret_file = value;
-    else if (a == "--max-connections") {
+    else if (a == "--max-connections" || a == "--max-registries") {
       char* end = nullptr;
       unsigned long long n = std::strtoull(value.c_str(), &end, 10);
       if (padded(value) || value[0] == '-' || *end != '\0' || n < 1 || n > 1000000)
-        return bad("option --max-connections expects a whole number from 1 to 1000000, not '" + value + "'");
-      o.max_connections = static_cast<std::size_t>(n);
+        return bad("option " + a + " expects a whole number from 1 to 1000000, not '" + value + "'");
+      (a == "--max-connections" ? o.max_connections : o.max_registries) = static_cast<std::size_t>(n);
     } else if (a == "--spawn-timeout" || a == "--info-timeout" || a == "--frame-timeout") {
       double& slot = a == "--spawn-timeout" ? o.spawn_timeout
                      : a == "--info-timeout" ? o.info_timeout
@@ -120,6 +121,8 @@ const char* usage() {
          "  --max-connections N    connections held at once (default 1024, lowered to fit\n"
          "                         the descriptor limit); a new one then takes the place\n"
          "                         of the one idle longest, or is closed if none is idle\n"
+         "  --max-registries N     registries running or starting at once (default 256);\n"
+         "                         a request for another name is refused\n"
          "  --help                 show this text\n"
          "  --version              show the version\n"
          "\n"

@@ -45,7 +45,10 @@ TEST_CASE("bad command lines are refused with status 2 and the reason") {
            {{"--info-timeout", " 5"}, "asnd: option --info-timeout expects a number of seconds"},
            {{"--frame-timeout=5 "}, "asnd: option --frame-timeout expects a number of seconds"},
            {{"--max-connections", " 5"}, "asnd: option --max-connections expects a whole number"},
-           {{"--max-connections", "5 "}, "asnd: option --max-connections expects a whole number"}}) {
+           {{"--max-connections", "5 "}, "asnd: option --max-connections expects a whole number"},
+           {{"--max-registries", "0"},
+            "asnd: option --max-registries expects a whole number from 1 to 1000000, not '0'"},
+           {{"--max-registries=many"}, "asnd: option --max-registries expects a whole number"}}) {
     std::vector<std::string> argv = {bin("asnd")};
     argv.insert(argv.end(), c.args.begin(), c.args.end());
     Outcome o = run(argv);
@@ -61,7 +64,7 @@ TEST_CASE("bad command lines are refused with status 2 and the reason") {
 
 TEST_CASE("the largest timeouts and connection limit are accepted") {
   Asnd d({"--spawn-timeout", "86400", "--info-timeout=86400", "--frame-timeout", "86400", "--max-connections",
-          "1000000"});
+          "1000000", "--max-registries", "1000000"});
   CHECK(ask(d.address, "ASND-ping").payload == "pong");
 }
 

@@ -434,6 +434,23 @@ TEST_CASE("two asnd sharing one log folder: the second one's asker is told why i
   CHECK(error_of(a.address, "ASND-registry-failed dude").find("asnd: wrong # args") == 0);
 }
 
+TEST_CASE("the registries asnd starts are bounded by --max-registries, and one that ends makes room") {
+  Asnd d({"--max-registries", "2"});
+  auto a = locate(d.address, "dude-a");
+  auto b = locate(d.address, "dude-b");
+  std::string msg = error_of(d.address, "ASND-registry-info dude-c");
+  CHECK(msg == "asnd: cannot start registry dude-c: 2 registries are running or starting, the limit "
+               "(--max-registries 2); ASND-list names them");
+  CHECK(d.spawns("dude-c").empty());
+  CHECK(d.log().find("error: " + msg) != std::string::npos);
+  CHECK(locate(d.address, "dude-a") == a);  // those running are served as before
+  auto pids = d.spawned_pids("dude-b");
+  REQUIRE(pids.size() == 1);
+  REQUIRE(kill(pids[0], SIGKILL) == 0);
+  REQUIRE(eventually([&] { return list_registries(d.address).size() == 1; }));
+  d.check_is_registry(locate(d.address, "dude-c"), "dude-c");
+}
+
 TEST_CASE("registry names that are not plain identifiers are refused") {
   Asnd d;
   const std::string too_long(65, 'a');

@@ -34,6 +34,7 @@ struct Settings {
   std::chrono::milliseconds info_timeout{5000};
   std::chrono::milliseconds frame_timeout{10000};  // a peer mid-frame longer is dropped
   std::size_t max_connections = 1024;              // more are closed at once
+  std::size_t max_registries = 256;                // live or being started at once
   std::string secret;       // non-empty: every connection passes the handshake first
   std::string secret_file;  // handed to local registries (--secret-file)
   sigset_t child_mask{};       // the signal mask spawned registries start with

@@ -23,6 +23,7 @@ struct Options {
   double info_timeout = 5;
   double frame_timeout = 10;         // seconds a peer may stay mid-frame
   std::size_t max_connections = 1024;
+  std::size_t max_registries = 256;  // live or being started at once
   std::string secret_file;           // required to listen beyond loopback
 };
 

@@ -172,6 +172,9 @@ int main(int argc, char** argv) {
     dup2(log_fd, 2);
   }
   if (log_fd > 2) close(log_fd);
+  // The registries asnd starts learn who started them: one whose asnd is gone
+  // before it calls back has nobody to be found by, and stops.
+  setenv("ASN_ASND_PID", std::to_string(getpid()).c_str(), 1);
   std::clearerr(stderr);  // from here on, an error on stderr is the log file's
 
   // Signals: read from a signalfd in the loop; children start with the old mask.

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <tcl.h>
@@ -93,6 +94,11 @@ int main(int argc, char** argv) {
   server.set_limits(opt.max_connections, std::chrono::milliseconds(static_cast<long>(opt.frame_timeout * 1000)));
   if (!secret.empty()) server.set_secret(secret);
   if (opt.daemon) server.use_daemon(*opt.daemon);
+  if (const char* spawner = std::getenv("ASN_ASND_PID")) {
+    const long pid = std::strtol(spawner, nullptr, 10);
+    if (opt.daemon && pid > 1) server.set_spawner(static_cast<pid_t>(pid));
+  }
+  unsetenv("ASN_ASND_PID");  // not for whatever the registry might start
   std::string where = server.info();
   where[where.find(' ')] = ':';
   std::printf("asnr %s listening on %s\n", opt.name.c_str(), where.c_str());

@@ -1,6 +1,9 @@
 #include "asn/dispatcher/server.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <cstdio>
@@ -388,6 +391,12 @@ void Server::keep_daemon_channel(Clock::time_point now) {
   if (!conn) {
     if (!daemon_failure_logged_) plog_.warn("cannot reach asnd: " + why + "; retrying every second");
     daemon_failure_logged_ = true;
+    // Started by an asnd that ended before the registry reached it: nobody will
+    // ever be sent here, and without this it retried for ever.
+    if (spawner_ > 0 && !daemon_lost_ && ::kill(spawner_, 0) != 0 && errno == ESRCH) {
+      plog_.warn("the asnd that started this registry (pid " + std::to_string(spawner_) + ") is gone");
+      daemon_lost_ = true;
+    }
     return;
   }
   if (!secret_.empty() && appcom::authenticate(*conn, secret_, std::chrono::milliseconds(1000), &why)) {

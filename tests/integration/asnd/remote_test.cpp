@@ -2,8 +2,12 @@
 // runs in ssh's place is a script that records the host it was asked to
 // reach, then runs the rest of its arguments on this machine, as ssh would
 // run them on the other one (this machine has no second host to reach).
+#include <signal.h>
+
 #include <catch2/catch.hpp>
 
+#include "appcom/connection.hpp"
+#include "appcom/endpoint.hpp"
 #include "harness.hpp"
 
 using namespace asnd_test;
@@ -17,7 +21,43 @@ const char* kSshHere =
     "shift\n"
     "exec \"$@\"\n";
 
+// after-asnd COMMAND ARG...: runs the command once the asnd that started it is gone.
+const char* kAfterAsnd =
+    "#!/bin/sh\n"
+    "while kill -0 \"$ASN_ASND_PID\" 2>/dev/null; do sleep 0.05; done\n"
+    "exec \"$@\"\n";
+
 }  // namespace
+
+TEST_CASE("a registry whose asnd is gone before it calls back stops, rather than retrying for ever") {
+  TempDir scratch;
+  std::string wrapper = scratch.write("after-asnd", kAfterAsnd, true);
+  std::string conf = scratch.write(
+      "dudes.conf", "spawn local " + wrapper + " {asnr} --name {name} --daemon {daemon} --listen 127.0.0.1:0\n");
+  Asnd d({"--config", conf});
+  appcom::Endpoint ep;
+  std::string err;
+  REQUIRE(appcom::parse_endpoint(d.address, ep, err));
+  std::error_code ec;
+  auto asker = appcom::Connection::connect(ep.host, ep.port, std::chrono::seconds(10), ec);
+  REQUIRE(asker);
+  appcom::Frame req;
+  req.flags = appcom::kString | appcom::kReplyExpected;
+  req.seq = asker->next_seq();
+  req.payload = "ASND-registry-info late";
+  REQUIRE_FALSE(asker->send(req));
+  REQUIRE(eventually([&] { return d.spawns("late").size() == 1; }));
+  const pid_t pid = d.spawns("late")[0].pid;
+  const pid_t asnd = d.proc->pid();
+  d.proc->signal(SIGKILL);
+  CHECK(d.proc->wait() == 128 + SIGKILL);
+  d.proc.reset();  // gone: nothing for the fixture to stop
+  // The registry starts now, finds no asnd, and nobody can be sent to it: it stops.
+  CHECK(eventually([&] { return !running(pid); }));
+  CHECK(eventually([&] { return d.log().find("asnd is gone and no agent is left: the registry stops") != std::string::npos; }));
+  CHECK(d.log().find("the asnd that started this registry (pid " + std::to_string(asnd) + ") is gone") !=
+        std::string::npos);
+}
 
 TEST_CASE("registries the config file places on another host are spawned through its template") {
   TempDir scratch;

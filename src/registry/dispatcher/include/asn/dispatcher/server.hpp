@@ -3,6 +3,8 @@
 // Appendix A inner loop that ties them to the Registry.
 #pragma once
 
+#include <sys/types.h>
+
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -31,6 +33,9 @@ class Server : public Outbox {
   bool open_logs(const std::string& dir, std::string& err);
   // Registers with asnd at `daemon` and keeps the channel up from then on.
   void use_daemon(const appcom::Endpoint& daemon) { daemon_ = daemon; }
+  // The pid of the asnd that started this registry (ASN_ASND_PID): once it is
+  // gone and asnd cannot be reached, the registry counts its asnd as lost.
+  void set_spawner(pid_t pid) { spawner_ = pid; }
   std::uint16_t port() const { return listener_ ? listener_->port() : 0; }
   Registry& registry() { return registry_; }
   // At most max agents' connections at once (lowered to fit the descriptor
@@ -114,6 +119,7 @@ class Server : public Outbox {
   Clock::time_point daemon_retry_{};
   bool daemon_failure_logged_ = false;
   bool daemon_lost_ = false;  // the channel broke, and no asnd has taken it since
+  pid_t spawner_ = 0;
   std::uint32_t daemon_register_seq_ = 0;
 
   std::string secret_;

@@ -3,8 +3,13 @@
 // (vwait, update, waits for agents) never re-enter readline.
 #include "console.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <cwchar>
+#include <langinfo.h>
+#include <poll.h>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -32,11 +37,90 @@ struct State {
     bool done = false;
     std::vector<std::string> matches;
     std::size_t next_match = 0;
+    std::string keys;           // bytes read from the terminal, for readline to take
+    std::size_t next_key = 0;
+    std::string started;        // the start of a character whose other bytes are still to come
+    bool eof = false;
 };
 State g;
 
-void on_stdin(ClientData, int) { rl_callback_read_char(); }
 void on_line(char* line);
+
+// Readline holds the start of a UTF-8 character back until its other bytes come, even when
+// an ASCII byte or the end of the line comes first: a byte that is not UTF-8 (a Latin-1
+// terminal's é, a stray byte) vanished from its line and turned up in the next one. In a
+// UTF-8 locale each byte that begins no valid character is given to readline as the character
+// Tcl reads it as in a script or from a pipe, so a line holds what was typed, and only that.
+bool utf8_terminal() {
+    static const bool utf8 = MB_CUR_MAX > 1 && std::strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
+    return utf8;
+}
+
+void take_as_tcl_reads(char byte) {
+    static Tcl_Encoding utf8 = Tcl_GetEncoding(nullptr, "utf-8");
+    Tcl_DString text;
+    Tcl_ExternalToUtfDString(utf8, &byte, 1, &text);
+    g.keys.append(Tcl_DStringValue(&text), static_cast<std::size_t>(Tcl_DStringLength(&text)));
+    Tcl_DStringFree(&text);
+}
+
+void take_key(char byte) {
+    if (!utf8_terminal() || (g.started.empty() && (byte & 0x80) == 0)) {
+        g.keys += byte;
+        return;
+    }
+    g.started += byte;
+    std::mbstate_t state{};
+    wchar_t wide = 0;
+    const std::size_t r = std::mbrtowc(&wide, g.started.data(), g.started.size(), &state);
+    if (r == static_cast<std::size_t>(-2)) return;  // the rest is still to come
+    if (r != static_cast<std::size_t>(-1)) {
+        g.keys += g.started;
+        g.started.clear();
+        return;
+    }
+    const std::string rest = g.started.substr(1);
+    take_as_tcl_reads(g.started[0]);
+    g.started.clear();
+    for (char c : rest) take_key(c);
+}
+
+// Reads what the terminal has, blocking only when readline asks for a key and none is read.
+void read_keys() {
+    char buf[4096];
+    const ssize_t n = read(STDIN_FILENO, buf, sizeof buf);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) return;
+    if (n <= 0) {
+        for (char c : std::string(std::move(g.started))) take_as_tcl_reads(c);
+        g.started.clear();
+        g.eof = true;
+        return;
+    }
+    for (ssize_t i = 0; i < n; ++i) take_key(buf[i]);
+}
+
+bool keys_waiting() { return g.next_key < g.keys.size(); }
+
+int next_key(FILE*) {
+    while (!keys_waiting() && !g.eof) read_keys();
+    if (!keys_waiting()) return EOF;
+    const unsigned char c = static_cast<unsigned char>(g.keys[g.next_key++]);
+    if (!keys_waiting()) {
+        g.keys.clear();
+        g.next_key = 0;
+    }
+    return c;
+}
+
+int input_available() {
+    pollfd in{STDIN_FILENO, POLLIN, 0};
+    return keys_waiting() || poll(&in, 1, 0) > 0 ? 1 : 0;
+}
+
+void on_stdin(ClientData, int) {
+    read_keys();
+    while (g.installed && !g.done && (keys_waiting() || g.eof)) rl_callback_read_char();
+}
 
 void flush_stdout() {
     if (Tcl_Channel out = Tcl_GetStdChannel(TCL_STDOUT)) Tcl_Flush(out);
@@ -101,6 +185,7 @@ void discard_line() {
     std::fputs("^C\n", stdout);
     std::fflush(stdout);
     g.pending.clear();
+    g.started.clear();
     using_history();
     show_prompt();
 }
@@ -134,6 +219,8 @@ int run_console(Tcl_Interp* interp, History& history) {
     g.history = &history;
     rl_readline_name = "asna";
     rl_catch_signals = 0;  // Ctrl-C is asna's: see interrupt.hpp
+    rl_getc_function = next_key;
+    rl_input_available_hook = input_available;
     rl_persistent_signal_handlers = 1;  // window resizes while the prompt waits count too
     rl_attempted_completion_function = attempt_completion;
     rl_completer_word_break_characters = " \t\n\"[]{};$";

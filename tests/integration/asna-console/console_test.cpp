@@ -326,3 +326,22 @@ TEST_CASE("output from a timer while a line is half typed is printed above it, a
   asna.expect("\r\nset half typed\r\n");
   quit(asna);
 }
+
+TEST_CASE("a typed byte that is not UTF-8 stays in its own line, read as a script reads it") {
+  // A Latin-1 terminal's é (0xe9) before an ASCII byte: readline used to hold it back as the
+  // start of a character, drop it from this line and put it into the next one.
+  Home home;
+  auto env = home.env();
+  env["LC_ALL"] = "C.UTF-8";
+  PtySession asna({}, env);
+  asna.expect(kPrompt);
+  asna.send("set v \"a\xe9z\"; scan [string index $v 1] %c\r");
+  asna.expect("\r\n233\r\n");
+  asna.expect(kPrompt);
+  asna.send("set w \"\xc3(\"; string length $w\r");
+  asna.expect("\r\n2\r\n");
+  asna.expect(kPrompt);
+  asna.send("string length \"caf\xc3\xa9\"\r");
+  asna.expect("\r\n4\r\n");
+  quit(asna);
+}

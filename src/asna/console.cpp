@@ -231,7 +231,10 @@ int run_console(Tcl_Interp* interp, History& history) {
     redraw_around_output([] { return g.installed; });
     listen_to_stdin(true);
     show_prompt();
-    while (!g.done) Tcl_DoOneEvent(TCL_ALL_EVENTS);
+    while (!g.done) {
+        Tcl_DoOneEvent(TCL_ALL_EVENTS);
+        drop_spent_cancellations(interp);  // an interrupted timer's, say: nothing evaluates here
+    }
     listen_to_stdin(false);
     plain_output();
     set_idle_interrupt_action(nullptr);

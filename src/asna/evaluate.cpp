@@ -54,6 +54,7 @@ int evaluate(Tcl_Interp* interp, const std::string& command, bool print_result) 
         RunningCommand running;
         code = Tcl_EvalObjEx(interp, script, TCL_EVAL_GLOBAL);
     }
+    drop_spent_cancellations(interp);
     Tcl_DecrRefCount(script);
     if (code == TCL_OK) {
         Tcl_Obj* result = Tcl_GetObjResult(interp);

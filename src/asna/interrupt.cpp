@@ -9,6 +9,12 @@
 #include <thread>
 #include <unistd.h>
 
+// Tcl's own, exported for extensions (tclIntDecls.h): with force 0, the first clears the
+// cancellation of an interpreter that is not evaluating, the second does so for every
+// interpreter below the one it is given.
+extern "C" int TclResetCancellation(Tcl_Interp* interp, int force);
+extern "C" void TclSetSlaveCancelFlags(Tcl_Interp* interp, int flags, int force);
+
 namespace asna {
 namespace {
 
@@ -90,6 +96,11 @@ void install_interrupt_handler(Tcl_Interp* interp) {
     sigemptyset(&action.sa_mask);
     action.sa_flags = SA_RESTART;
     sigaction(SIGINT, &action, nullptr);
+}
+
+void drop_spent_cancellations(Tcl_Interp* interp) {
+    TclResetCancellation(interp, 0);
+    TclSetSlaveCancelFlags(interp, 0, 0);
 }
 
 void set_idle_interrupt_action(std::function<void()> action) { idle_action() = std::move(action); }

@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
             asna::RunningCommand running;
             code = Tcl_EvalObjEx(interp, source, TCL_EVAL_GLOBAL);
         }
+        asna::drop_spent_cancellations(interp);
         Tcl_DecrRefCount(source);
         if (code != TCL_OK) asna::print_error(interp, code, true);
         if (!o.interactive) Tcl_Exit(code == TCL_OK ? 0 : 1);

@@ -345,3 +345,37 @@ TEST_CASE("a typed byte that is not UTF-8 stays in its own line, read as a scrip
   asna.expect("\r\n4\r\n");
   quit(asna);
 }
+
+TEST_CASE("Ctrl-C of a console command leaves the other interpreters working") {
+  // Agents' scripts run in interpreters of their own, children of the main one: cancelling
+  // the console's command cancelled them all, and an idle one never took it back, so a
+  // skill's every later body failed with "eval unwound".
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("interp create idle; interp eval idle {set n 6}\r");
+  asna.expect("\r\n6\r\n");
+  asna.send("puts started; vwait ::never\r");
+  asna.expect("started\r\n");
+  asna.send(kCtrlC);
+  asna.expect("error: interrupted\r\n");
+  asna.expect(kPrompt);
+  asna.send("interp eval idle {expr {$n*7}}\r");
+  asna.expect("\r\n42\r\n");
+  quit(asna);
+}
+
+TEST_CASE("Ctrl-C of a timer's script leaves the other interpreters' timers working") {
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("interp create idle; interp eval idle {after 1500 {puts [expr {6*7}]-from-idle}}\r");
+  asna.expect(kPrompt);
+  asna.send("after 100 {puts spinning; while 1 {}}\r");
+  asna.expect(kPrompt);
+  asna.expect("spinning\r\n");
+  asna.send(kCtrlC);
+  asna.expect("interrupted");
+  asna.expect("42-from-idle");
+  quit(asna);
+}

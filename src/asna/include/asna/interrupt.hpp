@@ -23,6 +23,13 @@ unsigned long interrupt_count();
 // True when a Ctrl-C arrived since the outermost running command began.
 bool interrupt_requested();
 
+// Clears the cancellation a Ctrl-C left on interp, and on every interpreter below it, where no
+// script is evaluating any more. Cancelling an interpreter cancels all its children too,
+// evaluating or not (an agent's own interpreter is a child of the main one), and on one that
+// is not evaluating the cancellation is never taken back: every later script there (a skill's
+// body, a timer) failed at once with "eval unwound". Called where nothing is evaluating.
+void drop_spent_cancellations(Tcl_Interp* interp);
+
 // Marks a command as running for as long as the object lives (scopes nest).
 class RunningCommand {
 public:

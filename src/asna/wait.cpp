@@ -23,6 +23,9 @@ int wait_loop(Tcl_Interp* interp, const std::function<bool()>& done, const bool*
     const unsigned long seen = interrupt_count();
     while (!done()) {
         if (expired != nullptr && *expired) return TCL_BREAK;
+        // A Ctrl-C served before this wait began (by a body that ran while the answer was
+        // read straight from the connection, say) ends it before it sleeps.
+        if (Tcl_Canceled(interp, TCL_LEAVE_ERR_MSG) == TCL_ERROR) return TCL_ERROR;
         Tcl_DoOneEvent(TCL_ALL_EVENTS);
         if (done()) break;
         if (interrupt_count() != seen) return interrupted(interp);

@@ -115,6 +115,49 @@ TEST_CASE("Ctrl-C stops a skill's endless body while the console waits, and the 
     CHECK(trace.find("\"type\":\"execute-failed\"") == trace.rfind("\"type\":\"execute-failed\""));
 }
 
+TEST_CASE("Ctrl-C of a long ASNA-send interrupts only the body running then; the skill's later bodies run") {
+    // Cancelling the console's command cancelled every agent's interpreter with it, and an
+    // idle one kept the cancellation: the skill's every later body failed with "eval unwound".
+    // And a Ctrl-C served by a body that ran while ASNA-send read the registry's answers
+    // straight from the connection was not seen by ASNA-send's own wait, which slept on until
+    // the next step's body, interrupted in its turn.
+    Daemons d;
+    TempDir home;
+    PtySession asna = console(d, home);
+    asna.expect("asna> ");
+    asna.send("set u [ASNA-become-unregistered-agent $::asna::daemon_host $::asna::daemon_port cut]; "
+              "set g [ASNA-become-goal $::asna::daemon_host $::asna::daemon_port cut lamp-is-lit T]; "
+              "set s [ASNA-become-sensor $::asna::daemon_host $::asna::daemon_port cut power on]; "
+              "set k [ASNA-become-skill $::asna::daemon_host $::asna::daemon_port cut light {{power on}} "
+              "{{lamp-is-lit T}} -body {puts BODY-$::step; ASNA-skill-completed [self]}]\r");
+    asna.expect("asna> ");
+    asna.send("ASNA-send $u {ASNR-set theta 5; ASNR-set rate 4}\r");
+    asna.expect("asna> ");
+    asna.send("ASNA-send $u {ASNR-spread-for 10000}\r");
+    asna.expect("BODY-1\r\n");
+    asna.send("\x03");
+    asna.expect("error: interrupted\r\n");
+    asna.expect("asna> ");
+    const std::size_t back = asna.transcript().size();
+    asna.send("interp eval [ASNA-interp $k] {expr {6*7}}\r");
+    asna.expect("\r\n42\r\n");
+    asna.expect("asna> ");
+    asna.send("ASNA-send $u {ASNR-spread-for 2}; puts SPREAD-DONE\r");
+    asna.expect("BODY-");
+    asna.expect("SPREAD-DONE\r\n");
+    asna.expect("asna> ");
+    asna.send("exit\r");
+    CHECK(asna.wait_exit() == 0);
+    const std::string& screen = asna.transcript();
+    INFO(PtySession::printable(screen));
+    // Only the body running at the Ctrl-C, if one was, failed.
+    CHECK(screen.find("body failed") == screen.rfind("body failed"));
+    CHECK(screen.find("body failed", back) == std::string::npos);
+    CHECK(screen.find("eval unwound") == std::string::npos);
+    const std::string trace = d.log("cut.jsonl");
+    CHECK(trace.find("\"type\":\"execute-failed\"") == trace.rfind("\"type\":\"execute-failed\""));
+}
+
 TEST_CASE("asna's own notes, such as a failed body's, are printed above a half-typed line, which is drawn again") {
     Daemons d;
     TempDir home;

@@ -37,6 +37,23 @@ int wait_forever(ClientData, Tcl_Interp* interp, int, Tcl_Obj* const[]) {
     return asna::wait_until(interp, [] { return false; });
 }
 
+// Serves a Ctrl-C the way a skill's body does when it runs while an answer is read straight
+// from the connection, where no wait sees it; then waits for a flag a timer sets in 30 s, and
+// keeps what the wait returned in *data.
+int ctrl_c_then_wait(ClientData data, Tcl_Interp* interp, int, Tcl_Obj* const[]) {
+    const unsigned long before = asna::interrupt_count();
+    std::raise(SIGINT);
+    while (asna::interrupt_count() == before) Tcl_DoOneEvent(TCL_ALL_EVENTS);
+    while (Tcl_DoOneEvent(TCL_ALL_EVENTS | TCL_DONT_WAIT) != 0) {
+    }
+    bool flag = false;
+    Tcl_TimerToken timer = Tcl_CreateTimerHandler(30000, set_flag, &flag);
+    const int code = asna::wait_until(interp, [&] { return flag; });
+    Tcl_DeleteTimerHandler(timer);
+    *static_cast<int*>(data) = code;
+    return code;
+}
+
 // Presses Ctrl-C again and again from its own thread until it is destroyed.
 class CtrlCPresser {
 public:
@@ -113,4 +130,21 @@ TEST_CASE("Ctrl-C with no command running runs the idle action and ends a wait")
     CHECK(interp.result() == "interrupted");
     CHECK(error_code(interp.tcl) == "ASNA INTERRUPTED");
     CHECK_FALSE(asna::interrupt_requested());
+}
+
+TEST_CASE("A Ctrl-C served earlier in the same command ends a wait before it sleeps") {
+    // ASNA-send's wait used to sleep on until the registry's next message when a body run
+    // while the answer was read straight from the connection had served the Ctrl-C.
+    Interp interp;
+    asna::install_interrupt_handler(interp.tcl);
+    int waited = -1;
+    Tcl_CreateObjCommand(interp.tcl, "ctrl-c-then-wait", ctrl_c_then_wait, &waited, nullptr);
+    {
+        asna::RunningCommand running;
+        CHECK(interp.eval("ctrl-c-then-wait") == TCL_ERROR);
+    }
+    CHECK(waited == TCL_ERROR);
+    CHECK(interp.result() == "interrupted");
+    CHECK(interp.eval("expr {1+1}") == TCL_OK);
+    CHECK(interp.result() == "2");
 }

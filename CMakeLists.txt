@@ -34,7 +34,9 @@ include(AsnDependencies)
 # Every binary lands in one folder, so tests and scripts find them beside each other.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(ASN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-set(ASN_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared)
+# The thesis' logged runs the tests check against: part of the checkout, so a fresh clone
+# anywhere runs the whole suite.
+set(ASN_THESIS_LOGS ${CMAKE_CURRENT_SOURCE_DIR}/tests/reference/thesis-logs.json)
 
 add_subdirectory(src)
 if(ASN_BUILD_TESTS)

@@ -10,7 +10,7 @@ if(ASN_SANITIZE)
   target_compile_options(asn_catch_main PRIVATE -fno-sanitize=all)
 endif()
 target_compile_definitions(asn_catch_main PUBLIC
-  ASN_SHARED_DIR="${ASN_SHARED_DIR}"
+  ASN_THESIS_LOGS="${ASN_THESIS_LOGS}"
   ASN_SOURCE_DIR="${ASN_SOURCE_DIR}"
   ASN_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 

@@ -3,7 +3,7 @@
 # asn-log itself is always run as a separate process.
 add_library(asn_log_replay STATIC replay.cpp)
 target_link_libraries(asn_log_replay PUBLIC asn_logs asn_network nlohmann_json::nlohmann_json)
-target_compile_definitions(asn_log_replay PRIVATE ASN_SHARED_DIR="${ASN_SHARED_DIR}")
+target_compile_definitions(asn_log_replay PRIVATE ASN_THESIS_LOGS="${ASN_THESIS_LOGS}")
 
 add_executable(asn-log-replay replay_main.cpp)
 target_link_libraries(asn-log-replay PRIVATE asn_log_replay)

@@ -13,7 +13,7 @@ using nlohmann::json;
 
 const json& thesis_logs() {
   static const json j = [] {
-    std::ifstream in(std::string(ASN_SHARED_DIR) + "/spec/thesis-logs.json");
+    std::ifstream in(ASN_THESIS_LOGS);
     return json::parse(in);
   }();
   return j;

@@ -16,7 +16,7 @@ namespace asnr_test {
 using nlohmann::json;
 
 inline json thesis_logs() {
-  std::ifstream in(std::string(ASN_SHARED_DIR) + "/spec/thesis-logs.json");
+  std::ifstream in(ASN_THESIS_LOGS);
   return json::parse(in);
 }
 

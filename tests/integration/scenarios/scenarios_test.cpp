@@ -19,7 +19,7 @@ using nlohmann::json;
 namespace {
 
 json thesis(const std::string& example) {
-    std::ifstream in(ASN_SHARED_DIR "/spec/thesis-logs.json");
+    std::ifstream in(ASN_THESIS_LOGS);
     return json::parse(in).at("examples").at(example);
 }
 

@@ -1,4 +1,4 @@
-// Loads the thesis' four logged runs (spec/thesis-logs.json) and drives a
+// Loads the thesis' four logged runs (tests/reference/thesis-logs.json) and drives a
 // network through one of them: the networks, the event timeline, the steps.
 #pragma once
 
@@ -14,7 +14,7 @@ namespace thesis {
 
 inline const nlohmann::json& logs() {
   static const nlohmann::json j = [] {
-    std::ifstream in(std::string(ASN_SHARED_DIR) + "/spec/thesis-logs.json");
+    std::ifstream in(ASN_THESIS_LOGS);
     REQUIRE(in.good());
     return nlohmann::json::parse(in);
   }();

@@ -84,6 +84,15 @@ TEST_CASE("the file says what it holds") {
   CHECK(j.at("examples").size() == 4);
 }
 
+// The suite reads the thesis' values from the checkout itself: a clone anywhere runs it whole
+// (they were read from beside the checkout, where a fresh clone has nothing).
+TEST_CASE("the thesis' logged values are read from the checkout itself") {
+  const std::string path = ASN_THESIS_LOGS, top = std::string(ASN_SOURCE_DIR) + "/";
+  CHECK(path.rfind(top, 0) == 0);
+  CHECK(path.find("..") == std::string::npos);
+  CHECK(std::ifstream(path).good());
+}
+
 TEST_CASE("thesis replay: cat walk cycle") { replay("cat"); }
 TEST_CASE("thesis replay: dude take 1") { replay("dude-take1"); }
 TEST_CASE("thesis replay: dude take 2") { replay("dude-take2"); }

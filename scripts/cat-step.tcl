@@ -69,12 +69,6 @@ proc cat-step-run {port machine registry} {
 }
 
 if {[info exists ::argv0] && [info script] eq $::argv0} {
-    lassign [list $::asna::daemon_port $::asna::daemon_host cat-step] port machine registry
-    if {[llength $::argv] == 3} {
-        lassign $::argv port machine registry
-    } elseif {[llength $::argv] != 0} {
-        puts stderr "usage: asna [info script] ?port machine registry?"
-        exit 2
-    }
+    lassign [world::arguments {port machine registry} [list $::asna::daemon_port $::asna::daemon_host cat-step]] port machine registry
     exit [expr {[cat-step-run $port $machine $registry] ? 0 : 1}]
 }

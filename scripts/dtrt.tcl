@@ -66,12 +66,6 @@ proc dtrt-run {host port registry {budget 200}} {
 }
 
 if {[info exists ::argv0] && [info script] eq $::argv0} {
-    lassign [list $::asna::daemon_host $::asna::daemon_port dtrt] host port registry
-    if {[llength $::argv] == 3} {
-        lassign $::argv host port registry
-    } elseif {[llength $::argv] != 0} {
-        puts stderr "usage: asna [info script] ?host port registry?"
-        exit 2
-    }
+    lassign [world::arguments {host port registry} [list $::asna::daemon_host $::asna::daemon_port dtrt]] host port registry
     exit [expr {[dtrt-run $host $port $registry] ? 0 : 1}]
 }

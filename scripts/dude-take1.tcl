@@ -74,12 +74,6 @@ proc dude-take1 {port host registry {budget 60}} {
 }
 
 if {[info exists ::argv0] && [info script] eq $::argv0} {
-    lassign [list $::asna::daemon_port $::asna::daemon_host dude-take1] port host registry
-    if {[llength $::argv] == 3} {
-        lassign $::argv port host registry
-    } elseif {[llength $::argv] != 0} {
-        puts stderr "usage: asna [info script] ?port host registry?"
-        exit 2
-    }
+    lassign [world::arguments {port host registry} [list $::asna::daemon_port $::asna::daemon_host dude-take1]] port host registry
     exit [expr {[dude-take1 $port $host $registry] ? 0 : 1}]
 }

@@ -55,12 +55,6 @@ proc dude-take2 {port host registry {budget 80}} {
 }
 
 if {[info exists ::argv0] && [info script] eq $::argv0} {
-    lassign [list $::asna::daemon_port $::asna::daemon_host dude-take2] port host registry
-    if {[llength $::argv] == 3} {
-        lassign $::argv port host registry
-    } elseif {[llength $::argv] != 0} {
-        puts stderr "usage: asna [info script] ?port host registry?"
-        exit 2
-    }
+    lassign [world::arguments {port host registry} [list $::asna::daemon_port $::asna::daemon_host dude-take2]] port host registry
     exit [expr {[dude-take2 $port $host $registry] ? 0 : 1}]
 }

@@ -147,12 +147,6 @@ if {[info exists ::argv0] && [info script] eq $::argv0} {
         crawler-main {*}[lrange $::argv 1 end]
         exit 0
     }
-    lassign [list $::asna::daemon_port $::asna::daemon_host dude-take3] port host registry
-    if {[llength $::argv] == 3} {
-        lassign $::argv port host registry
-    } elseif {[llength $::argv] != 0} {
-        puts stderr "usage: asna [info script] ?port host registry?"
-        exit 2
-    }
+    lassign [world::arguments {port host registry} [list $::asna::daemon_port $::asna::daemon_host dude-take3]] port host registry
     exit [expr {[dude-take3 $port $host $registry] ? 0 : 1}]
 }

@@ -211,4 +211,24 @@ proc world::choices {} {
     return $out
 }
 
+# The command line of a scenario's main: none (the defaults), or the three words of `order`
+# (port, host and registry, in the scenario's own order). --help prints the usage (status 0);
+# anything else, a port that is not a number from 1 to 65535 included (the words swapped, say),
+# prints it on stderr with status 2, before any agent is made.
+proc world::arguments {order defaults} {
+    set usage "usage: asna $::argv0 ?[join $order { }]?"
+    if {$::argv in {--help -h}} {
+        puts $usage
+        exit 0
+    }
+    if {[llength $::argv] == 0} {return $defaults}
+    if {[llength $::argv] == [llength $order]} {
+        set port [lindex $::argv [lsearch $order port]]
+        if {[string is digit -strict $port] && $port >= 1 && $port <= 65535} {return $::argv}
+        puts stderr "$::argv0: the port must be a number from 1 to 65535, not \"$port\""
+    }
+    puts stderr $usage
+    exit 2
+}
+
 world::install

@@ -84,3 +84,38 @@ TEST_CASE("scripts/asn-log before a build says to build first") {
   CHECK_THAT(err, Catch::Contains("is not built yet: run scripts/build first"));
   CHECK(out.empty());
 }
+
+// The scenarios' mains: asna runs them from scripts/ as they are. Wrong arguments (the port and
+// host swapped, since dtrt.tcl takes host first and the others port first) are status 2 with
+// the usage before any agent is made, not a Tcl error from the first agent with status 1.
+TEST_CASE("the scenario scripts answer --help and refuse wrong arguments with status 2") {
+  const std::string asna = std::string(ASN_BIN_DIR) + "/asna";
+  const std::string scripts = std::string(ASN_SOURCE_DIR) + "/scripts/";
+  struct Case {
+    std::string script, order;
+    bool host_first;
+  };
+  for (const Case& c : std::vector<Case>{{"dude-take1.tcl", "?port host registry?", false},
+                                         {"dude-take2.tcl", "?port host registry?", false},
+                                         {"dude-take3.tcl", "?port host registry?", false},
+                                         {"cat-step.tcl", "?port machine registry?", false},
+                                         {"dtrt.tcl", "?host port registry?", true}}) {
+    INFO(c.script);
+    const std::string usage = "usage: asna " + scripts + c.script + " " + c.order;
+    std::string err, out;
+    CHECK(asn::test::run_to_completion({asna, scripts + c.script, "--help"}, &err, &out) == 0);
+    CHECK(out == usage + "\n");
+    CHECK(err.empty());
+
+    // The words in the other order: the port is "127.0.0.1".
+    std::vector<std::string> swapped = {asna, scripts + c.script, "127.0.0.1", "9", "nosuch-run"};
+    if (c.host_first) swapped = {asna, scripts + c.script, "9", "127.0.0.1", "nosuch-run"};
+    CHECK(asn::test::run_to_completion(swapped, &err, &out) == 2);
+    CHECK(err == scripts + c.script + ": the port must be a number from 1 to 65535, not \"127.0.0.1\"\n" +
+                     usage + "\n");
+    CHECK(out.empty());
+
+    CHECK(asn::test::run_to_completion({asna, scripts + c.script, "1", "2"}, &err, &out) == 2);
+    CHECK(err == usage + "\n");
+  }
+}

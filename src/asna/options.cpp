@@ -33,6 +33,12 @@ Options parse_options(int argc, char** argv) {
                 return o;
             }
             o.secret_file = inline_value ? a.substr(14) : argv[++i];
+            if (o.secret_file.empty()) {
+                // An empty word (an unset variable, say) names no file: it is not "no secret".
+                o.action = Options::Action::bad;
+                o.error = "option --secret-file needs a FILE, not an empty word";
+                return o;
+            }
             continue;
         }
         if (a == "--") {

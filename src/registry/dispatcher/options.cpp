@@ -75,9 +75,16 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
       dst = argv[++i];
       return true;
     };
+    // An empty word names no file, folder or address (an unset variable, say), as asnd says.
+    auto nonempty = [&](std::string& dst) {
+      if (!value(dst)) return false;
+      if (!dst.empty()) return true;
+      err = "option " + a + " needs a non-empty value";
+      return false;
+    };
     auto endpoint = [&](appcom::Endpoint& dst) {
       std::string text;
-      if (!value(text)) return false;
+      if (!nonempty(text)) return false;
       std::string why;
       if (!appcom::parse_endpoint(text, dst, why)) {
         err = "bad address for " + a + ": " + why;
@@ -98,13 +105,13 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
         return false;
       }
     } else if (a == "--log-dir") {
-      if (!value(out.log_dir)) return false;
+      if (!nonempty(out.log_dir)) return false;
     } else if (a == "--log") {
-      if (!value(out.log_file)) return false;
+      if (!nonempty(out.log_file)) return false;
     } else if (a == "--secret-file") {
-      if (!value(out.secret_file)) return false;
+      if (!nonempty(out.secret_file)) return false;
     } else if (a == "--script") {
-      if (!value(out.script)) return false;
+      if (!nonempty(out.script)) return false;
     } else if (a == "--listen") {
       if (!endpoint(out.listen)) return false;
     } else if (a == "--max-connections") {

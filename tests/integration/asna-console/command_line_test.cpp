@@ -62,6 +62,20 @@ TEST_CASE("an unknown option or a missing -i FILE is an error with exit status 2
     CHECK(lone_i.err.find("-i needs a FILE") != std::string::npos);
 }
 
+// --secret-file= with nothing after it (an unset variable, say) used to run asna with no secret
+// at all, to meet the daemons' refusal later; asnd refuses the same word at once.
+TEST_CASE("an empty --secret-file is an error with exit status 2, as a missing one is") {
+    TempDir dir;
+    const std::string script = dir.write("a.tcl", "puts ran\n");
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"--secret-file=", script},
+                                                 std::vector<std::string>{"--secret-file", "", script}}) {
+        const Outcome o = run_asna(args);
+        CHECK(o.status == 2);
+        CHECK(o.out.empty());
+        CHECK(o.err == "asna: option --secret-file needs a FILE, not an empty word (try 'asna --help')\n");
+    }
+}
+
 TEST_CASE("options after FILE belong to the script") {
     TempDir dir;
     const Outcome o = run_asna({dir.write("a.tcl", "puts $argv\n"), "--bogus", "-i"});

@@ -191,6 +191,17 @@ TEST_CASE("usage errors exit with status 2") {
   // An empty NAME is refused, not taken for no --name at all.
   CHECK(asn::test::run_to_completion({asnr_bin(), "--script", "x.tcl", "--name", ""}, &err) == 2);
   CHECK_THAT(err, Catch::Contains("option --name needs a name, not an empty word"));
+  // An empty word names no folder, file or address (an unset variable, say): a usage error, as
+  // asnd takes it, not a log folder that cannot be made (status 1).
+  for (const char* option : {"--log-dir", "--log", "--secret-file", "--listen", "--daemon"}) {
+    INFO(option);
+    CHECK(asn::test::run_to_completion({asnr_bin(), "--name", "x", option, ""}, &err) == 2);
+    CHECK_THAT(err, Catch::StartsWith(std::string("asnr: option ") + option + " needs a non-empty value"));
+    CHECK(asn::test::run_to_completion({asnr_bin(), "--name", "x", std::string(option) + "="}, &err) == 2);
+    CHECK_THAT(err, Catch::StartsWith(std::string("asnr: option ") + option + " needs a non-empty value"));
+  }
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script="}, &err) == 2);
+  CHECK_THAT(err, Catch::StartsWith("asnr: option --script needs a non-empty value"));
   std::string out;
   CHECK(asn::test::run_to_completion({asnr_bin(), "--help"}, nullptr, &out) == 0);
   // Every option the parser takes is described.

@@ -1,6 +1,8 @@
 #include "command_support.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 
 #include "appcom/frame.hpp"
 #include "asna/wait.hpp"
@@ -17,8 +19,12 @@ int parse_daemon_address(Tcl_Interp* interp, Tcl_Obj* host, Tcl_Obj* port, std::
                          std::uint16_t& p) {
     h = Tcl_GetString(host);
     if (h.empty()) return fail(interp, "empty daemon host");
+    // Decimal, as ASN_DAEMON and asnd --listen read it: to Tcl 010 is port 8, 0x10 port 16.
+    const std::string text = Tcl_GetString(port);
     int n = 0;
-    if (Tcl_GetIntFromObj(nullptr, port, &n) != TCL_OK || n < 1 || n > 65535) {
+    auto r = std::from_chars(text.data(), text.data() + text.size(), n);
+    if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || r.ec != std::errc() ||
+        r.ptr != text.data() + text.size() || n < 1 || n > 65535) {
         return fail(interp, std::string("bad daemon port \"") + Tcl_GetString(port) +
                                 "\": expected an integer from 1 to 65535");
     }

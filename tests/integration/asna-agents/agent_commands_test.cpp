@@ -70,6 +70,20 @@ TEST_CASE("ASNA-become-skill reads -max-invocations in decimal, as the registry 
     CHECK(s.eval("ASNA-agents") == "");
 }
 
+TEST_CASE("ASNA-become- commands read the daemon port in decimal, as ASN_DAEMON does") {
+    TclSession s;
+    // To Tcl's own integer reading 010 is 8 and 0x10 is 16: asna went to (and started a daemon on) that port.
+    CHECK_THAT(s.error("ASNA-become-sensor no-such-host.invalid 020001 r p T"),
+               Catch::StartsWith("cannot reach the daemon at no-such-host.invalid:20001: "));
+    CHECK_THAT(s.error("ASNA-become-goal no-such-host.invalid 010 r p T"),
+               Catch::StartsWith("cannot reach the daemon at no-such-host.invalid:10: "));
+    for (const char* port : {"0x10", "0o20", "0b10000", " 20001", "20001 ", "+20001", "-1", "1e3", "65536", ""}) {
+        CHECK(s.error(std::string("ASNA-become-unregistered-agent h {") + port + "} r") ==
+              std::string("bad daemon port \"") + port + "\": expected an integer from 1 to 65535");
+    }
+    CHECK(s.eval("ASNA-agents") == "");
+}
+
 TEST_CASE("ASN_DAEMON sets the default daemon address for scripts") {
     {
         EnvVar unset("ASN_DAEMON", nullptr);

@@ -14,13 +14,14 @@ int history_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const ob
         Tcl_WrongNumArgs(interp, 1, objv, "?handle?");
         return TCL_ERROR;
     }
-    const std::string only = objc == 2 ? Tcl_GetString(objv[1]) : "";
-    // "-" is asna itself; any other name must be an agent's, live or gone.
-    if (!only.empty() && only != "-" && static_cast<Manager*>(data)->any(interp, objv[1]) == nullptr)
+    const bool filtered = objc == 2;
+    const std::string only = filtered ? Tcl_GetString(objv[1]) : "";
+    // "-" is asna itself; any other name ("" too) must be an agent's, live or gone.
+    if (filtered && only != "-" && static_cast<Manager*>(data)->any(interp, objv[1]) == nullptr)
         return TCL_ERROR;
     Tcl_Obj* out = Tcl_NewListObj(0, nullptr);
     for (const MessageRecord& r : static_cast<Manager*>(data)->history().records()) {
-        if (!only.empty() && r.handle != only) continue;
+        if (filtered && r.handle != only) continue;
         char when[32];
         std::snprintf(when, sizeof when, "%.3f", r.time);
         Tcl_Obj* fields[4] = {Tcl_NewStringObj(when, -1), Tcl_NewStringObj(r.dir.c_str(), -1),

@@ -31,6 +31,8 @@ TEST_CASE("ASNA- commands check their arguments") {
     CHECK(s.error("ASNA-history a b") == "wrong # args: should be \"ASNA-history ?handle?\"");
     CHECK(s.error("ASNA-history nosuch") == "no agent named \"nosuch\" (ASNA-agents lists them)");
     CHECK(s.eval("ASNA-history -") == "");
+    // An empty handle is no agent's either (it used to give every agent's history).
+    CHECK(s.error("ASNA-history {}") == "no agent named \"\" (ASNA-agents lists them)");
 }
 
 TEST_CASE("ASNA- commands name what was wrong") {

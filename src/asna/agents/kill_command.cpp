@@ -15,15 +15,12 @@ int kill_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
     Agent* a = m.find(interp, objv[1]);
     if (a == nullptr) return TCL_ERROR;
     auto link = a->link;
-    const std::uint32_t tag = a->tag;
-    m.retire(*a, "killed by ASNA-kill");
     bool shared = false;
-    for (const Agent* other : m.live()) shared = shared || other->link == link;
-    if (!shared) {
-        link->close("its last agent was killed");
-    } else if (!link->closed()) {
-        send_unawaited(*link, tag, "ASNR-unregister");
-    }
+    for (const Agent* other : m.live()) shared = shared || (other != a && other->link == link);
+    // Sent while the tag is still the agent's, so its history has it under its handle.
+    if (shared && !link->closed()) send_unawaited(*link, a->tag, "ASNR-unregister");
+    m.retire(*a, "killed by ASNA-kill");
+    if (!shared) link->close("its last agent was killed");
     Tcl_ResetResult(interp);
     return TCL_OK;
 }

@@ -267,6 +267,10 @@ TEST_CASE("ASNA-kill of one of several agents on a connection: the registry ampu
   s.eval("ASNA-kill $v");
   // A killed agent's history stays.
   CHECK_THAT(s.eval("ASNA-history $k"), Catch::Contains("sent agent3 {ASNR-register-skill open-door"));
+  // Its unregistration is in it too, under its handle (it was recorded as from "tag3").
+  CHECK_THAT(s.eval("ASNA-history $k"), Catch::Contains("sent agent3 ASNR-unregister}"));
+  CHECK_THAT(s.eval("ASNA-history $v"), Catch::Contains("sent agent2 ASNR-unregister}"));
+  CHECK_THAT(s.eval("ASNA-history"), !Catch::Contains(" sent tag"));
   // No check needed to find them gone (a control agent's commands may be handled first).
   s.wait_for("[llength [ASNA-send $u ASNR-list-agents]] == 1");
   CHECK(s.eval("ASNA-send $u ASNR-list-agents") == "{control {} 1 0}");

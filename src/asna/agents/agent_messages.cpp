@@ -34,6 +34,8 @@ void execute(Agent& a, Link& link, const appcom::Frame& f, long step) {
     a.executing = true;
     if (!a.body.empty() && run_agent_script(a, a.body, step, error) != TCL_OK) {
         a.executing = false;
+        // ASNA-kill [self] in the body took its interpreter: the body ended there, as asked.
+        if (!a.gone.empty()) return;
         note("asna: %s: body failed at step %ld: %s\n", a.describe().c_str(), step,
              error.c_str());
         return answer(link, f, "body of " + a.skill + " failed: " + error, true);
@@ -44,6 +46,7 @@ void execute(Agent& a, Link& link, const appcom::Frame& f, long step) {
 void tick(Agent& a, Link& link, const appcom::Frame& f, long step) {
     std::string error;
     if (!a.on_tick.empty() && run_agent_script(a, a.on_tick, step, error) != TCL_OK) {
+        if (!a.gone.empty()) return;  // the script killed its agent
         note("asna: %s: tick script failed at step %ld: %s\n", a.describe().c_str(),
              step, error.c_str());
         return answer(link, f, "tick script failed: " + error, true);

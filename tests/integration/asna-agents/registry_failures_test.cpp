@@ -281,6 +281,29 @@ TEST_CASE("ASNA-kill of one of several agents on a connection: the registry ampu
   CHECK_THAT(s.eval(std::string("ASNA-become-sensor ") + kAt + " crowd door-is-open F"), Catch::StartsWith("agent"));
 }
 
+TEST_CASE("A skill whose body kills its own agent: the body ends there, and nothing failed") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " oneshot]");
+  s.eval(std::string("set v [ASNA-become-sensor ") + kAt + " oneshot door-is-open F]");
+  s.eval(std::string("set g [ASNA-become-goal ") + kAt + " oneshot door-is-open T]");
+  // The caught error left errorInfo set: it was reported as the body's failure.
+  s.eval(std::string("set k [ASNA-become-skill ") + kAt +
+         " oneshot open-door {{door-is-open F}} {{door-is-open T}} -body {"
+         " catch {ASNA-send [self] {ASNR-get step}}; main [list set ::before $step];"
+         " ASNA-kill [self]; main {set ::after 1}}]");
+  s.eval("ASNA-send $u {ASNR-set theta 1}");
+  s.eval("ASNA-send $u {ASNR-spread-for 1}");
+  s.wait_for("[info exists ::before]");
+  CHECK(s.eval("info exists ::after") == "0");
+  CHECK(s.error("ASNA-send $k {ASNR-get step}") == "agent agent4 is gone: killed by ASNA-kill");
+  CHECK_THAT(s.eval("ASNA-history"), !Catch::Contains("failed"));
+  s.wait_for("[llength [ASNA-send $u ASNR-list-agents]] == 3");
+  CHECK(s.eval("ASNA-send $u {ASNR-spread-for 2}") == "3");
+  CHECK_THAT(d.log("oneshot.log"), Catch::Contains("amputating agent <open-door>: unregistered by its agent"));
+}
+
 TEST_CASE("An agent that sends ASNR-unregister itself is answered ok, and is gone") {
   Daemons d;
   EnvVar daemon("ASN_DAEMON", d.address().c_str());

@@ -48,7 +48,9 @@ Tcl_Interp* agent_interp(Agent& a, std::string& why) {
     for (const char* name : kAliased)
         ok = ok && Tcl_CreateAlias(child, name, main, name, 0, nullptr) == TCL_OK;
     const char* level[] = {"#0"};
-    ok = ok && Tcl_CreateAlias(child, "main", main, "uplevel", 1, level) == TCL_OK;
+    ok = ok && Tcl_CreateAlias(child, "::asna::main", main, "uplevel", 1, level) == TCL_OK;
+    // A proc in front of the alias, so a call without a script names main's own arguments.
+    ok = ok && Tcl_Eval(child, "proc main {script args} {tailcall ::asna::main $script {*}$args}") == TCL_OK;
     if (!ok) {
         why = std::string("cannot set up its interpreter: ") + Tcl_GetStringResult(child);
         return nullptr;

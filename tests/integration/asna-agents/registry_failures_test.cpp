@@ -40,6 +40,11 @@ TEST_CASE("Agents register through the daemon and share one connection per regis
     CHECK(s.eval("interp eval [ASNA-interp $v] self") == "agent3");
     CHECK(s.eval("interp exists agent3") == "1");
     CHECK(s.eval("ASNA-interp $v") == "agent3");
+    // main takes a script, or words to join into one, as documented (not uplevel's arguments).
+    CHECK(s.error("interp eval [ASNA-interp $v] main") == "wrong # args: should be \"main script ?arg ...?\"");
+    CHECK(s.eval("interp eval [ASNA-interp $v] {main set ::w 5}") == "5");
+    CHECK(s.eval("interp eval [ASNA-interp $v] {main {info level}}") == "0");
+    CHECK(s.eval("interp eval [ASNA-interp $v] {catch {main {error boom}} m; set m}") == "boom");
     CHECK(s.error("ASNA-interp agent99") == "no agent named \"agent99\" (ASNA-agents lists them)");
     CHECK(s.error("ASNA-interp") == "wrong # args: should be \"ASNA-interp handle\"");
     CHECK(s.eval("interp exists agent4") == "0");

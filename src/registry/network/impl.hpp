@@ -244,8 +244,23 @@ struct Network::Impl {
   void add_up_shares(unsigned lane);
   void gather_thesis(unsigned lane);
   void spread_effects(bool report);
-  void emit(FlowKind kind, std::string_view from, Id to_slot, double amount,
-            std::string_view via_name, std::string_view value);
+  // A reported step's flows are held while it spreads, then handed on in
+  // the log's order (hand_on_flows): by kind as Appendix A runs them, then
+  // by sender (a sensor's or goal's place, a skill's registration), by the
+  // sender's entry or follower link, and by the receiver's registration.
+  // The spreading meets them skill by skill, in slot order, which an
+  // amputation changes.
+  struct HeldFlow {
+    FlowKind kind;
+    std::uint64_t from;   // the sender's rank
+    std::uint32_t group;  // its entry (or follower link) the flow went through
+    std::uint64_t to;     // the receiver's id
+    Flow flow;
+  };
+  std::vector<HeldFlow> held;
+  void emit(FlowKind kind, std::uint64_t from_rank, std::size_t group, std::string_view from,
+            Id to_slot, double amount, std::string_view via_name, std::string_view value);
+  void hand_on_flows();
 
   // Back-reference from a Network to hand observers.
   const Network* self = nullptr;

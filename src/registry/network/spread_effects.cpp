@@ -25,24 +25,28 @@ void Network::Impl::spread_effects(bool report) {
   };
 
   // State: phi / M(j) / #c_x per true condition j.
+  std::uint64_t rank = 0;
   for (Id p : sensors) {
     const Prop& pr = props[p];
+    ++rank;
     if (pr.sensor_pv == kNone || pvs[pr.sensor_pv].cond == 0) continue;
     const double base = pr.sensor_weight * P.phi / pvs[pr.sensor_pv].cond;
     for (const Ref& r : lists[kCond].at(p)) {
       if (r.value != pr.sensor_value || off[r.slot]) continue;
       const double amt = base / r.n;
       in[r.slot] += amt;
-      if (report) emit(FlowKind::state, pr.name, r.slot, amt, pr.name, values[r.value]);
+      if (report) emit(FlowKind::state, rank, 0, pr.name, r.slot, amt, pr.name, values[r.value]);
     }
     last_visits += lists[kCond].at(p).size();
   }
 
   // Goals not yet achieved feed their achievers; achieved ones take from
   // every skill with an effect that would undo them (once per skill).
+  rank = 0;
   for (const Goal& g : goals) {
     const Prop& pr = props[g.prop];
     const auto E = lists[kEff].at(g.prop);
+    ++rank;
     if (pr.sensor_value != g.value) {
       if (pvs[g.pv].effect == 0) continue;
       const double base = g.weight * P.gamma / pvs[g.pv].effect;
@@ -50,7 +54,7 @@ void Network::Impl::spread_effects(bool report) {
         if (r.value != g.value || off[r.slot]) continue;
         const double amt = base / r.n;
         in[r.slot] += amt;
-        if (report) emit(FlowKind::goal, pr.name, r.slot, amt, pr.name, values[g.value]);
+        if (report) emit(FlowKind::goal, rank, 0, pr.name, r.slot, amt, pr.name, values[g.value]);
       }
     } else {
       const std::uint32_t u = undoers(g.prop, g.pv);
@@ -62,7 +66,8 @@ void Network::Impl::spread_effects(bool report) {
         stamp2[r.slot] = st;
         const double amt = base / r.n;
         in[r.slot] -= amt;
-        if (report) emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
+        if (report)
+          emit(FlowKind::protected_goal, rank, 0, pr.name, r.slot, amt, pr.name, values[g.value]);
       }
     }
     last_visits += E.size();
@@ -77,7 +82,8 @@ void Network::Impl::spread_effects(bool report) {
     if (ax > 0.0) {
       if (!executable[x]) {
         // Backward: to every other skill with the false condition as an effect.
-        for (const Entry& e : list(x, kCond)) {
+        const auto cond = list(x, kCond);
+        for (const Entry& e : cond) {
           if (is_true(e) || pvs[e.pv].effect == 0) continue;
           const auto E = lists[kEff].at(e.prop);
           const double base = ax / pvs[e.pv].effect;
@@ -86,13 +92,16 @@ void Network::Impl::spread_effects(bool report) {
             if (r.value != v || r.slot == x || off[r.slot]) continue;
             const double amt = base / r.n;
             in[r.slot] += amt;
-            if (report) emit(FlowKind::backward, sx.name, r.slot, amt, props[e.prop].name, values[v]);
+            if (report)
+              emit(FlowKind::backward, sx.id, &e - cond.data(), sx.name, r.slot, amt,
+                   props[e.prop].name, values[v]);
           }
           last_visits += E.size();
         }
       } else {
         // Forward: to every other skill with the not-yet-true effect as a condition.
-        for (const Entry& e : list(x, kEff)) {
+        const auto eff = list(x, kEff);
+        for (const Entry& e : eff) {
           if (is_true(e) || pvs[e.pv].cond == 0) continue;
           const auto C = lists[kCond].at(e.prop);
           const double base = ax * fwd / pvs[e.pv].cond;
@@ -102,19 +111,21 @@ void Network::Impl::spread_effects(bool report) {
             const double amt = base / r.n;
             in[r.slot] += amt;
             if (report)
-              emit(FlowKind::forward, sx.name, r.slot, amt, props[e.prop].name, values[v]);
+              emit(FlowKind::forward, sx.id, &e - eff.data(), sx.name, r.slot, amt,
+                   props[e.prop].name, values[v]);
           }
           last_visits += C.size();
         }
       }
       if (executing[x] && !sx.followers.empty()) {
         const double base = ax * fwd / static_cast<double>(sx.followers.size());
-        for (const auto& [to, w] : sx.followers) {
+        for (std::size_t link = 0; link < sx.followers.size(); ++link) {
+          const auto& [to, w] = sx.followers[link];
           const Id y = slot_of.at(to);
           if (off[y]) continue;
           const double amt = base * w;
           in[y] += amt;
-          if (report) emit(FlowKind::follower, sx.name, y, amt, {}, {});
+          if (report) emit(FlowKind::follower, sx.id, link, sx.name, y, amt, {}, {});
         }
         last_visits += sx.followers.size();
       }
@@ -160,9 +171,10 @@ void Network::Impl::spread_effects(bool report) {
       }
       const double amt = std::min(owed, a[y]);
       in[y] -= amt;
-      if (report) emit(FlowKind::conflicter, sx.name, y, amt, props[via].name, {});
+      if (report) emit(FlowKind::conflicter, sx.id, 0, sx.name, y, amt, props[via].name, {});
     }
   }
+  if (report) hand_on_flows();
 }
 
 }  // namespace asn::net

@@ -10,9 +10,9 @@
 // Then the lanes' backward shares are added up, and each skill takes its
 // state input (kept between steps, see weigh_skill_state) and its part of
 // the shares of the propositions it adds. With
-// Pass::report every flow is also reported, in the order the 1991 log
-// printed them: state, goals, then skill by skill; Pass::count walks as
-// report does and only counts them.
+// Pass::report every flow is also reported, and handed on at the end in
+// the order the 1991 log printed them (Impl::hand_on_flows); Pass::count
+// walks as report does and only counts them.
 #include <algorithm>
 
 #include "impl.hpp"
@@ -47,22 +47,26 @@ void Network::Impl::spread_thesis(Pass pass, bool settles) {
   lay_lanes(K);
 
   if (report) {
-    // The state's flows, reported first as the 1991 log did; the lanes'
-    // walk gives them.
+    // The state's flows (the lanes' walk gives them).
+    std::uint64_t rank = 0;
     for (Id p : sensors) {
       const Prop& pr = props[p];
       const auto C = lists[kCond].at(p);
       for (const Ref& r : C)
         if (r.value == pr.sensor_value)
-          emit(FlowKind::state, pr.name, r.slot, state_part(p) / r.n, pr.name, values[r.value]);
+          emit(FlowKind::state, rank, 0, pr.name, r.slot, state_part(p) / r.n, pr.name,
+               values[r.value]);
+      ++rank;
     }
   }
 
   // Goals feed every skill with exactly the goal on its add list; achieved
   // goals take from every skill with exactly the goal on its delete list.
   const double* a = act.data();
+  std::uint64_t rank = 0;
   for (const Goal& g : goals) {
     const Prop& pr = props[g.prop];
+    ++rank;
     const PvCounts& c = pvs[g.pv];
     if (c.add > 0) {
       const double base = g.weight * P.gamma / c.add;
@@ -70,7 +74,7 @@ void Network::Impl::spread_thesis(Pass pass, bool settles) {
         if (r.value != g.value) continue;
         const double amt = base / r.n;
         inc[r.slot] += amt;
-        if (report) emit(FlowKind::goal, pr.name, r.slot, amt, pr.name, values[g.value]);
+        if (report) emit(FlowKind::goal, rank, 0, pr.name, r.slot, amt, pr.name, values[g.value]);
         if (count) ++flows;
       }
       last_visits += lists[kAdd].size(g.prop);
@@ -81,7 +85,8 @@ void Network::Impl::spread_thesis(Pass pass, bool settles) {
         if (r.value != g.value) continue;
         const double amt = std::min(base / r.n, a[r.slot]);
         inc[r.slot] -= amt;
-        if (report) emit(FlowKind::protected_goal, pr.name, r.slot, amt, pr.name, values[g.value]);
+        if (report)
+          emit(FlowKind::protected_goal, rank, 0, pr.name, r.slot, amt, pr.name, values[g.value]);
         if (count) ++flows;
       }
       last_visits += lists[kDel].size(g.prop);
@@ -125,6 +130,7 @@ void Network::Impl::spread_thesis(Pass pass, bool settles) {
     last_visits += L.visits;
     flows += L.flows;
   }
+  if (report) hand_on_flows();
 }
 
 // Input from the state: phi / #C(p) / #c_x per true condition. The
@@ -188,7 +194,8 @@ void Network::Impl::send_thesis(Lane& L) {
     const bool owes = sends || Report || Count;
     L.debts.start();
 
-    for (const Entry& e : list(x, kCond)) {
+    const auto cond = list(x, kCond);
+    for (const Entry& e : cond) {
       if (e.truth) {
         if constexpr (Count) ++counted;  // the state's flow to this entry
         if (!owes) continue;
@@ -211,15 +218,16 @@ void Network::Impl::send_thesis(Lane& L) {
         if constexpr (Count) counted += A.size();
         if constexpr (Report)
           for (const Ref& r : A)
-            emit(FlowKind::backward, sx.name, r.slot, base / r.n, props[e.prop].name,
-                 values[value_of(e)]);
+            emit(FlowKind::backward, sx.id, &e - cond.data(), sx.name, r.slot, base / r.n,
+                 props[e.prop].name, values[value_of(e)]);
       }
     }
 
     if (sends && executable[x]) {
       // Forward: to every condition entry on the proposition of a false add
       // entry (few skills are executable, so sent one by one).
-      for (const Entry& e : list(x, kAdd)) {
+      const auto add = list(x, kAdd);
+      for (const Entry& e : add) {
         if (e.truth) continue;
         const auto C = lists[kCond].at(e.prop);
         visits += C.size();
@@ -230,17 +238,19 @@ void Network::Impl::send_thesis(Lane& L) {
           const double amt = base / r.n;
           in[r.slot] += amt;
           if constexpr (Report)
-            emit(FlowKind::forward, sx.name, r.slot, amt, props[e.prop].name, values[value_of(e)]);
+            emit(FlowKind::forward, sx.id, &e - add.data(), sx.name, r.slot, amt,
+                 props[e.prop].name, values[value_of(e)]);
         }
       }
     }
     if (sends && executing[x] && !sx.followers.empty()) {
       const double base = ax * fwd / static_cast<double>(sx.followers.size());
-      for (const auto& [to, w] : sx.followers) {
+      for (std::size_t link = 0; link < sx.followers.size(); ++link) {
+        const auto& [to, w] = sx.followers[link];
         const Id y = slot_of.at(to);
         const double amt = base * w;
         in[y] += amt;
-        if constexpr (Report) emit(FlowKind::follower, sx.name, y, amt, {}, {});
+        if constexpr (Report) emit(FlowKind::follower, sx.id, link, sx.name, y, amt, {}, {});
       }
       visits += sx.followers.size();
       if constexpr (Count) counted += sx.followers.size();
@@ -269,7 +279,8 @@ void Network::Impl::send_thesis(Lane& L) {
       const double amt = std::min(owed, a[y]);
       in[y] -= amt;
       if constexpr (Count) ++counted;
-      if constexpr (Report) emit(FlowKind::conflicter, sx.name, y, amt, props[via].name, {});
+      if constexpr (Report)
+        emit(FlowKind::conflicter, sx.id, 0, sx.name, y, amt, props[via].name, {});
     }
   }
   L.visits = visits;

@@ -7,11 +7,29 @@
 
 namespace asn::net {
 
-void Network::Impl::emit(FlowKind kind, std::string_view from, Id to_slot, double amount,
+void Network::Impl::emit(FlowKind kind, std::uint64_t from_rank, std::size_t group,
+                         std::string_view from, Id to_slot, double amount,
                          std::string_view via_name, std::string_view value) {
   ++flows;
-  Flow f{kind, from, skills[to_slot].name, amount, via_name, value};
-  for (Observer* o : observers) o->on_flow(*self, f);
+  const Skill& to = skills[to_slot];
+  held.push_back({kind, from_rank, static_cast<std::uint32_t>(group), to.id,
+                  Flow{kind, from, to.name, amount, via_name, value}});
+}
+
+void Network::Impl::hand_on_flows() {
+  auto before = [](const HeldFlow& a, const HeldFlow& b) {
+    if (a.kind != b.kind) return a.kind < b.kind;
+    if (a.from != b.from) return a.from < b.from;
+    if (a.group != b.group) return a.group < b.group;
+    return a.to < b.to;
+  };
+  if (!std::is_sorted(held.begin(), held.end(), before))
+    std::stable_sort(held.begin(), held.end(), before);
+  for (const HeldFlow& h : held)
+    for (Observer* o : observers) o->on_flow(*self, h.flow);
+  held.clear();
+  // A very large step's flows are not kept for the small ones after it.
+  if (held.capacity() > (1u << 16)) held.shrink_to_fit();
 }
 
 // Executable now: every condition true and, under effects, something to

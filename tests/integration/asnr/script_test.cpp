@@ -675,3 +675,88 @@ TEST_CASE("a script that begins with a UTF-8 byte-order mark reads as Tcl's sour
   CHECK(out == "0\n");
   CHECK(dir.slurp("logs/bom.jsonl").rfind("{\"type\":\"command\",\"step\":0,\"command\":\"ASNR-register-sensor a T\"}\n", 0) == 0);
 }
+
+namespace {
+
+// The flow lines of step N of a text log, from its header to the levels.
+std::vector<std::string> flow_lines(const std::string& text, int step) {
+  std::vector<std::string> out;
+  const std::string head = "**** Time Step [" + std::to_string(step) + "]:\n";
+  auto at = text.find(head);
+  if (at == std::string::npos) return out;
+  std::istringstream in(text.substr(at + head.size()));
+  for (std::string l; std::getline(in, l) && l != "Skills' activation level before decay:";)
+    out.push_back(l);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the text log lists a step's flows kind by kind, in Appendix A's order") {
+  // One step with a flow of every kind: the goal h is achieved and s1 deletes it, the goal g is
+  // not (s2 achieves it), s2 wants b that s1 makes true, s1 executes and s3 follows it.
+  TempDir dir;
+  std::string script = dir.file("kinds.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-sensor b F\n"
+                                "ASNR-register-sensor c T\n"
+                                "ASNR-register-sensor g F\n"
+                                "ASNR-register-sensor h T\n"
+                                "ASNR-register-goal h T\n"
+                                "ASNR-register-goal g T\n"
+                                "ASNR-register-skill s1 {{a T}} {{b T}} {{h T}}\n"
+                                "ASNR-register-skill s2 {{b T} {h T}} {{g T}}\n"
+                                "ASNR-register-skill s3 {{c T}} {{a T}}\n"
+                                "ASNR-add-follower s1 s3 0.5\n"
+                                "ASNR-set-weight skill s2 2\n"
+                                "ASNR-set theta 10\n"
+                                "ASNR-spread-for 2\n");
+  std::string err;
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 0);
+  const std::vector<std::string> want = {
+      "sending [20.000000] activation to skill <s1> from sensor <a>.",
+      "sending [20.000000] activation to skill <s3> from sensor <c>.",
+      "sending [10.000000] activation to skill <s2> from sensor <h>.",
+      "sending [70.000000] activation to skill <s2> from goal <g> = <T>.",
+      "protected goal <h> = <T> decreases (inhibits) skill <s1> with 10.000000.",
+      "sending [80.000000] activation backward to skill <s1> from skill <s2> for <b>.",
+      "sending [1.428571] activation forward to skill <s2> from skill <s1> for <b>.",
+      "sending [1.428571] activation to follower skill <s3> from skill <s1>.",
+      "skill <s2> decreases (inhibits) skill <s1> with 10.000000 for <h>.",
+  };
+  CHECK(flow_lines(dir.slurp("logs/kinds.log"), 2) == want);
+  // The trace lists them in the same order.
+  auto steps = step_records(dir / "logs/kinds.jsonl");
+  std::vector<std::string> kinds;
+  for (const auto& f : steps[2]["flows"]) kinds.push_back(f["kind"]);
+  CHECK(kinds == std::vector<std::string>{"state", "state", "state", "goal", "protected-goal", "backward",
+                                          "forward", "follower", "conflicter"});
+}
+
+TEST_CASE("after an amputation the logs list flows in registration order, as the levels are") {
+  // Amputating k1 moves m, the last registered, into its place in the network's tables.
+  TempDir dir;
+  std::string script = dir.file("amp.tcl",
+                                "ASNR-register-sensor p T\n"
+                                "ASNR-register-sensor r F\n"
+                                "ASNR-register-skill k1 {{p T} {r T}} {{q T}}\n"
+                                "ASNR-register-skill k2 {{p T} {r T}} {{q T}}\n"
+                                "ASNR-register-skill k3 {{p T} {r T}} {{q T}}\n"
+                                "ASNR-register-skill m {{p T}} {{r T}}\n"
+                                "ASNR-amputate k1\n"
+                                "ASNR-spread-for 2\n");
+  std::string err;
+  REQUIRE(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 0);
+  const std::string text = dir.slurp("logs/amp.log");
+  const std::vector<std::string> want = {
+      "sending [3.333333] activation to skill <k2> from sensor <p>.",
+      "sending [3.333333] activation to skill <k3> from sensor <p>.",
+      "sending [6.666667] activation to skill <m> from sensor <p>.",
+      "sending [3.333333] activation backward to skill <m> from skill <k2> for <r>.",
+      "sending [3.333333] activation backward to skill <m> from skill <k3> for <r>.",
+      "sending [0.476190] activation forward to skill <k2> from skill <m> for <r>.",
+      "sending [0.476190] activation forward to skill <k3> from skill <m> for <r>.",
+  };
+  CHECK(flow_lines(text, 2) == want);
+  CHECK(text.find("skill <k2> = 7.142857\nskill <k3> = 7.142857\nskill <m> = 20.000000\n") != std::string::npos);
+}

@@ -26,13 +26,16 @@ proc door-closin-dude-sensors {port host registry} {
     ASNA-become-sensor $host $port $registry dude-is-at-door F
 }
 
-proc door-closin-dude-skills {port host registry} {
+# `also`, if given, is a command run with port host registry after sit-down is registered: Take 3
+# adds fall-down there, where the thesis' log lists it.
+proc door-closin-dude-skills {port host registry {also {}}} {
     ASNA-become-skill $host $port $registry locate-door {{{door-is-viewable T} {door-is-located F}}} {{{door-is-located T}}} {{{}}}
     ASNA-become-skill $host $port $registry walk-to-door {{{door-is-located T} {dude-is-standing T} {dude-is-at-door F}}} {{{dude-is-at-door T}}} {{{}}}
     ASNA-become-skill $host $port $registry open-door {{{dude-is-at-door T} {door-is-located T} {door-is-open F}}} {{{door-is-open T}}} {{{}}}
     ASNA-become-skill $host $port $registry close-door {{{dude-is-at-door T} {door-is-located T} {door-is-open F}}} {{{}}} {{{door-is-open F}}}
     ASNA-become-skill $host $port $registry stand-up {{{dude-is-standing F} {a-hand-is-free T}}} {{{dude-is-standing T}}} {{{}}}
     ASNA-become-skill $host $port $registry sit-down {{{dude-is-sitting F}}} {{{dude-is-sitting T}}} {{{}}}
+    if {$also ne {}} {{*}$also $port $host $registry}
     ASNA-become-skill $host $port $registry pick-up-glass {{{glass-is-in-hand F} {a-hand-is-free T}}} {{{glass-is-in-hand T}}} {{{a-hand-is-free F}}}
     ASNA-become-skill $host $port $registry put-down-glass {{{glass-is-in-hand T}}} {{{a-hand-is-free T}}} {{{glass-is-in-hand F}}}
 }

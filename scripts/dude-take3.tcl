@@ -115,8 +115,7 @@ proc dude-take3 {port host registry {budget 80}} {
     }
     door-closin-dude-goals $port $host $registry
     door-closin-dude-sensors $port $host $registry
-    door-closin-dude-skills $port $host $registry
-    crawlin-dude-skills $port $host $registry
+    door-closin-dude-skills $port $host $registry crawlin-dude-skills
     crawlin-dude-world
     set walk [world::handle walk-to-door]
 

@@ -150,6 +150,18 @@ TEST_CASE("Dude Take 3: walk-to-door is disabled and amputated, a second asna's 
     }
     CHECK(amputated);
     check_against_thesis(jsonl, "dude-take3");
+    // The text log lists the skills as the thesis' log did at step 34: fall-down registered
+    // after sit-down, walk-to-door gone, crawl-to-door last.
+    const std::string text = d.log("dude-take3.log");
+    const auto at = text.find("**** Time Step [34]:\n");
+    REQUIRE(at != std::string::npos);
+    std::istringstream in(text.substr(text.find("Skills' activation level before decay:\n", at)));
+    std::vector<std::string> names;
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line) && line.rfind("skill <", 0) == 0) names.push_back(line.substr(7, line.find('>') - 7));
+    CHECK(names == std::vector<std::string>{"locate-door", "open-door", "close-door", "stand-up", "sit-down",
+                                            "fall-down", "pick-up-glass", "put-down-glass", "crawl-to-door"});
 }
 
 TEST_CASE("The robot sprayer/sander reaches both goals") {

@@ -4,6 +4,7 @@ add_library(asna_shell STATIC
   completion.cpp
   console.cpp
   console_output.cpp
+  error_code.cpp
   evaluate.cpp
   history.cpp
   interrupt.cpp

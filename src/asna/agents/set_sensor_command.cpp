@@ -2,28 +2,12 @@
 // returns once the registry has it.
 #include <string>
 
+#include "asna/error_code.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "manager.hpp"
 
 namespace asna {
-namespace {
-
-// The errorCode of the error the interpreter holds ("ASNA TIMEOUT", say).
-std::string error_code(Tcl_Interp* interp) {
-    Tcl_Obj* options = Tcl_GetReturnOptions(interp, TCL_ERROR);
-    Tcl_IncrRefCount(options);
-    Tcl_Obj* key = Tcl_NewStringObj("-errorcode", -1);
-    Tcl_IncrRefCount(key);
-    Tcl_Obj* code = nullptr;
-    Tcl_DictObjGet(nullptr, options, key, &code);
-    std::string text = code != nullptr ? Tcl_GetString(code) : "";
-    Tcl_DecrRefCount(key);
-    Tcl_DecrRefCount(options);
-    return text;
-}
-
-}  // namespace
 
 int set_sensor_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
     if (objc != 3) {

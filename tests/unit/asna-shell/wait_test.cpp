@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "asna/error_code.hpp"
 #include "asna/interrupt.hpp"
 #include "asna/wait.hpp"
 #include "interp.hpp"
@@ -18,19 +19,6 @@ namespace {
 
 void set_flag(ClientData flag) { *static_cast<bool*>(flag) = true; }
 void press_ctrl_c(ClientData) { std::raise(SIGINT); }
-
-std::string error_code(Tcl_Interp* interp) {
-    Tcl_Obj* options = Tcl_GetReturnOptions(interp, TCL_ERROR);
-    Tcl_IncrRefCount(options);
-    Tcl_Obj* key = Tcl_NewStringObj("-errorcode", -1);
-    Tcl_IncrRefCount(key);
-    Tcl_Obj* code = nullptr;
-    Tcl_DictObjGet(nullptr, options, key, &code);
-    std::string text = code != nullptr ? Tcl_GetString(code) : "";
-    Tcl_DecrRefCount(key);
-    Tcl_DecrRefCount(options);
-    return text;
-}
 
 // A command of this test only: waits for something that never happens.
 int wait_forever(ClientData, Tcl_Interp* interp, int, Tcl_Obj* const[]) {
@@ -88,7 +76,7 @@ TEST_CASE("wait_until gives up after the timeout with a message naming what it w
     Interp interp;
     CHECK(asna::wait_until(interp.tcl, [] { return false; }, 20ms, "the reply") == TCL_ERROR);
     CHECK(interp.result() == "timed out after 20 ms waiting for the reply");
-    CHECK(error_code(interp.tcl) == "ASNA TIMEOUT");
+    CHECK(asna::error_code(interp.tcl) == "ASNA TIMEOUT");
 }
 
 TEST_CASE("Ctrl-C during a command unwinds a wait, through catch, and the next command runs") {
@@ -128,7 +116,7 @@ TEST_CASE("Ctrl-C with no command running runs the idle action and ends a wait")
     asna::set_idle_interrupt_action(nullptr);
     CHECK(idle == 1);
     CHECK(interp.result() == "interrupted");
-    CHECK(error_code(interp.tcl) == "ASNA INTERRUPTED");
+    CHECK(asna::error_code(interp.tcl) == "ASNA INTERRUPTED");
     CHECK_FALSE(asna::interrupt_requested());
 }
 

@@ -2,6 +2,7 @@
 // with what the command itself wrote with puts.
 #include "evaluate.hpp"
 
+#include "asna/error_code.hpp"
 #include "asna/interrupt.hpp"
 
 namespace asna {
@@ -25,12 +26,7 @@ void write_line(int which, Tcl_Obj* text) {
 }  // namespace
 
 void print_error(Tcl_Interp* interp, int code, bool trace) {
-    Tcl_Obj* options = Tcl_GetReturnOptions(interp, code);
-    Tcl_IncrRefCount(options);
-    Tcl_Obj* key = Tcl_NewStringObj("-errorinfo", -1);
-    Tcl_IncrRefCount(key);
-    Tcl_Obj* info = nullptr;
-    Tcl_DictObjGet(nullptr, options, key, &info);
+    Tcl_Obj* info = return_option(interp, code, "-errorinfo");
     saved_error_info() = info != nullptr ? Tcl_GetString(info) : Tcl_GetStringResult(interp);
 
     Tcl_Obj* line = Tcl_NewStringObj("error: ", -1);
@@ -42,8 +38,7 @@ void print_error(Tcl_Interp* interp, int code, bool trace) {
     }
     write_line(TCL_STDERR, line);
     Tcl_DecrRefCount(line);
-    Tcl_DecrRefCount(key);
-    Tcl_DecrRefCount(options);
+    if (info != nullptr) Tcl_DecrRefCount(info);
 }
 
 int evaluate(Tcl_Interp* interp, const std::string& command, bool print_result) {

@@ -207,6 +207,25 @@ appcom::Frame ask(const std::string& address, const std::string& request) {
   return reply;
 }
 
+std::unique_ptr<appcom::Connection> send_request(const std::string& address, const std::string& request,
+                                                 std::uint32_t* seq) {
+  appcom::Endpoint ep;
+  std::string err;
+  REQUIRE(appcom::parse_endpoint(address, ep, err));
+  std::error_code ec;
+  auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec, &err);
+  INFO(err);
+  REQUIRE(c);
+  appcom::Frame f;
+  f.flags = appcom::kString | appcom::kReplyExpected;
+  f.seq = c->next_seq();
+  f.payload = request;
+  REQUIRE_FALSE(c->send(f));
+  REQUIRE_FALSE(c->flush(10s));
+  if (seq != nullptr) *seq = f.seq;
+  return c;
+}
+
 std::vector<std::string> split(const std::string& tcl_list) {
   std::vector<std::string> words;
   std::string err;

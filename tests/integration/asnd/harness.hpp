@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "appcom/connection.hpp"
 #include "appcom/frame.hpp"
 #include "support/agent_client.hpp"
 
@@ -57,6 +58,11 @@ Outcome run(const std::vector<std::string>& argv, const std::map<std::string, st
 
 // One request on a fresh connection; fails the test if no reply comes.
 appcom::Frame ask(const std::string& address, const std::string& request);
+// One request on a fresh connection, sent and not waited for: the
+// connection (which must stay open for the answer to matter) and, in *seq,
+// the request's sequence number.
+std::unique_ptr<appcom::Connection> send_request(const std::string& address, const std::string& request,
+                                                 std::uint32_t* seq = nullptr);
 // ASND-list as {name host port pid} rows.
 std::vector<std::vector<std::string>> list_registries(const std::string& address);
 std::vector<std::string> split(const std::string& tcl_list);

@@ -35,17 +35,7 @@ TEST_CASE("a registry whose asnd is gone before it calls back stops, rather than
   std::string conf = scratch.write(
       "dudes.conf", "spawn local " + wrapper + " {asnr} --name {name} --daemon {daemon} --listen 127.0.0.1:0\n");
   Asnd d({"--config", conf});
-  appcom::Endpoint ep;
-  std::string err;
-  REQUIRE(appcom::parse_endpoint(d.address, ep, err));
-  std::error_code ec;
-  auto asker = appcom::Connection::connect(ep.host, ep.port, std::chrono::seconds(10), ec);
-  REQUIRE(asker);
-  appcom::Frame req;
-  req.flags = appcom::kString | appcom::kReplyExpected;
-  req.seq = asker->next_seq();
-  req.payload = "ASND-registry-info late";
-  REQUIRE_FALSE(asker->send(req));
+  auto asker = send_request(d.address, "ASND-registry-info late");
   REQUIRE(eventually([&] { return d.spawns("late").size() == 1; }));
   const pid_t pid = d.spawns("late")[0].pid;
   const pid_t asnd = d.proc->pid();

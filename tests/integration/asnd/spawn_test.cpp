@@ -148,24 +148,13 @@ TEST_CASE("asnd's log folder removed while it runs: the log is opened again, and
 
 TEST_CASE("simultaneous first requests for a new registry spawn exactly one") {
   Asnd d;
-  appcom::Endpoint ep;
-  std::string err;
-  REQUIRE(appcom::parse_endpoint(d.address, ep, err));
   std::vector<std::unique_ptr<appcom::Connection>> conns;
   std::vector<std::uint32_t> seqs;
   // Every request is on the wire before any answer is read.
   for (int i = 0; i < 8; ++i) {
-    std::error_code ec;
-    auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
-    REQUIRE(c);
-    appcom::Frame f;
-    f.flags = appcom::kString | appcom::kReplyExpected;
-    f.seq = c->next_seq();
-    f.payload = "ASND-registry-info crowd";
-    REQUIRE_FALSE(c->send(f));
-    REQUIRE_FALSE(c->flush(10s));
-    seqs.push_back(f.seq);
-    conns.push_back(std::move(c));
+    std::uint32_t seq = 0;
+    conns.push_back(send_request(d.address, "ASND-registry-info crowd", &seq));
+    seqs.push_back(seq);
   }
   // And two more from other processes at the same moment.
   Process a({bin("asnd-ask"), d.address, "ASND-registry-info crowd"});
@@ -348,13 +337,7 @@ TEST_CASE("connections left open do not lock askers out: the one idle longest ma
   REQUIRE(appcom::parse_endpoint(d.address, ep, err));
   std::error_code ec;
   // An asker waiting for a registry that never calls back holds a place asnd must not take.
-  auto waiting = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
-  REQUIRE(waiting);
-  appcom::Frame req;
-  req.flags = appcom::kString | appcom::kReplyExpected;
-  req.seq = waiting->next_seq();
-  req.payload = "ASND-registry-info hang-1";
-  REQUIRE_FALSE(waiting->send(req));
+  auto waiting = send_request(d.address, "ASND-registry-info hang-1");
   REQUIRE(eventually([&] { return d.spawns("hang-1").size() == 1; }));
   // Three connections that send nothing fill the table: three places, and one kept for hang-1's
   // call back, which never comes.
@@ -365,14 +348,19 @@ TEST_CASE("connections left open do not lock askers out: the one idle longest ma
   }
   // Full: a newcomer is served, and the connection idle longest is the one closed for it. The
   // newcomers stay connected, so the table stays full and each one is idle in its turn.
+  auto ping_on = [](appcom::Connection& c) {
+    appcom::Frame f;
+    f.flags = appcom::kString | appcom::kReplyExpected;
+    f.seq = c.next_seq();
+    f.payload = "ASND-ping";
+    return f;
+  };
   std::vector<std::unique_ptr<appcom::Connection>> askers;
   auto ask_and_stay = [&] {
     askers.push_back(appcom::Connection::connect(ep.host, ep.port, 10s, ec));
     REQUIRE(askers.back());
-    appcom::Frame ping = req, pong;
-    ping.seq = askers.back()->next_seq();
-    ping.payload = "ASND-ping";
-    return !askers.back()->request(ping, pong, 30s) && pong.payload == "pong";
+    appcom::Frame pong;
+    return !askers.back()->request(ping_on(*askers.back()), pong, 30s) && pong.payload == "pong";
   };
   CHECK(ask_and_stay());
   CHECK(closed_by_asnd(*idle[0]));
@@ -383,10 +371,8 @@ TEST_CASE("connections left open do not lock askers out: the one idle longest ma
   CHECK(ask_and_stay());
   CHECK(closed_by_asnd(*askers[0]));
   // The waiting asker was never taken: its request is still asnd's.
-  appcom::Frame ping = req, reply;
-  ping.seq = waiting->next_seq();
-  ping.payload = "ASND-ping";
-  REQUIRE_FALSE(waiting->request(ping, reply, 30s));
+  appcom::Frame reply;
+  REQUIRE_FALSE(waiting->request(ping_on(*waiting), reply, 30s));
   CHECK(reply.payload == "pong");
   std::string log = d.log();
   CHECK(log.find("closed to make room for a new connection: idle for ") != std::string::npos);

@@ -7,13 +7,19 @@ Options parse_options(int argc, char** argv) {
     Options o;
     int i = 1;
     for (; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--help" || a == "-h") {
-            o.action = Options::Action::help;
-            return o;
-        }
-        if (a == "--version") {
-            o.action = Options::Action::version;
+        std::string a = argv[i];
+        if (a == "--help" || a == "-h" || a == "--version") {
+            // "asna --version extra" is a mistake to point out, as asnd does, not a request.
+            for (int j = i + 1; j < argc; ++j) {
+                const std::string b = argv[j];
+                if (b != "--help" && b != "-h" && b != "--version") {
+                    o.action = Options::Action::bad;
+                    o.error = "unexpected argument '" + b + "' after " + a;
+                    return o;
+                }
+                if (b != "--version") a = b;  // --help wins, as in asnd
+            }
+            o.action = a == "--version" ? Options::Action::version : Options::Action::help;
             return o;
         }
         if (a == "-i") {

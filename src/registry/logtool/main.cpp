@@ -28,9 +28,10 @@ const char* kUsageText =
     "  graph RUN -o FILE.png|.svg|.dot [--step N]  the skill network (Graphviz)\n"
     "  diff RUN1 RUN2                           first step where two runs diverge\n"
     "\n"
-    "'asn-log COMMAND --help' describes each. Exit status: 0 ok, 1 failure (diff: the\n"
-    "runs differ), 2 usage error (diff: trouble). A malformed line is reported as\n"
-    "FILE:LINE on stderr and skipped; the command finishes with the rest, then exits 1.\n"
+    "'asn-log COMMAND --help' (or 'asn-log help COMMAND') describes each. Exit status:\n"
+    "0 ok, 1 failure (diff: the runs differ), 2 usage error (diff: trouble). A malformed\n"
+    "line is reported as FILE:LINE on stderr and skipped; the command finishes with the\n"
+    "rest, then exits 1.\n"
     "  --version   print the version\n";
 
 struct Command {
@@ -50,7 +51,16 @@ int main(int argc, char** argv) {
     return kUsage;
   }
   std::string first = argv[1];
-  if (first == "--help" || first == "-h" || first == "help") {
+  const bool help = first == "--help" || first == "-h" || first == "help";
+  if ((help || first == "--version") && argc > 2) {
+    // "asn-log help steps" is "asn-log steps --help"; other words after these are mistakes.
+    for (const auto& c : kCommands)
+      if (first == "help" && argc == 3 && c.name == std::string(argv[2])) return c.run({"--help"});
+    std::cerr << "asn-log: unexpected argument '" << argv[2] << "' after " << first << '\n'
+              << kUsageText;
+    return kUsage;
+  }
+  if (help) {
     std::cout << kUsageText;
     return kOk;
   }

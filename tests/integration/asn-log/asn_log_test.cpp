@@ -521,6 +521,14 @@ TEST_CASE("usage errors exit 2, --help and --version answer") {
     CHECK(h.status == 0);
     CHECK(contains(h.out, "usage: asn-log " + sub));
   }
+  Outcome topic = run("asn-log", {"help", "flows"});
+  CHECK(topic.status == 0);
+  CHECK(contains(topic.out, "usage: asn-log flows"));
+  for (std::string first : {"--version", "--help", "help"}) {
+    Outcome extra = run("asn-log", {first, "extra"});
+    CHECK(extra.status == 2);
+    CHECK(contains(extra.err, "unexpected argument 'extra' after " + first));
+  }
   Outcome unknown = run("asn-log", {"frobnicate"});
   CHECK(unknown.status == 2);
   CHECK(contains(unknown.err, "unknown command 'frobnicate'"));

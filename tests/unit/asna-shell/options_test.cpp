@@ -49,6 +49,11 @@ TEST_CASE("the help and version options") {
     CHECK(parse({"--help"}).action == Action::help);
     CHECK(parse({"-h"}).action == Action::help);
     CHECK(parse({"--version"}).action == Action::version);
+    CHECK(parse({"--version", "--help"}).action == Action::help);
+    const auto extra = parse({"--version", "extra"});
+    CHECK(extra.action == Action::bad);
+    CHECK(extra.error == "unexpected argument 'extra' after --version");
+    CHECK(parse({"--help", "s.tcl"}).action == Action::bad);
 }
 
 TEST_CASE("bad command lines name what is wrong") {

@@ -80,6 +80,11 @@ void print_flows(const StepRecord& s, const std::string& only_to, RunReader& rea
     if (!parse_kind(f.kind)) reader.complain(s.line, "unknown flow kind '" + f.kind + "'");
 }
 
+// A total the skill gained or lost, with its sign; nothing at all is plain 0, not "-0".
+std::string signed_total(char sign, double v) {
+  return v == 0 ? "0" : sign + short_number(v);
+}
+
 void print_ranking(const StepRecord& s, const std::string& only_to, double threshold_in_force,
                    const asn::net::Network& net, const std::set<std::string>& executing) {
   std::map<std::string, Totals, std::less<>> totals;
@@ -105,7 +110,7 @@ void print_ranking(const StepRecord& s, const std::string& only_to, double thres
     std::string after = s.decayed ? short_number(l.activation) : "(no decay)";
     std::string state = l.skill == s.selected ? "SELECTED" : state_of(net, l.skill, executing);
     std::printf("  %-*s %12s %12s %14s %14s  %s\n", static_cast<int>(width), l.skill.c_str(),
-                ("+" + short_number(t.gained)).c_str(), ("-" + short_number(t.lost)).c_str(),
+                signed_total('+', t.gained).c_str(), signed_total('-', t.lost).c_str(),
                 short_number(before).c_str(), after.c_str(), state.c_str());
   }
   std::printf("\nthreshold in force: %s; ", short_number(threshold_in_force).c_str());

@@ -233,6 +233,16 @@ TEST_CASE("flows at Take 2 step 22: walk-to-door feeds itself forward, stand-up 
   std::string ranking = r.out.substr(r.out.find("activation (ranked"));
   CHECK(ends_with(line_starting(ranking, "close-window"), "  SELECTED"));
   CHECK(ends_with(line_starting(ranking, "open-door"), "  not executable: wants dude-is-at-door T"));
+  // A skill that gained or lost nothing shows a plain 0, never "+0" or "-0".
+  std::size_t untouched = 0;
+  for (const auto& l : lines(ranking)) {
+    auto w = words(l);
+    if (w.size() < 3 || !contains(step["after"].dump(), "\"" + w[0] + "\"")) continue;
+    CHECK(w[1] != "+0");
+    CHECK(w[2] != "-0");
+    untouched += w[1] == "0" || w[2] == "0";
+  }
+  CHECK(untouched > 0);
 
   Outcome only = run("asn-log", {"flows", trace, "--step", "22", "--to", "pick-up-glass"});
   REQUIRE(only.status == 0);

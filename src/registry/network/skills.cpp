@@ -214,6 +214,7 @@ Status Network::amputate(std::string_view name) {
 Status Network::disable(std::string_view name) {
   Id slot = impl_->find_slot(name);
   if (slot == kNone) return Status::fail("no skill " + quoted(name));
+  if (impl_->disabled[slot] == 1) return Status::success();  // nothing changes, nothing to log
   impl_->disabled[slot] = 1;
   for (Observer* o : impl_->observers) o->on_disabled(*this, name);
   return Status::success();
@@ -222,6 +223,7 @@ Status Network::disable(std::string_view name) {
 Status Network::enable(std::string_view name) {
   Id slot = impl_->find_slot(name);
   if (slot == kNone) return Status::fail("no skill " + quoted(name));
+  if (impl_->disabled[slot] == 0) return Status::success();  // nothing changes, nothing to log
   impl_->disabled[slot] = 0;
   for (Observer* o : impl_->observers) o->on_enabled(*this, name);
   return Status::success();

@@ -31,6 +31,25 @@ struct Last : asn::net::Observer {
 
 }  // namespace
 
+TEST_CASE("disabling a disabled skill, or enabling an enabled one, changes and tells nothing") {
+  struct Switches : asn::net::Observer {
+    std::vector<std::string> told;
+    void on_disabled(const Network&, std::string_view n) override { told.push_back("off " + std::string(n)); }
+    void on_enabled(const Network&, std::string_view n) override { told.push_back("on " + std::string(n)); }
+  } seen;
+  Network net;
+  net.add_observer(&seen);
+  REQUIRE(net.register_skill({"a", {}, {{"q", "T"}}, {}, {}}).ok());
+  REQUIRE(net.enable("a").ok());
+  REQUIRE(net.disable("a").ok());
+  REQUIRE(net.disable("a").ok());
+  CHECK(net.skill("a")->disabled);
+  REQUIRE(net.enable("a").ok());
+  REQUIRE(net.enable("a").ok());
+  CHECK_FALSE(net.skill("a")->disabled);
+  CHECK(seen.told == std::vector<std::string>{"off a", "on a"});
+}
+
 TEST_CASE("parameters: set and get by name, with validation") {
   Network net;
   CHECK(net.get("gamma").value == "70");

@@ -10,6 +10,7 @@ add_library(appcom STATIC
   poll_awake.cpp
   socket.cpp
   log.cpp
+  throttle.cpp
   limits.cpp
   secret.cpp
   text_file.cpp

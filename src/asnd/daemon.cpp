@@ -62,7 +62,10 @@ Daemon::Daemon(EventLoop& loop, appcom::Listener& listener, appcom::Log& log, Se
   std::string note;
   settings_.max_connections = appcom::connection_budget(settings_.max_connections, &note);
   if (!note.empty()) log_.warn(note);
-  stall_timer_ = loop_.every(std::chrono::milliseconds{250}, [this] { drop_stalled(); });
+  stall_timer_ = loop_.every(std::chrono::milliseconds{250}, [this] {
+    drop_stalled();
+    tell_held();
+  });
 }
 
 Daemon::~Daemon() {
@@ -154,13 +157,10 @@ std::size_t Daemon::started_registries() const {
 // caller), so idle connections cannot use up the descriptors. One log line
 // a second at most, with the count.
 void Daemon::refuse(appcom::Connection& conn) {
-  ++refused_;
-  auto now = std::chrono::steady_clock::now();
-  if (now - refused_logged_ < std::chrono::seconds{1}) return;
-  log_.warn("refused " + std::to_string(refused_) + " connection(s), the last from " + conn.peer() + ": " +
-            std::to_string(clients_.size()) + " connections open, the limit (--max-connections)");
-  refused_ = 0;
-  refused_logged_ = now;
+  if (!refused_.pass(std::chrono::steady_clock::now())) return;
+  log_.warn("refused " + std::to_string(1 + refused_.take_held()) + " connection(s), the last from " +
+            conn.peer() + ": " + std::to_string(clients_.size()) +
+            " connections open, the limit (--max-connections)");
 }
 
 // Askers come, ask and go; a connection that holds no request, is no
@@ -187,14 +187,10 @@ bool Daemon::evict_idle() {
   drop(idle->first, "closed to make room for a new connection: idle for " + seconds(quiet) + " with " +
                         std::to_string(clients_.size()) + " connections open, the limit (--max-connections)",
        false);
-  ++evicted_;
-  if (now - evicted_logged_ >= std::chrono::seconds{1}) {
-    log_.warn("closed " + std::to_string(evicted_) + " idle connection(s), the last from " + peer +
-              ", to make room for new ones: " + std::to_string(clients_.size() + 1) +
+  if (evicted_.pass(now))
+    log_.warn("closed " + std::to_string(1 + evicted_.take_held()) + " idle connection(s), the last from " +
+              peer + ", to make room for new ones: " + std::to_string(clients_.size() + 1) +
               " connections open, the limit (--max-connections)");
-    evicted_ = 0;
-    evicted_logged_ = now;
-  }
   return true;
 }
 
@@ -216,6 +212,12 @@ void Daemon::drop_stalled() {
     drop(id, "no complete frame within the frame timeout of " + seconds(settings_.frame_timeout) +
                  " (--frame-timeout)",
          true);
+}
+
+void Daemon::tell_held() {
+  if (!told_.summary_due(std::chrono::steady_clock::now())) return;
+  log_.info(std::to_string(told_.take_held()) + " more request and relay lines in the last second not logged one by one (" +
+            std::to_string(told_.per_second()) + " a second are)");
 }
 
 void Daemon::on_io(ConnId id, int mask) {
@@ -324,7 +326,7 @@ void Daemon::on_frame(ConnId id, Frame f) {
            true);
     return;
   }
-  log_.info("request from " + peer + ": " + printable(f.payload));
+  if (told_.pass(std::chrono::steady_clock::now())) log_.info("request from " + peer + ": " + printable(f.payload));
   const std::string& cmd = w[0];
   auto usage = [&](const std::string& args) {
     answer(id, f, "asnd: wrong # args: should be \"" + cmd + (args.empty() ? "" : " " + args) + "\"", true);
@@ -539,7 +541,8 @@ void Daemon::on_reply(ConnId id, const Frame& f) {
   r.host = words[0];
   r.port = static_cast<std::uint16_t>(port);
   const std::string host = relay_host(words[0], id);
-  log_.info("relaying registry " + name + " at " + appcom::format_endpoint(host, r.port));
+  if (told_.pass(std::chrono::steady_clock::now()))
+    log_.info("relaying registry " + name + " at " + appcom::format_endpoint(host, r.port));
   answer(q.waiter, merge_list({host, words[1]}));
 }
 

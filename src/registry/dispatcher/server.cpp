@@ -133,13 +133,9 @@ void Server::accept_all() {
 // Over the limit: closed at once, so idle connections cannot eat the
 // descriptors. One log line a second at most, with the count.
 void Server::refuse(std::unique_ptr<appcom::Connection> conn) {
-  ++refused_;
-  auto now = Clock::now();
-  if (now - refused_logged_ < std::chrono::seconds(1)) return;
-  plog_.warn("refused " + std::to_string(refused_) + " connection(s), the last from " + conn->peer() +
+  if (!refused_.pass(Clock::now())) return;
+  plog_.warn("refused " + std::to_string(1 + refused_.take_held()) + " connection(s), the last from " + conn->peer() +
              ": " + std::to_string(max_connections_) + " connections open, the limit (--max-connections)");
-  refused_ = 0;
-  refused_logged_ = now;
 }
 
 // A peer that began a frame and has not finished it within the frame

@@ -577,3 +577,42 @@ TEST_CASE("a registry with no agent left stops when its asnd is gone, its logs k
   CHECK(eventually([&] { return d.log().find("asnd is gone and no agent is left: the registry stops") != std::string::npos; }));
   CHECK(d.dir.read("logs/idle.log").find("registered sensor <once> with value <T>.") != std::string::npos);
 }
+
+TEST_CASE("a flood of requests is answered in full and logged a few lines a second, with the count") {
+  Asnd d;
+  appcom::Endpoint ep;
+  std::string why;
+  REQUIRE(appcom::parse_endpoint(d.address, ep, why));
+  std::error_code ec;
+  auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
+  REQUIRE(c);
+  const int asked = 600;
+  int answered = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < asked; ++i) {
+    appcom::Frame ping, pong;
+    ping.flags = appcom::kString | appcom::kReplyExpected;
+    ping.seq = c->next_seq();
+    ping.payload = "ASND-ping";
+    answered += !c->request(ping, pong, 30s) && pong.payload == "pong";
+  }
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::steady_clock::now() - start);
+  CHECK(answered == asked);
+  // The lines held back are told once their second is over, by count.
+  const std::string held = " more request and relay lines in the last second not logged one by one (50 a second are)";
+  REQUIRE(eventually([&] { return d.log().find(held) != std::string::npos; }));
+  std::string log = d.log();
+  std::size_t own = 0, counted = 0;
+  for (std::size_t at = 0; (at = log.find('\n', at)) != std::string::npos;) {
+    std::size_t end = log.find('\n', ++at);
+    std::string line = log.substr(at, end - at);
+    own += line.find("request from ") != std::string::npos;
+    if (auto h = line.find(held); h != std::string::npos) {
+      std::size_t b = line.rfind(' ', h - 1) + 1;
+      counted += std::stoul(line.substr(b, h - b));
+    }
+  }
+  // At most 50 a second had lines of their own; none went untold (the harness' pings count too).
+  CHECK(own <= 50 * (static_cast<std::size_t>(seconds.count()) + 2));
+  CHECK(own + counted >= static_cast<std::size_t>(asked));
+}

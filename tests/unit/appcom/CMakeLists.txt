@@ -5,4 +5,5 @@ asn_add_test(appcom-unit
   connection_test.cpp
   event_loop_test.cpp
   log_test.cpp
+  throttle_test.cpp
   LIBS appcom)

@@ -17,6 +17,7 @@
 #include "appcom/event_loop.hpp"
 #include "appcom/listener.hpp"
 #include "appcom/log.hpp"
+#include "appcom/throttle.hpp"
 #include "asnd/config.hpp"
 
 namespace asnd {
@@ -52,6 +53,10 @@ class Daemon {
 
  private:
   using ConnId = std::uint64_t;
+  // Each request and relay has an info line, up to this many a second; past
+  // it they are counted, and one line a second says how many (a flood of
+  // requests would otherwise fill the disk with the log).
+  static constexpr std::size_t kRequestLinesPerSecond = 50;
   struct Client {
     std::unique_ptr<appcom::Connection> conn;
     int fd = -1;           // kept: the connection forgets it when it closes
@@ -99,6 +104,8 @@ class Daemon {
   bool evict_idle();
   std::size_t started_registries() const;
   void drop_stalled();
+  // The line a second that counts the request and relay lines held back.
+  void tell_held();
   void on_io(ConnId id, int mask);
   void on_frame(ConnId id, appcom::Frame f);
   void on_reply(ConnId id, const appcom::Frame& f);
@@ -135,11 +142,10 @@ class Daemon {
   std::map<std::string, Registry> registries_;
   std::map<pid_t, std::string> children_;  // pid -> the registry it was started for
   ConnId next_id_ = 1;
-  std::size_t refused_ = 0;  // connections refused since the last log line
-  std::size_t evicted_ = 0;  // idle connections closed for newcomers since the last log line
-  std::chrono::steady_clock::time_point evicted_logged_{};
+  appcom::Throttle refused_{1};  // connections refused: a line a second, with the count
+  appcom::Throttle evicted_{1};  // idle connections closed for newcomers: likewise
+  appcom::Throttle told_{kRequestLinesPerSecond};  // request and relay lines
   bool log_reopen_failed_ = false;  // said once, until it can be opened again
-  std::chrono::steady_clock::time_point refused_logged_{};
   appcom::EventLoop::TimerId stall_timer_ = 0;
 };
 

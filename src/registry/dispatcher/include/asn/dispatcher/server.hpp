@@ -19,6 +19,7 @@
 #include "appcom/event_loop.hpp"
 #include "appcom/listener.hpp"
 #include "appcom/log.hpp"
+#include "appcom/throttle.hpp"
 #include "asn/dispatcher/log_watch.hpp"
 #include "asn/dispatcher/registry.hpp"
 
@@ -125,8 +126,7 @@ class Server : public Outbox {
   std::string secret_;
   std::size_t max_connections_ = 1024;
   std::chrono::milliseconds frame_timeout_{10000};
-  std::size_t refused_ = 0;          // connections refused since the last log line
-  Clock::time_point refused_logged_{};
+  appcom::Throttle refused_{1};  // connections refused: a line a second, with the count
   Clock::time_point next_stall_check_{};
 
   Clock::time_point last_step_{};   // of a step taken while spreading

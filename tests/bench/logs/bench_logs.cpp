@@ -126,6 +126,7 @@ int main(int argc, char** argv) {
       {"jsonl_flows.line", "JSONL with flows, flush per line", Logs::jsonl, Flush::line},
       {"jsonl.step", "JSONL, no flows, flush per step", Logs::jsonl_no_flows, Flush::step},
       {"jsonl_flows.step", "JSONL with flows, flush per step", Logs::jsonl, Flush::step},
+      {"jsonl.buffer", "JSONL, no flows, buffered", Logs::jsonl_no_flows, Flush::buffer},
       {"jsonl_flows.buffer", "JSONL with flows, buffered", Logs::jsonl, Flush::buffer},
       {"text.step", "text log, flush per step", Logs::text, Flush::step},
       {"text.buffer", "text log, buffered", Logs::text, Flush::buffer},

@@ -60,6 +60,29 @@ std::string default_asnr() {
   return (self.parent_path() / "asnr").string();
 }
 
+// Empty when `program` is a file this process may run (a bare name is
+// looked up in PATH, as the spawn's execvp does); otherwise why not.
+std::string not_runnable(const std::string& program) {
+  auto check = [](const std::string& path) -> std::string {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return "no such file";
+    if (fs::is_directory(path, ec)) return "a directory, not a program";
+    if (access(path.c_str(), X_OK) != 0) return std::strerror(errno);
+    return "";
+  };
+  if (program.find('/') != std::string::npos) return check(program);
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "";
+  for (std::size_t at = 0; at <= dirs.size();) {
+    std::size_t end = dirs.find(':', at);
+    if (end == std::string::npos) end = dirs.size();
+    const std::string dir = dirs.substr(at, end - at);
+    if (check((dir.empty() ? std::string(".") : dir) + "/" + program).empty()) return "";
+    at = end + 1;
+  }
+  return "not found in PATH";
+}
+
 bool wildcard(const std::string& host) { return host.empty() || host == "*" || host == "0.0.0.0" || host == "::"; }
 
 // "appcom: cannot bind 127.0.0.1:9500: Address already in use" -> "address already in use"
@@ -220,17 +243,24 @@ int main(int argc, char** argv) {
     // written, so it shows whether the log file takes lines at all (a full
     // disk, /dev/full): if not, say so once, to whoever started asnd.
     const int write_error = errno;
-    std::string lost;
+    std::string warnings;
     if (!log_path.empty() && std::ferror(stderr))
-      lost = "asnd: cannot write the log file " + log_path + ": " + std::strerror(write_error ? write_error : EIO) +
+      warnings = "asnd: cannot write the log file " + log_path + ": " + std::strerror(write_error ? write_error : EIO) +
              "; asnd runs on, and what it logs is lost";
+    // A mistyped --asnr would otherwise show only when the first spawn fails.
+    if (const std::string why = not_runnable(settings.asnr); !why.empty()) {
+      const std::string warning = "registry executable " + settings.asnr + ": " + why +
+                                  "; starting a registry on this machine fails until it is there (--asnr)";
+      log.warn(warning);
+      warnings += (warnings.empty() ? "" : "\n") + ("asnd: warning: " + warning);
+    }
     if (opt.foreground) {
       // Before the address: whoever waits for that line has the warning too.
-      if (!lost.empty() && user_stderr >= 0) dprintf(user_stderr, "%s\n", lost.c_str());
+      if (!warnings.empty() && user_stderr >= 0) dprintf(user_stderr, "%s\n", warnings.c_str());
       std::printf("%s\n", address.c_str());
       std::fflush(stdout);
     } else {
-      asnd::detach_ready(address, lost);
+      asnd::detach_ready(address, warnings);
     }
     if (user_stderr >= 0) close(user_stderr);
     loop.run();

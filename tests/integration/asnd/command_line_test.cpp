@@ -172,6 +172,30 @@ TEST_CASE("in the foreground, a log file that takes no line is reported once on 
   CHECK(dir.read("stderr") == kLostLog);
 }
 
+TEST_CASE("a registry executable that is not there is warned of at start-up, and asnd runs on") {
+  TempDir dir;
+  const std::string missing = dir.path + "/no-such-asnr";
+  const std::string pidfile = dir.path + "/asnd.pid";
+  Outcome o = run({bin("asnd"), "--listen", "127.0.0.1:0", "--pidfile", pidfile, "--asnr", missing});
+  REQUIRE(o.status == 0);
+  CHECK(o.err == "asnd: warning: registry executable " + missing +
+                     ": no such file; starting a registry on this machine fails until it is there (--asnr)\n");
+  std::string address = o.out.substr(0, o.out.find('\n'));
+  CHECK(ask(address, "ASND-ping").payload == "pong");
+  long pid = 0;
+  std::ifstream(pidfile) >> pid;
+  REQUIRE(pid > 0);
+  kill(static_cast<pid_t>(pid), SIGTERM);
+  CHECK(eventually([&] { return !process_exists(static_cast<pid_t>(pid)); }));
+  // A folder is no program either; in the foreground the warning is a log line.
+  Process p({bin("asnd"), "--foreground", "--listen", "127.0.0.1:0", "--asnr", dir.path}, {}, dir.path + "/stderr");
+  REQUIRE(p.read_line(address));
+  CHECK(dir.read("stderr").find("warn: registry executable " + dir.path + ": a directory, not a program") !=
+        std::string::npos);
+  p.signal(SIGTERM);
+  CHECK(p.wait() == 0);
+}
+
 TEST_CASE("a bad configuration file stops asnd with the file and line") {
   TempDir dir;
   std::string conf = dir.write("dudes.conf", "# where the dudes live\nregistry dude-* on farm\nspawn farm ssh {hots} asnr\n");

@@ -88,21 +88,25 @@ int become(Manager& m, Tcl_Interp* interp, Tcl_Obj* const objv[], Role role,
 }
 
 // After registration: tick subscription and the -init script.
-int finish(Tcl_Interp* interp, Agent& a, const Options& o) {
+int finish(Tcl_Interp* interp, Manager& m, Agent& a, const Options& o) {
     if (!a.on_tick.empty()) {
         Tcl_Obj* sub = Tcl_NewStringObj("ASNR-subscribe-ticks", -1);
         Tcl_IncrRefCount(sub);
         const int code = agent_request(interp, a, sub, kAnswerTimeout, AfterLoss::replayed);
         Tcl_DecrRefCount(sub);
         if (code != TCL_OK) {
-            return fail(interp, a.handle + " registered, but subscribing to ticks failed: " +
-                                    Tcl_GetStringResult(interp), "REGISTRY");
+            const std::string why = Tcl_GetStringResult(interp);
+            m.kill(a, "its tick subscription failed");
+            return fail(interp, "cannot subscribe " + a.handle + " to ticks, so it was unregistered: " + why,
+                        "REGISTRY");
         }
         a.ticks = true;
     }
     std::string error;
     if (!o.init.empty() && run_agent_script(a, o.init, -1, error) != TCL_OK) {
-        return fail(interp, a.handle + " registered, but its -init script failed: " + error, "INIT");
+        // Nothing half-made stays behind: the same command, mended, can be run again.
+        m.kill(a, "its -init script failed");
+        return fail(interp, a.handle + "'s -init script failed, so it was unregistered: " + error, "INIT");
     }
     Tcl_SetObjResult(interp, Tcl_NewStringObj(a.handle.c_str(), -1));
     return TCL_OK;
@@ -123,7 +127,7 @@ int become_pv(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
     if (become(*static_cast<Manager*>(data), interp, objv, role, describe, o, &a) != TCL_OK) {
         return TCL_ERROR;
     }
-    return finish(interp, *a, o);
+    return finish(interp, *static_cast<Manager*>(data), *a, o);
 }
 
 }  // namespace
@@ -176,7 +180,7 @@ int become_skill_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* con
     if (become(*static_cast<Manager*>(data), interp, objv, Role::skill, describe, o, &a) != TCL_OK) {
         return TCL_ERROR;
     }
-    return finish(interp, *a, o);
+    return finish(interp, *static_cast<Manager*>(data), *a, o);
 }
 
 int become_unregistered_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
@@ -190,7 +194,7 @@ int become_unregistered_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_O
     if (become(*static_cast<Manager*>(data), interp, objv, Role::unregistered, [](Agent&) {}, o, &a) != TCL_OK) {
         return TCL_ERROR;
     }
-    return finish(interp, *a, o);
+    return finish(interp, *static_cast<Manager*>(data), *a, o);
 }
 
 }  // namespace asna

@@ -14,13 +14,7 @@ int kill_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
     Manager& m = *static_cast<Manager*>(data);
     Agent* a = m.find(interp, objv[1]);
     if (a == nullptr) return TCL_ERROR;
-    auto link = a->link;
-    bool shared = false;
-    for (const Agent* other : m.live()) shared = shared || (other != a && other->link == link);
-    // Sent while the tag is still the agent's, so its history has it under its handle.
-    if (shared && !link->closed()) send_unawaited(*link, a->tag, "ASNR-unregister");
-    m.retire(*a, "killed by ASNA-kill");
-    if (!shared) link->close("its last agent was killed");
+    m.kill(*a, "killed by ASNA-kill");
     Tcl_ResetResult(interp);
     return TCL_OK;
 }

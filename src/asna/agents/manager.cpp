@@ -155,6 +155,17 @@ void Manager::retire(Agent& a, const std::string& why) {
     release_interp(a);
 }
 
+void Manager::kill(Agent& a, const std::string& why) {
+    if (!a.gone.empty()) return;
+    auto link = a.link;
+    bool shared = false;
+    for (const Agent* other : live()) shared = shared || (other != &a && other->link == link);
+    // Sent while the tag is still the agent's, so its history has it under its handle.
+    if (shared && !link->closed()) send_unawaited(*link, a.tag, "ASNR-unregister");
+    retire(a, why);
+    if (!shared) link->close("its last agent is gone: " + why);
+}
+
 void Manager::remember_setting(const Agent& from, const std::string& key, const std::string& command) {
     for (auto& [k, r] : registries_) {
         if (r.link != from.link) continue;

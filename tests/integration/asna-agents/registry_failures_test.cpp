@@ -286,6 +286,32 @@ TEST_CASE("ASNA-kill of one of several agents on a connection: the registry ampu
   CHECK_THAT(s.eval(std::string("ASNA-become-sensor ") + kAt + " crowd door-is-open F"), Catch::StartsWith("agent"));
 }
 
+TEST_CASE("A failing -init unregisters its agent, so the mended command can be run again") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " mend]");
+  const std::string skill = std::string("ASNA-become-skill ") + kAt + " mend open-door {{door-is-open F}} {{door-is-open T}}";
+  // The message goes on with the script's errorInfo.
+  CHECK_THAT(s.error(skill + " -init {error {no such door}}"),
+             Catch::StartsWith("agent2's -init script failed, so it was unregistered: no such door\n"));
+  CHECK(s.eval("lindex $errorCode 1") == "INIT");
+  CHECK(s.eval("ASNA-agents") == "agent1");
+  // Gone from the registry at once (it shares the connection, so it unregistered).
+  s.wait_for("[llength [ASNA-send $u ASNR-list-agents]] == 1");
+  CHECK_THAT(s.eval("ASNA-history agent2"), Catch::Contains("sent agent2 ASNR-unregister}"));
+  // The same command, mended, registers the skill (it used to be "already registered").
+  CHECK(s.eval(skill + " -init {set ::door front}") == "agent3");
+  CHECK(s.eval("interp eval agent3 {set ::door}") == "front");
+  CHECK(s.eval("llength [ASNA-send $u ASNR-list-agents]") == "2");
+  // The last agent of a connection: the connection closes, and the registry amputates it.
+  TclSession alone;
+  CHECK_THAT(alone.error(std::string("ASNA-become-sensor ") + kAt + " mend2 door-is-open F -init {error x}"),
+             Catch::Contains("-init script failed, so it was unregistered: x\n"));
+  CHECK(alone.eval("ASNA-agents") == "");
+  CHECK_THAT(alone.eval(std::string("ASNA-become-sensor ") + kAt + " mend2 door-is-open F"), Catch::StartsWith("agent"));
+}
+
 TEST_CASE("A skill whose body kills its own agent: the body ends there, and nothing failed") {
   Daemons d;
   EnvVar daemon("ASN_DAEMON", d.address().c_str());

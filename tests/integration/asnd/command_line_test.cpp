@@ -9,6 +9,23 @@
 
 using namespace asnd_test;
 
+namespace {
+
+// The pid a daemonized asnd wrote in its pid file.
+pid_t pid_in(const std::string& pidfile) {
+  long pid = 0;
+  std::ifstream(pidfile) >> pid;
+  REQUIRE(pid > 0);
+  return static_cast<pid_t>(pid);
+}
+
+void stop(pid_t pid) {
+  kill(pid, SIGTERM);
+  CHECK(eventually([&] { return !process_exists(pid); }));
+}
+
+}  // namespace
+
 TEST_CASE("--help and --version") {
   Outcome help = run({bin("asnd"), "--help"});
   CHECK(help.status == 0);
@@ -87,13 +104,10 @@ TEST_CASE("without --foreground asnd returns once the daemon listens, and the pi
   std::string address = o.out.substr(0, o.out.find('\n'));
   // Connecting at once works: the parent waited for the daemon.
   CHECK(ask(address, "ASND-ping").payload == "pong");
-  long pid = 0;
-  std::ifstream(pidfile) >> pid;
-  REQUIRE(pid > 0);
+  const pid_t pid = pid_in(pidfile);
   CHECK(dir.read("asnd.log").find("asnd[" + std::to_string(pid) + "] info: asnd ") != std::string::npos);
-  kill(static_cast<pid_t>(pid), SIGTERM);
+  stop(pid);
   CHECK(eventually([&] { return !std::filesystem::exists(pidfile); }));
-  CHECK(eventually([&] { return !process_exists(static_cast<pid_t>(pid)); }));
   CHECK(dir.read("asnd.log").find("info: stopped") != std::string::npos);
 }
 
@@ -104,10 +118,7 @@ TEST_CASE("an asnd that stops leaves a pid file another asnd has written since")
     Outcome o = run({bin("asnd"), "--listen", "127.0.0.1:0", "--pidfile", pidfile, "--log", dir.path + "/asnd.log"});
     INFO(o.err);
     REQUIRE(o.status == 0);
-    long pid = 0;
-    std::ifstream(pidfile) >> pid;
-    REQUIRE(pid > 0);
-    return static_cast<pid_t>(pid);
+    return pid_in(pidfile);
   };
   pid_t first = start();
   pid_t second = start();
@@ -150,11 +161,7 @@ TEST_CASE("a log file that takes no line is reported once on stderr, and the dae
   std::string address = o.out.substr(0, o.out.find('\n'));
   CHECK(o.out == address + "\n");
   CHECK(ask(address, "ASND-ping").payload == "pong");
-  long pid = 0;
-  std::ifstream(pidfile) >> pid;
-  REQUIRE(pid > 0);
-  kill(static_cast<pid_t>(pid), SIGTERM);
-  CHECK(eventually([&] { return !process_exists(static_cast<pid_t>(pid)); }));
+  stop(pid_in(pidfile));
 }
 
 TEST_CASE("in the foreground, a log file that takes no line is reported once on the stderr asnd started with") {
@@ -182,11 +189,7 @@ TEST_CASE("a registry executable that is not there is warned of at start-up, and
                      ": no such file; starting a registry on this machine fails until it is there (--asnr)\n");
   std::string address = o.out.substr(0, o.out.find('\n'));
   CHECK(ask(address, "ASND-ping").payload == "pong");
-  long pid = 0;
-  std::ifstream(pidfile) >> pid;
-  REQUIRE(pid > 0);
-  kill(static_cast<pid_t>(pid), SIGTERM);
-  CHECK(eventually([&] { return !process_exists(static_cast<pid_t>(pid)); }));
+  stop(pid_in(pidfile));
   // A folder is no program either; in the foreground the warning is a log line.
   Process p({bin("asnd"), "--foreground", "--listen", "127.0.0.1:0", "--asnr", dir.path}, {}, dir.path + "/stderr");
   REQUIRE(p.read_line(address));

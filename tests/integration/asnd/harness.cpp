@@ -190,7 +190,7 @@ Outcome run(const std::vector<std::string>& argv, const std::map<std::string, st
   return r;
 }
 
-appcom::Frame ask(const std::string& address, const std::string& request) {
+std::unique_ptr<appcom::Connection> connect_to(const std::string& address) {
   appcom::Endpoint ep;
   std::string err;
   REQUIRE(appcom::parse_endpoint(address, ep, err));
@@ -198,10 +198,15 @@ appcom::Frame ask(const std::string& address, const std::string& request) {
   auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec, &err);
   INFO(err);
   REQUIRE(c);
+  return c;
+}
+
+appcom::Frame ask(const std::string& address, const std::string& request) {
+  auto c = connect_to(address);
   appcom::Frame req, reply;
   req.flags = appcom::kString;
   req.payload = request;
-  ec = c->request(req, reply, 60s);
+  std::error_code ec = c->request(req, reply, 60s);
   INFO(request << ": " << c->describe(ec));
   REQUIRE(!ec);
   return reply;
@@ -209,13 +214,7 @@ appcom::Frame ask(const std::string& address, const std::string& request) {
 
 std::unique_ptr<appcom::Connection> send_request(const std::string& address, const std::string& request,
                                                  std::uint32_t* seq) {
-  appcom::Endpoint ep;
-  std::string err;
-  REQUIRE(appcom::parse_endpoint(address, ep, err));
-  std::error_code ec;
-  auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec, &err);
-  INFO(err);
-  REQUIRE(c);
+  auto c = connect_to(address);
   appcom::Frame f;
   f.flags = appcom::kString | appcom::kReplyExpected;
   f.seq = c->next_seq();

@@ -56,6 +56,8 @@ struct Outcome {
 // Runs a program to its end, collecting stdout and stderr.
 Outcome run(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env = {});
 
+// A fresh connection to address; fails the test if there is none.
+std::unique_ptr<appcom::Connection> connect_to(const std::string& address);
 // One request on a fresh connection; fails the test if no reply comes.
 appcom::Frame ask(const std::string& address, const std::string& request);
 // One request on a fresh connection, sent and not waited for: the

@@ -580,12 +580,7 @@ TEST_CASE("a registry with no agent left stops when its asnd is gone, its logs k
 
 TEST_CASE("a flood of requests is answered in full and logged a few lines a second, with the count") {
   Asnd d;
-  appcom::Endpoint ep;
-  std::string why;
-  REQUIRE(appcom::parse_endpoint(d.address, ep, why));
-  std::error_code ec;
-  auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
-  REQUIRE(c);
+  auto c = connect_to(d.address);
   const int asked = 600;
   int answered = 0;
   const auto start = std::chrono::steady_clock::now();

@@ -19,9 +19,9 @@ void Registry::step() {
   send_ticks(r.step);
 }
 
-void Registry::expect(Agent& a, std::uint32_t seq, bool step_message, bool execute) {
+void Registry::expect(Agent& a, std::uint32_t seq, bool step_message, bool execute, bool tick) {
   if (seq == 0) return;
-  a.waiting.push_back({seq, Clock::now(), execute});
+  a.waiting.push_back({seq, Clock::now(), execute, tick});
   if (step_message) step_waiting_.insert({a.id, seq});
 }
 
@@ -37,11 +37,17 @@ void Registry::send_execute(const std::string& skill, std::uint64_t step) {
   expect(*a, outbox_->send(*a, "ASNA-execute " + std::to_string(step), true), true, true);
 }
 
+// A subscriber still busy with an earlier tick is not sent this one: it is told the step
+// reached when it has answered, so one that is slower than the steps owes one tick, not a
+// queue that grows with every step (in lockstep the next step waits for the answer anyway).
 void Registry::send_ticks(std::uint64_t step) {
   if (!outbox_) return;
   const std::string tick = "ASNA-tick " + std::to_string(step);
   for (auto& [id, a] : agents_) {
-    if (a.ticks) expect(a, outbox_->send(a, tick, true), true);
+    if (!a.ticks) continue;
+    auto owed = [](const Agent::Waiting& w) { return w.tick; };
+    if (std::any_of(a.waiting.begin(), a.waiting.end(), owed)) continue;
+    expect(a, outbox_->send(a, tick, true), true, false, true);
   }
 }
 

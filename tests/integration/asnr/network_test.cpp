@@ -309,6 +309,31 @@ TEST_CASE("a rate raised while spreading counts from the last step at once") {
   REQUIRE(c.request(1, "ASNR-stop-spreading").ok);
 }
 
+TEST_CASE("a tick subscriber slower than the steps owes one tick, not one per step") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-set logging off").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-timeout 3600").ok);  // its tick is not dropped as a miss
+  REQUIRE(c.request(2, "ASNR-register-skill s {{a T}} {{b T}}").ok);
+  REQUIRE(c.request(3, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(3, "ASNR-subscribe-ticks").ok);
+  c.mute(3);  // a frame loop busy with its first tick: it answers none
+  REQUIRE(c.request(1, "ASNR-start-spreading").ok);
+  int step = 0;
+  for (int i = 0; i < 600 && step < 500; ++i) {
+    step = std::stoi(c.request(1, "ASNR-get step").text);
+    if (step < 500) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  REQUIRE(step >= 500);
+  // The stop's answer comes after every tick sent before it, on the same connection.
+  REQUIRE(c.request(1, "ASNR-stop-spreading").ok);
+  int ticks = 0;
+  for (const auto& m : c.received())
+    if (m.tag == 3 && m.payload.rfind("ASNA-tick ", 0) == 0) ++ticks;
+  CHECK(ticks == 1);
+}
+
 TEST_CASE("a ping-interval shortened after a long one counts from the last check at once") {
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);

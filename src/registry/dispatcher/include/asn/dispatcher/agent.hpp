@@ -43,6 +43,7 @@ struct Agent {
     std::uint32_t seq;
     Clock::time_point sent;
     bool execute = false;  // an ASNA-execute: its skill executes until this is answered well
+    bool tick = false;     // an ASNA-tick: no other is sent until this one is answered
   };
   std::vector<Waiting> waiting;
 

@@ -161,7 +161,7 @@ class Registry {
   Tcl_Interp* role_interp(Role r);
   void send_execute(const std::string& skill, std::uint64_t step);
   void send_ticks(std::uint64_t step);
-  void expect(Agent& a, std::uint32_t seq, bool step_message, bool execute = false);
+  void expect(Agent& a, std::uint32_t seq, bool step_message, bool execute = false, bool tick = false);
   // A skill's ASNA-execute was answered with an error, or not in time: that
   // execution is over, as if the skill had reported completion.
   void execution_failed(Agent& a, const std::string& why);

@@ -39,8 +39,9 @@ Status check_param(std::string_view name, double v) {
     if (!(v > 0 && v <= 1))
       return Status::fail("theta-decay must be in (0, 1], not " + format_number(v));
   } else if (name == "max-invocations") {
-    if (!(v >= 1) || v != std::floor(v) || v > 1e9)
-      return Status::fail("max-invocations must be an integer >= 1, not " + format_number(v));
+    if (!(v >= 1) || v != std::floor(v) || v > 2147483647)
+      return Status::fail("max-invocations must be an integer >= 1 and at most 2147483647, not " +
+                          format_number(v));
   } else {
     return Status::fail("unknown parameter \"" + n + "\"");
   }

@@ -84,6 +84,12 @@ TEST_CASE("parameters: set and get by name, with validation") {
   CHECK_FALSE(net.set("max-invocations", "0").ok());
   REQUIRE(net.register_skill({"a", {}, {{"q", "T"}}, {}, {}}).ok());
   CHECK(net.skill("a")->max_invocations == 2);
+  // The default takes every count a skill's own -max-invocations takes, and says where it stops.
+  CHECK(net.set("max-invocations", "2147483647").ok());
+  REQUIRE(net.register_skill({"b", {}, {{"q", "T"}}, {}, {}}).ok());
+  CHECK(net.skill("b")->max_invocations == 2147483647);
+  auto big = net.set("max-invocations", "2147483648");
+  CHECK(big.error.find("at most 2147483647") != std::string::npos);
   asn::net::Params p;
   p.theta_decay = 2;
   CHECK_FALSE(net.set_params(p).ok());

@@ -464,8 +464,9 @@ void Server::run(const volatile bool& stop_requested, volatile bool* hangup) {
     // 2. one step, if spreading is on and it is due
     now = Clock::now();
     if (registry_.wants_step() && now >= next_step()) {
+      const Clock::time_point due = next_step();
       registry_.step();
-      last_step_ = now;
+      last_step_ = step_taken(due, now, registry_.tunables().rate);
       answer_deferred(false);
     }
     if (!registry_.spreading()) answer_deferred(true);

@@ -133,4 +133,13 @@ bool get_tunable(const Tunables& t, std::string_view name, std::string& out) {
   return true;
 }
 
+std::chrono::steady_clock::time_point step_taken(std::chrono::steady_clock::time_point due,
+                                                 std::chrono::steady_clock::time_point now,
+                                                 double rate) {
+  if (rate <= 0) return now;
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(1.0 / rate));
+  return now < due + period ? due : now;
+}
+
 }  // namespace asn::reg

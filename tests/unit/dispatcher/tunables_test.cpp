@@ -64,3 +64,17 @@ TEST_CASE("threads: the machine's cores by default, 1 to 64, refused otherwise")
     CHECK(t.threads == 2);
   }
 }
+
+TEST_CASE("a paced step taken late keeps the schedule, one a period late or more starts it again") {
+  using namespace std::chrono;
+  const steady_clock::time_point t0{};
+  const auto period = duration_cast<steady_clock::duration>(duration<double>(1.0 / 50));  // 20 ms
+  // Woken 3 ms late: the next step is due a period after this one's due time, not after now.
+  CHECK(step_taken(t0 + period, t0 + period + milliseconds(3), 50) == t0 + period);
+  CHECK(step_taken(t0 + period, t0 + period, 50) == t0 + period);
+  // Two periods behind (or spreading started long after the last step): from now, no burst.
+  CHECK(step_taken(t0 + period, t0 + 3 * period, 50) == t0 + 3 * period);
+  CHECK(step_taken(t0 + period, t0 + 2 * period, 50) == t0 + 2 * period);
+  // As fast as possible: from now.
+  CHECK(step_taken(t0, t0 + milliseconds(5), 0) == t0 + milliseconds(5));
+}

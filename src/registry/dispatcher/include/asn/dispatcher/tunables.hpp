@@ -3,6 +3,7 @@
 // ASNR-get reach them by name; docs/asnr.md lists names and defaults.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -37,5 +38,13 @@ bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std
 bool get_tunable(const Tunables& t, std::string_view name, std::string& out);
 // Every tunable's name, for error messages and ASNR-show-network.
 const char* const* tunable_names();
+
+// The time a paced step due at `due` and taken at `now` counts as taken, for the next one's due
+// time at `rate`: a step less than one period late keeps the schedule (waking up late does not
+// slow the rate down), a later one (spreading just started, or the registry fell behind) starts
+// it again from `now`, with no burst of steps to catch up. At rate 0 it is `now`.
+std::chrono::steady_clock::time_point step_taken(std::chrono::steady_clock::time_point due,
+                                                 std::chrono::steady_clock::time_point now,
+                                                 double rate);
 
 }  // namespace asn::reg

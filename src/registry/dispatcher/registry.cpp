@@ -129,9 +129,11 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
     if (!kept.empty() && plog_) plog_->info(kept);
   }
   text_file_ = open_log_file(log_base_ + ".log", text_buf_);
-  jsonl_file_ = open_log_file(log_base_ + ".jsonl", jsonl_buf_);
+  jsonl_file_ = text_file_ ? open_log_file(log_base_ + ".jsonl", jsonl_buf_) : nullptr;
   if (!text_file_ || !jsonl_file_) {
-    err = "cannot open " + log_base_ + (text_file_ ? ".jsonl" : ".log") + " for writing";
+    // Why it failed (a folder it may not write in, a folder in the file's place) is the user's
+    // first question.
+    err = "cannot open " + log_base_ + (text_file_ ? ".jsonl" : ".log") + " for writing: " + std::strerror(errno);
     return false;
   }
   text_ = std::make_unique<asn::logs::TextLog>(text_file_);

@@ -420,6 +420,16 @@ TEST_CASE("two asnd sharing one log folder: the second one's asker is told why i
   CHECK(error_of(a.address, "ASND-registry-failed dude").find("asnd: wrong # args") == 0);
 }
 
+TEST_CASE("a registry that cannot open its log tells the asker the path and why") {
+  Asnd d;
+  // A folder where the text log should be: even root cannot open it as a file.
+  std::filesystem::create_directories(d.logs + "/dude.log");
+  std::string msg = error_of(d.address, "ASND-registry-info dude");
+  CHECK(msg.find("asnd: registry dude did not call back before its process ended (spawned: ") == 0);
+  CHECK(msg.find("; exit status 1): cannot open " + d.logs + "/dude.log for writing: Is a directory") !=
+        std::string::npos);
+}
+
 TEST_CASE("the registries asnd starts are bounded by --max-registries, and one that ends makes room") {
   Asnd d({"--max-registries", "2"});
   auto a = locate(d.address, "dude-a");

@@ -437,6 +437,16 @@ TEST_CASE("a script whose logs cannot be written says so, once a log, and exits 
   CHECK(std::count(err.begin(), err.end(), '\n') == 2);
 }
 
+TEST_CASE("a script whose log cannot be opened says which and why, and writes no other log") {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "logs/run.log");  // a folder in the text log's place
+  std::string script = dir.file("run.tcl", "ASNR-register-sensor a T\n");
+  std::string err;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 1);
+  CHECK(err == "asnr: cannot open " + (dir / "logs/run.log") + " for writing: Is a directory\n");
+  CHECK_FALSE(std::filesystem::exists(dir / "logs/run.jsonl"));
+}
+
 TEST_CASE("a script declares a sensor once; a second declaration is refused with the update to use") {
   TempDir dir;
   std::string script = dir.file("twice.tcl",

@@ -2,6 +2,7 @@
 #include "asn/dispatcher/pv_list.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/file.h>
 #include <tcl.h>
 #include <unistd.h>
@@ -87,6 +88,18 @@ bool holds_something(const std::string& path) {
   return std::filesystem::file_size(path, ec) > 0 && !ec;
 }
 
+// A log whose registry was killed between two writes of one turn (a turn
+// that logs more than the 64 KiB buffer) ends in the middle of a line.
+bool ends_mid_line(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat st {};
+  char last = '\n';
+  if (fstat(fd, &st) == 0 && st.st_size > 0 && ::pread(fd, &last, 1, st.st_size - 1) != 1) last = '\n';
+  ::close(fd);
+  return last != '\n';
+}
+
 }  // namespace
 
 std::string Registry::keep_earlier_logs() {
@@ -96,14 +109,19 @@ std::string Registry::keep_earlier_logs() {
   for (unsigned n = 1; n < 100000; ++n) {
     const std::string suffix = "." + std::to_string(n);
     if (std::filesystem::exists(log + suffix, ec) || std::filesystem::exists(jsonl + suffix, ec)) continue;
-    std::string kept;
+    std::string kept, cut;
     for (const std::string& path : {log, jsonl}) {
       if (!std::filesystem::exists(path, ec)) continue;
       std::filesystem::rename(path, path + suffix, ec);
       if (ec) return "cannot keep the earlier run's log " + path + " (" + ec.message() + "): it is overwritten";
       kept += (kept.empty() ? "" : " and ") + path + suffix;
+      if (ends_mid_line(path + suffix)) cut += (cut.empty() ? "" : " and ") + path + suffix;
     }
-    return "an earlier run of registry " + name_ + " left its logs here: kept as " + kept;
+    if (!cut.empty()) {
+      cut = "; the last line of " + cut + " is cut short: that registry was stopped while writing it (asn-log "
+            "reports the line as a truncated record)";
+    }
+    return "an earlier run of registry " + name_ + " left its logs here: kept as " + kept + cut;
   }
   return "an earlier run of registry " + name_ + " left its logs here, and " + log + ".1 to .99999 are taken: "
          "they are overwritten";

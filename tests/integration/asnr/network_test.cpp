@@ -552,6 +552,41 @@ TEST_CASE("an ASNA-execute answered with an error, or not in time, ends that exe
   CHECK(c.request(1, "ASNR-show-agent s").text.find("disabled") != std::string::npos);
 }
 
+namespace {
+
+// The process log of a registry started where an earlier one left these logs.
+std::string plog_after(const std::string& text_log, const std::string& trace, TempDir& dir) {
+  std::filesystem::create_directories(dir / "logs");
+  dir.file("logs/dude.log", text_log);
+  dir.file("logs/dude.jsonl", trace);
+  {
+    ChildProcess proc({asnr_bin(), "--name", "dude", "--listen", "127.0.0.1:0", "--log-dir", dir / "logs", "--log",
+                       dir / "asnr.log"});
+    proc.wait_for_port();
+  }
+  return dir.slurp("asnr.log");
+}
+
+}  // namespace
+
+TEST_CASE("logs an earlier registry left in the middle of a line are kept as they are, and the next one says so") {
+  // As a registry killed between two writes of one turn (a step longer than its 64 KiB buffer) leaves them.
+  const std::string text_log = "**** Time Step [1]:\nsending [20.000000] activation to sk";
+  const std::string trace = "{\"type\":\"command\",\"step\":0,\"command\":\"ASNR-spread-for 1\"}\n{\"type\":\"step\",\"st";
+  TempDir dir;
+  const std::string plog = plog_after(text_log, trace, dir);
+  const std::string log1 = dir / "logs/dude.log.1", jsonl1 = dir / "logs/dude.jsonl.1";
+  CHECK_THAT(plog, Catch::Contains("left its logs here: kept as " + log1 + " and " + jsonl1 + "; the last line of " + log1 +
+                                   " and " + jsonl1 + " is cut short: that registry was stopped while writing it"));
+  CHECK(dir.slurp("logs/dude.log.1") == text_log);
+  CHECK(dir.slurp("logs/dude.jsonl.1") == trace);
+  // Whole logs are only kept.
+  TempDir whole;
+  const std::string said = plog_after(text_log + "\n", trace.substr(0, trace.find('\n') + 1), whole);
+  CHECK_THAT(said, Catch::Contains("kept as " + (whole / "logs/dude.log.1") + " and " + (whole / "logs/dude.jsonl.1")));
+  CHECK(said.find("cut short") == std::string::npos);
+}
+
 TEST_CASE("a second registry of one name in one log folder refuses to start, and leaves the first one's logs alone") {
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);

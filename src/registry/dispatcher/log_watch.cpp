@@ -1,27 +1,30 @@
 #include "asn/dispatcher/log_watch.hpp"
 
 #include <sys/stat.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cstring>
+
+#include "asn/dispatcher/registry.hpp"
 
 namespace asn::reg {
 
+std::FILE* LogWatch::file_of(const Watched& w) { return w.jsonl ? w.reg->jsonl_file() : w.reg->text_file(); }
+
 void LogWatch::identify(Watched& w) {
   struct stat st {};
-  if (fstat(fileno(w.file), &st) == 0) {
+  if (std::FILE* f = file_of(w); f && fstat(fileno(f), &st) == 0) {
     w.dev = st.st_dev;
     w.ino = st.st_ino;
   }
 }
 
-void LogWatch::add(std::string path, std::FILE* file, Reopen reopen) {
-  if (!file) return;
+void LogWatch::add(std::string path, Registry& reg, bool jsonl, bool reopen) {
   Watched w;
   w.path = std::move(path);
-  w.file = file;
-  w.reopen = std::move(reopen);
+  w.reg = &reg;
+  w.jsonl = jsonl;
+  w.reopen = reopen;
+  if (!file_of(w)) return;
   identify(w);
   files_.push_back(std::move(w));
 }
@@ -30,25 +33,31 @@ std::vector<LogWatch::Finding> LogWatch::check(std::uint64_t step) {
   std::vector<Finding> out;
   const std::string from = "from step " + std::to_string(step) + " on";
   for (Watched& w : files_) {
-    errno = 0;
-    if (!w.write_failed && (std::fflush(w.file) != 0 || std::ferror(w.file))) {
+    w.reg->flush_logs();
+    const Registry::WriteFault fault = w.reg->write_fault(w.jsonl);
+    if (fault.failed && !w.write_failed) {
       w.write_failed = true;
-      // A line written earlier failed and nothing is pending now: one empty
-      // line straight to the descriptor (the log already has a hole) finds out why.
-      if (errno == 0 && ::write(fileno(w.file), "\n", 1) == 1) errno = EIO;
-      out.push_back({true, "cannot write the log " + w.path + ": " + std::strerror(errno ? errno : EIO) + "; " +
-                    from + " what it should hold is lost (the registry keeps spreading)"});
+      out.push_back({true, "cannot write the log " + w.path + ": " + std::strerror(fault.err) +
+                    "; what it should hold is lost from the end of step " + std::to_string(fault.whole) +
+                    " on (the registry keeps spreading, and goes on with the log once there is room)"});
     }
     struct stat st {};
     if (stat(w.path.c_str(), &st) == 0 && st.st_dev == w.dev && st.st_ino == w.ino) {
       w.seen = step;
+      // Room again (a file removed beside it, a bigger quota): the log goes on, cut after its last
+      // whole line, so that every line of it reads.
+      if (w.write_failed && w.reg->resume_log(w.jsonl)) {
+        w.write_failed = false;
+        out.push_back({false, "the log " + w.path + " takes writes again: what it should hold after step " +
+                      std::to_string(fault.whole) + " is lost; it goes on at step " + std::to_string(step) +
+                      ", beginning with the network as it is now"});
+      }
       continue;
     }
     // Removed (or replaced by another file): a user who clears the log
     // directory between runs wants the next run's log, so open it again.
     std::string why;
-    if (std::FILE* f = w.reopen ? w.reopen(why) : nullptr) {
-      w.file = f;
+    if (w.reopen && w.reg->reopen_log(w.jsonl, why)) {
       w.write_failed = false;
       w.removed = false;
       identify(w);

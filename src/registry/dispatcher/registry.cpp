@@ -2,7 +2,9 @@
 #include "asn/dispatcher/pv_list.hpp"
 
 #include <fcntl.h>
+#include <stdio_ext.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <sys/file.h>
 #include <tcl.h>
 #include <unistd.h>
@@ -39,6 +41,9 @@ Registry::Registry(std::string name, Outbox* outbox, appcom::Log* plog)
 Registry::~Registry() {
   set_logging(Logging::off);
   Tcl_DeleteInterp(master_);
+  // A log that failed ends with its last whole line.
+  if (text_fault_.failed) cut_failed_log(false);
+  if (jsonl_fault_.failed) cut_failed_log(true);
   if (text_file_) std::fclose(text_file_);
   if (jsonl_file_) std::fclose(jsonl_file_);
 }
@@ -146,6 +151,7 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
     const std::string kept = keep_earlier_logs();
     if (!kept.empty() && plog_) plog_->info(kept);
   }
+  text_fault_ = jsonl_fault_ = WriteFault{};
   text_file_ = open_log_file(log_base_ + ".log", text_buf_);
   jsonl_file_ = text_file_ ? open_log_file(log_base_ + ".jsonl", jsonl_buf_) : nullptr;
   if (!text_file_ || !jsonl_file_) {
@@ -212,6 +218,7 @@ std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
     text_ = std::make_unique<asn::logs::TextLog>(text_file_);
     text_->flush_each_line(false);
   }
+  (jsonl ? jsonl_fault_ : text_fault_) = WriteFault{};
   begin_anew(jsonl, header);
   set_flow_limit(tunables_.log_flow_limit);
   set_logging(was);
@@ -220,8 +227,91 @@ std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
 }
 
 void Registry::flush_logs() {
-  if (text_file_) std::fflush(text_file_);
-  if (jsonl_file_) std::fflush(jsonl_file_);
+  errno = 0;
+  // What a failed log's buffer holds would follow its cut line: dropped.
+  for (bool jsonl : {false, true}) {
+    std::FILE* f = jsonl ? jsonl_file_ : text_file_;
+    if (f && (jsonl ? jsonl_fault_ : text_fault_).failed) __fpurge(f);
+    else if (f) std::fflush(f);
+  }
+  watch_writes();
+}
+
+void Registry::watch_writes() {
+  for (bool jsonl : {false, true}) {
+    std::FILE* f = jsonl ? jsonl_file_ : text_file_;
+    WriteFault& w = jsonl ? jsonl_fault_ : text_fault_;
+    if (!f || w.failed) continue;
+    if (!std::ferror(f)) {
+      w.whole = net_.steps();
+      continue;
+    }
+    w.failed = true;
+    struct stat st {};
+    w.size = fstat(fileno(f), &st) == 0 ? st.st_size : 0;
+    // A write that failed earlier (a full buffer's) may have left no errno: one byte past what
+    // the file holds (cut off again later) finds out why.
+    w.err = errno;
+    if (w.err == 0 && ::write(fileno(f), "\n", 1) != 1) w.err = errno;
+    if (w.err == 0) w.err = EIO;
+  }
+}
+
+namespace {
+
+// Where the last whole line of the file at path ends, at or before `size`
+// (0 if it holds none); -1 if it cannot be read.
+off_t last_line_end(const std::string& path, off_t size) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return -1;
+  char buf[4096];
+  off_t end = size, found = 0;
+  while (end > 0 && found == 0) {
+    const off_t from = end > static_cast<off_t>(sizeof buf) ? end - static_cast<off_t>(sizeof buf) : 0;
+    const ssize_t n = ::pread(fd, buf, static_cast<std::size_t>(end - from), from);
+    if (n <= 0) break;
+    for (ssize_t i = n; i-- > 0 && found == 0;) {
+      if (buf[i] == '\n') found = from + i + 1;
+    }
+    end = from;
+  }
+  ::close(fd);
+  return found;
+}
+
+}  // namespace
+
+bool Registry::cut_failed_log(bool jsonl) {
+  std::FILE* f = jsonl ? jsonl_file_ : text_file_;
+  WriteFault& w = jsonl ? jsonl_fault_ : text_fault_;
+  const off_t keep = last_line_end(log_base_ + (jsonl ? ".jsonl" : ".log"), w.size);
+  __fpurge(f);
+  if (keep < 0 || ::ftruncate(fileno(f), keep) != 0 || fseeko(f, keep, SEEK_SET) != 0) return false;
+  w.size = keep;
+  return true;
+}
+
+bool Registry::resume_log(bool jsonl) {
+  std::FILE* f = jsonl ? jsonl_file_ : text_file_;
+  WriteFault& w = jsonl ? jsonl_fault_ : text_fault_;
+  // Not while its disk is still full (each try would write the network again).
+  struct statvfs disk {};
+  if (!f || !w.failed || (fstatvfs(fileno(f), &disk) == 0 && disk.f_bavail == 0)) return false;
+  if (!cut_failed_log(jsonl)) return false;
+  std::clearerr(f);
+  const bool attached = jsonl ? attached_ != Logging::off : attached_ == Logging::all;
+  if (attached) {
+    begin_anew(jsonl, "the log could not be written after step " + std::to_string(w.whole) + " (" +
+                          std::strerror(w.err) + "); it goes on at step " + std::to_string(net_.steps()) +
+                          " with the network as it is now");
+  }
+  if (std::fflush(f) != 0 || std::ferror(f)) {
+    cut_failed_log(jsonl);  // still full: as it was
+    return false;
+  }
+  w = WriteFault{};
+  w.whole = net_.steps();
+  return true;
 }
 
 void Registry::set_logging(Logging l) {

@@ -2,6 +2,7 @@
 // itself: the step with its execute and tick messages, and the checks for
 // disabled and dead agents.
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 
 #include "asn/dispatcher/registry.hpp"
@@ -14,9 +15,12 @@ bool Registry::wants_step() const {
 }
 
 void Registry::step() {
+  errno = 0;
   asn::net::StepResult r = net_.step();
   if (!r.selected.empty()) send_execute(r.selected, r.step);
   send_ticks(r.step);
+  // A script's logs take each line as it comes: a failed write is seen at the step it cut.
+  if (script_mode()) watch_writes();
 }
 
 void Registry::expect(Agent& a, std::uint32_t seq, bool step_message, bool execute, bool tick) {

@@ -39,6 +39,9 @@ void Registry::begin_run() {
   text_.reset();
   jsonl_.reset();
   jsonl_sink_.reset();
+  // A log that failed is kept ending with its last whole line.
+  if (text_fault_.failed) cut_failed_log(false);
+  if (jsonl_fault_.failed) cut_failed_log(true);
   if (text_file_) std::fclose(text_file_);
   if (jsonl_file_) std::fclose(jsonl_file_);
   text_file_ = jsonl_file_ = nullptr;

@@ -57,11 +57,12 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     std::fprintf(err, "asnr: %s\n", why.c_str());
     return 1;
   }
-  // Logs that cannot be written (a full disk) are reported once each, and fail the run.
+  // Logs that cannot be written (a full disk) are reported once each, and fail the run; one that
+  // takes writes again goes on (and the run still fails: a part of it is missing).
   LogWatch watch;
   const std::vector<std::string> paths = reg.log_paths();
-  watch.add(paths[0], reg.text_file(), nullptr);
-  watch.add(paths[1], reg.jsonl_file(), nullptr);
+  watch.add(paths[0], reg, false, false);
+  watch.add(paths[1], reg, true, false);
   bool logs_lost = false;
   // After a command that stepped, and every 256 others: a check flushes and stats both files,
   // too dear for each of a script's thousands of registrations.
@@ -70,7 +71,6 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     checked_at_step = reg.steps();
     unchecked = 0;
     for (const LogWatch::Finding& f : watch.check(reg.steps())) {
-      if (!f.fault) continue;
       std::fprintf(err, "asnr: %s\n", f.text.c_str());
       logs_lost = true;
     }

@@ -51,8 +51,8 @@ void Server::watch_logs() {
   watched_run_ = registry_.run();
   const std::vector<std::string> paths = registry_.log_paths();  // .log, then .jsonl
   if (paths.empty()) return;
-  log_watch_.add(paths[0], registry_.text_file(), [this](std::string& why) { return registry_.reopen_log(false, why); });
-  log_watch_.add(paths[1], registry_.jsonl_file(), [this](std::string& why) { return registry_.reopen_log(true, why); });
+  log_watch_.add(paths[0], registry_, false, true);
+  log_watch_.add(paths[1], registry_, true, true);
 }
 
 std::string Server::info() const {

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/process.hpp"
+#include "support/small_disk.hpp"
 #include "temp_dir.hpp"
 #include "thesis_runs.hpp"
 
@@ -445,6 +446,36 @@ TEST_CASE("a script whose log cannot be opened says which and why, and writes no
   CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 1);
   CHECK(err == "asnr: cannot open " + (dir / "logs/run.log") + " for writing: Is a directory\n");
   CHECK_FALSE(std::filesystem::exists(dir / "logs/run.jsonl"));
+}
+
+TEST_CASE("a script whose disk fills says once a log after which step it is lost, and every line stays whole") {
+  TempDir dir;
+  asn::test::SmallDisk disk(dir.path, "128k");
+  if (!disk.mounted) {
+    WARN("only root can mount the small disk this test fills: nothing checked");
+    return;
+  }
+  std::string script = dir.file("fills.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-goal b T\n"
+                                "ASNR-register-skill s {{a T}} {{b T}}\n"
+                                "ASNR-spread-for 1000\n");
+  std::string err, out;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", disk.path.string()}, &err, &out) == 1);
+  CHECK(out == "1000\n");  // the run itself went through
+  CHECK(std::count(err.begin(), err.end(), '\n') == 2);
+  const std::string told = "fills.jsonl: No space left on device; what it should hold is lost from the end of step ";
+  REQUIRE(err.find(told) != std::string::npos);
+  const int lost_after = std::stoi(err.substr(err.find(told) + told.size()));
+  // The trace ends with its last whole line, the step it said (or the one after, if that went in whole).
+  const auto steps = step_records(disk / "fills.jsonl");
+  REQUIRE(!steps.empty());
+  CHECK(steps.rbegin()->first >= lost_after);
+  CHECK(steps.rbegin()->first <= lost_after + 1);
+  CHECK(static_cast<int>(steps.size()) == steps.rbegin()->first);
+  std::ifstream in(disk / "fills.log");
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  CHECK(text.back() == '\n');
 }
 
 TEST_CASE("a script declares a sensor once; a second declaration is refused with the update to use") {

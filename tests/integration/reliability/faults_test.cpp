@@ -12,6 +12,7 @@
 
 #include "rel.hpp"
 #include "support/agent_client.hpp"
+#include "support/small_disk.hpp"
 
 using asn::test::AgentClient;
 using asn::test::ChildProcess;
@@ -334,6 +335,64 @@ TEST_CASE("a full disk under the logs: reported once, spreading goes on") {
   std::string log = dir.slurp("asnr.log");
   CHECK(count(log, "dude.log: No space left on device") == 1);
   CHECK(log.find("what it should hold is lost") != std::string::npos);
+}
+
+TEST_CASE("a disk that fills under the logs: told once, every line stays whole, the logs go on once there is room") {
+  rel::TempDir dir;
+  asn::test::SmallDisk disk(dir.path, "256k");
+  if (!disk.mounted) {
+    WARN("only root can mount the small disk this test fills: nothing checked");
+    return;
+  }
+  disk.fill("room", 160 * 1024);  // removed later, to give the room back
+  ChildProcess proc({rel::bin("asnr"), "--name", "dude", "--listen", "127.0.0.1:0", "--log-dir", disk.path.string(),
+                     "--log", dir / "asnr.log"});
+  AgentClient c("127.0.0.1", proc.wait_for_port());
+  build(c);
+  // The registry answers and steps throughout; each log says once that it is failing.
+  REQUIRE(rel::eventually([&] {
+    REQUIRE(c.request(1, "ASNR-spread-for 5").ok);
+    return count(dir.slurp("asnr.log"), "No space left on device") == 2;
+  }));
+  const std::string full = dir.slurp("asnr.log");
+  const std::string told = "dude.jsonl: No space left on device; what it should hold is lost from the end of step ";
+  REQUIRE(full.find(told) != std::string::npos);
+  const std::uint64_t lost_after = std::stoull(full.substr(full.find(told) + told.size()));
+  CHECK(c.request(1, "ASNR-spread-for 20").ok);
+  std::filesystem::remove(disk / "room");
+  REQUIRE(rel::eventually([&] {
+    REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+    return count(dir.slurp("asnr.log"), "takes writes again") == 2;
+  }));
+  const std::uint64_t resumed_at = std::stoull(c.request(1, "ASNR-get step").text);
+  CHECK(c.request(1, "ASNR-spread-for 3").ok);
+  CHECK(count(dir.slurp("asnr.log"), "No space left on device") == 2);
+  // Every line reads: the steps up to the full disk in order, then the network told again, then the steps on.
+  std::ifstream in(disk / "dude.jsonl");
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  REQUIRE_FALSE(text.empty());
+  CHECK(text.back() == '\n');
+  const auto recs = records(text);
+  std::uint64_t expect = 1, reopened = 0;
+  for (const auto& r : recs) {
+    if (r["type"] == "reopened") {
+      ++reopened;
+      CHECK(expect > lost_after);  // every step it said it holds
+      CHECK(r["note"].get<std::string>().find("the log could not be written after step " + std::to_string(lost_after) +
+                                              " (No space left on device)") == 0);
+      expect = r["step"].get<std::uint64_t>() + 1;
+    } else if (r["type"] == "step") {
+      CHECK(r["step"] == expect);
+      ++expect;
+    }
+  }
+  CHECK(reopened == 1);
+  CHECK(expect - 1 == std::stoull(c.request(1, "ASNR-get step").text));
+  CHECK(expect > resumed_at + 3);
+  std::ifstream tin(disk / "dude.log");
+  std::string tlog(std::istreambuf_iterator<char>(tin), {});
+  CHECK(count(tlog, "the log could not be written after step ") == 1);
+  CHECK(tlog.back() == '\n');
 }
 
 TEST_CASE("a registry started by hand under a name asnd already knows stops with the reason, exit status 1") {

@@ -5,6 +5,8 @@
 // agents should be checked, in the order of the thesis' Appendix A.
 #pragma once
 
+#include <sys/types.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -70,8 +72,22 @@ class Registry {
   std::FILE* reopen_log(bool jsonl, std::string& why);
   // Writes out what the logs hold in their buffers (the server calls it
   // before every message it sends and at the end of every turn of its
-  // loop, so nothing waits in a buffer while it sleeps).
+  // loop, so nothing waits in a buffer while it sleeps). A log whose
+  // writes failed takes nothing more until resume_log.
   void flush_logs();
+  // A log whose writes failed (a full disk): why, and the step up to which
+  // it held everything.
+  struct WriteFault {
+    bool failed = false;
+    int err = 0;
+    std::uint64_t whole = 0;  // while not failed: the step up to which every write went through
+    off_t size = 0;           // the file's size when the failure was seen
+  };
+  const WriteFault& write_fault(bool jsonl) const { return jsonl ? jsonl_fault_ : text_fault_; }
+  // Goes on with a log whose writes failed: cuts it after its last whole
+  // line and begins what follows with a note and the network as it is now.
+  // False, the file cut back again, while it still takes no writes.
+  bool resume_log(bool jsonl);
 
   // Where the logs are written: {DIR/NAME.log DIR/NAME.jsonl}, absolute
   // (empty before open_logs).
@@ -210,6 +226,13 @@ class Registry {
   // paths to NAME.log.N / NAME.jsonl.N (N the first number free for both);
   // returns what it did, for the process log ("" if there was nothing).
   std::string keep_earlier_logs();
+
+  // Notes a log's first failed write (flush_logs, and each step of a script).
+  void watch_writes();
+  // Cuts a log whose writes failed after its last whole line, and drops
+  // what its buffer holds: false if it cannot.
+  bool cut_failed_log(bool jsonl);
+  WriteFault text_fault_, jsonl_fault_;
 
   std::string log_base_;  // DIR/NAME, the logs' paths without .log / .jsonl
   std::FILE* text_file_ = nullptr;

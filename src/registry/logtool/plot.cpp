@@ -54,7 +54,7 @@ std::string quote(const std::string& s) {
 
 struct Survey {
   std::vector<std::string> skills;  // registration order
-  std::uint64_t first = 0, last = 0, steps = 0;
+  std::uint64_t first = 0, last = 0, steps = 0, bad_lines = 0;
 };
 
 Survey survey(const std::string& path) {
@@ -75,6 +75,7 @@ Survey survey(const std::string& path) {
     sv.last = s.step;
     for (const auto& l : s.before) add(l.skill);
   }
+  sv.bad_lines = reader.errors();
   return sv;
 }
 
@@ -105,7 +106,15 @@ int cmd_plot(const Words& words) {
   std::string path = resolve_run(args.positional[0]);
 
   Survey sv = survey(path);
-  if (!sv.steps) throw Failure(path + ": no step records: nothing to plot");
+  if (!sv.steps) {
+    // No second pass: the bad lines (a file that is no trace, say) are told now.
+    if (sv.bad_lines) {
+      RunReader reader(path, /*skip_flows=*/true);
+      for (Record rec; reader.next(rec);) {
+      }
+    }
+    throw Failure(path + ": no step records: nothing to plot");
+  }
   std::vector<std::string> skills = sv.skills;
   if (args.has("--skill")) {
     skills.clear();

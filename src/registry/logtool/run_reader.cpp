@@ -35,7 +35,14 @@ RunReader::RunReader(std::string path, bool skip_flows)
 
 void RunReader::complain(std::uint64_t line, std::string_view why) {
   ++errors_;
-  if (!quiet_) std::cerr << "asn-log: " << path_ << ':' << line << ": " << why << '\n';
+  if (quiet_ || errors_ > kListedErrors + 1) return;
+  // A file that is no trace (the text log, a binary) would print a line for each of its lines.
+  if (errors_ > kListedErrors) {
+    std::cerr << "asn-log: " << path_ << ": more than " << kListedErrors
+              << " unreadable lines: the rest are not listed (is it a registry's .jsonl trace?)\n";
+  } else {
+    std::cerr << "asn-log: " << path_ << ':' << line << ": " << why << '\n';
+  }
 }
 
 // nlohmann's messages start with "[json.exception.parse_error.101] parse

@@ -47,7 +47,9 @@ class RunReader {
   const std::string& path() const { return path_; }
   std::uint64_t errors() const { return errors_; }
   // Reports a problem with a record that parsed but does not make sense.
+  // The first kListedErrors are listed, then one line says the rest are not.
   void complain(std::uint64_t line, std::string_view why);
+  static constexpr std::uint64_t kListedErrors = 100;
 
  private:
   std::string path_;

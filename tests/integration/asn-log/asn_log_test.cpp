@@ -515,6 +515,29 @@ TEST_CASE("a malformed or truncated line is reported with its line number, and t
   CHECK(run("asn-log", {"diff", good, cut}).status == 2);
 }
 
+TEST_CASE("a file that is no trace (the text log, say) lists its first 100 bad lines, then one line for the rest") {
+  Scratch dir;
+  std::string text_log = dir.file("dude.log");
+  std::string text;
+  for (int i = 0; i < 250; ++i) text += "skill <walk-to-door> = 11.268104\n";
+  write_file(text_log, text);
+  Outcome r = run("asn-log", {"summary", text_log});
+  CHECK(r.status == 1);
+  auto err = lines(r.err);
+  REQUIRE(err.size() == 101);
+  CHECK(contains(err[99], "asn-log: " + text_log + ":100: malformed JSON"));
+  CHECK(err[100] == "asn-log: " + text_log +
+                        ": more than 100 unreadable lines: the rest are not listed (is it a registry's .jsonl trace?)");
+  CHECK(contains(r.out, "0 steps, 0 selections, 0 commands, 250 unreadable lines"));
+  // plot reads it quietly first to learn the skills; it lists the bad lines all the same.
+  Outcome p = run("asn-log", {"plot", text_log, "-o", dir.file("p.png")});
+  CHECK(p.status == 1);
+  auto perr = lines(p.err);
+  REQUIRE(perr.size() == 102);
+  CHECK(contains(perr[0], "asn-log: " + text_log + ":1: malformed JSON"));
+  CHECK(perr[101] == "asn-log: " + text_log + ": no step records: nothing to plot");
+}
+
 TEST_CASE("usage errors exit 2, --help and --version answer") {
   Outcome none = run("asn-log", {});
   CHECK(none.status == 2);

@@ -206,6 +206,7 @@ int main(int argc, char** argv) {
   for (int s : {SIGCHLD, SIGTERM, SIGINT, SIGHUP}) sigaddset(&handled, s);
   sigprocmask(SIG_BLOCK, &handled, &old);
   signal(SIGPIPE, SIG_IGN);
+  signal(SIGXFSZ, SIG_IGN);  // a log past a file-size limit fails its writes, not asnd
   settings.child_mask = old;
   int sfd = signalfd(-1, &handled, SFD_NONBLOCK | SFD_CLOEXEC);
   if (sfd < 0) {

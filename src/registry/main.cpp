@@ -68,6 +68,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::signal(SIGPIPE, SIG_IGN);
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG, reported as a full disk's is;
+  // by default the signal sent with it would kill the registry.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   // A hangup (a closed terminal, a log rotation's kill -HUP) used to kill the

@@ -9,7 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/process.hpp"
-#include "support/small_disk.hpp"
+#include "support/file_size_limit.hpp"
 #include "temp_dir.hpp"
 #include "thesis_runs.hpp"
 
@@ -450,21 +450,22 @@ TEST_CASE("a script whose log cannot be opened says which and why, and writes no
 
 TEST_CASE("a script whose disk fills says once a log after which step it is lost, and every line stays whole") {
   TempDir dir;
-  asn::test::SmallDisk disk(dir.path, "128k");
-  if (!disk.mounted) {
-    WARN("only root can mount the small disk this test fills: nothing checked");
-    return;
-  }
   std::string script = dir.file("fills.tcl",
                                 "ASNR-register-sensor a T\n"
                                 "ASNR-register-goal b T\n"
                                 "ASNR-register-skill s {{a T}} {{b T}}\n"
                                 "ASNR-spread-for 1000\n");
+  const std::filesystem::path disk = dir.path / "logs";
   std::string err, out;
-  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", disk.path.string()}, &err, &out) == 1);
+  {
+    // Each log is full at 64 KiB (the file-size limit the run inherits fails writes as a full disk does).
+    asn::test::FileSizeLimit full(64 * 1024);
+    CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", disk.string()}, &err, &out) == 1);
+  }
   CHECK(out == "1000\n");  // the run itself went through
   CHECK(std::count(err.begin(), err.end(), '\n') == 2);
-  const std::string told = "fills.jsonl: No space left on device; what it should hold is lost from the end of step ";
+  const std::string told =
+      "fills.jsonl: " + std::string(std::strerror(EFBIG)) + "; what it should hold is lost from the end of step ";
   REQUIRE(err.find(told) != std::string::npos);
   const int lost_after = std::stoi(err.substr(err.find(told) + told.size()));
   // The trace ends with its last whole line, the step it said (or the one after, if that went in whole).
@@ -476,6 +477,7 @@ TEST_CASE("a script whose disk fills says once a log after which step it is lost
   std::ifstream in(disk / "fills.log");
   std::string text(std::istreambuf_iterator<char>(in), {});
   CHECK(text.back() == '\n');
+  CHECK(std::filesystem::file_size(disk / "fills.log") <= 64 * 1024);
 }
 
 TEST_CASE("a script declares a sensor once; a second declaration is refused with the update to use") {

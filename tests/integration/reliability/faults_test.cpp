@@ -12,7 +12,7 @@
 
 #include "rel.hpp"
 #include "support/agent_client.hpp"
-#include "support/small_disk.hpp"
+#include "support/file_size_limit.hpp"
 
 using asn::test::AgentClient;
 using asn::test::ChildProcess;
@@ -339,37 +339,35 @@ TEST_CASE("a full disk under the logs: reported once, spreading goes on") {
 
 TEST_CASE("a disk that fills under the logs: told once, every line stays whole, the logs go on once there is room") {
   rel::TempDir dir;
-  asn::test::SmallDisk disk(dir.path, "256k");
-  if (!disk.mounted) {
-    WARN("only root can mount the small disk this test fills: nothing checked");
-    return;
-  }
-  disk.fill("room", 160 * 1024);  // removed later, to give the room back
-  ChildProcess proc({rel::bin("asnr"), "--name", "dude", "--listen", "127.0.0.1:0", "--log-dir", disk.path.string(),
+  ChildProcess proc({rel::bin("asnr"), "--name", "dude", "--listen", "127.0.0.1:0", "--log-dir", dir.path,
                      "--log", dir / "asnr.log"});
   AgentClient c("127.0.0.1", proc.wait_for_port());
   build(c);
+  REQUIRE(c.request(1, "ASNR-spread-for 5").ok);
+  // Full: no log may grow past 32 KiB more than the larger holds now (the process log stays far below).
+  const auto size = [&](const std::string& f) { return std::filesystem::file_size(dir / f); };
+  asn::test::limit_file_size(proc.pid(), std::max(size("dude.log"), size("dude.jsonl")) + 32 * 1024);
+  const std::string full = std::strerror(EFBIG);
   // The registry answers and steps throughout; each log says once that it is failing.
   REQUIRE(rel::eventually([&] {
     REQUIRE(c.request(1, "ASNR-spread-for 5").ok);
-    return count(dir.slurp("asnr.log"), "No space left on device") == 2;
+    return count(dir.slurp("asnr.log"), full) == 2;
   }));
-  const std::string full = dir.slurp("asnr.log");
-  const std::string told = "dude.jsonl: No space left on device; what it should hold is lost from the end of step ";
-  REQUIRE(full.find(told) != std::string::npos);
-  const std::uint64_t lost_after = std::stoull(full.substr(full.find(told) + told.size()));
+  const std::string log = dir.slurp("asnr.log");
+  const std::string told = "dude.jsonl: " + full + "; what it should hold is lost from the end of step ";
+  REQUIRE(log.find(told) != std::string::npos);
+  const std::uint64_t lost_after = std::stoull(log.substr(log.find(told) + told.size()));
   CHECK(c.request(1, "ASNR-spread-for 20").ok);
-  std::filesystem::remove(disk / "room");
+  asn::test::lift_file_size_limit(proc.pid());
   REQUIRE(rel::eventually([&] {
     REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
     return count(dir.slurp("asnr.log"), "takes writes again") == 2;
   }));
   const std::uint64_t resumed_at = std::stoull(c.request(1, "ASNR-get step").text);
   CHECK(c.request(1, "ASNR-spread-for 3").ok);
-  CHECK(count(dir.slurp("asnr.log"), "No space left on device") == 2);
+  CHECK(count(dir.slurp("asnr.log"), full) == 2);
   // Every line reads: the steps up to the full disk in order, then the network told again, then the steps on.
-  std::ifstream in(disk / "dude.jsonl");
-  std::string text(std::istreambuf_iterator<char>(in), {});
+  const std::string text = dir.slurp("dude.jsonl");
   REQUIRE_FALSE(text.empty());
   CHECK(text.back() == '\n');
   const auto recs = records(text);
@@ -379,7 +377,7 @@ TEST_CASE("a disk that fills under the logs: told once, every line stays whole, 
       ++reopened;
       CHECK(expect > lost_after);  // every step it said it holds
       CHECK(r["note"].get<std::string>().find("the log could not be written after step " + std::to_string(lost_after) +
-                                              " (No space left on device)") == 0);
+                                              " (" + full + ")") == 0);
       expect = r["step"].get<std::uint64_t>() + 1;
     } else if (r["type"] == "step") {
       CHECK(r["step"] == expect);
@@ -389,8 +387,7 @@ TEST_CASE("a disk that fills under the logs: told once, every line stays whole, 
   CHECK(reopened == 1);
   CHECK(expect - 1 == std::stoull(c.request(1, "ASNR-get step").text));
   CHECK(expect > resumed_at + 3);
-  std::ifstream tin(disk / "dude.log");
-  std::string tlog(std::istreambuf_iterator<char>(tin), {});
+  const std::string tlog = dir.slurp("dude.log");
   CHECK(count(tlog, "the log could not be written after step ") == 1);
   CHECK(tlog.back() == '\n');
 }

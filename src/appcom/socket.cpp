@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstring>
+#include <vector>
 
 #include "appcom/endpoint.hpp"
 #include "appcom/errors.hpp"
@@ -113,8 +114,15 @@ int connect_tcp(const std::string& host, std::uint16_t port, std::chrono::millis
 int listen_tcp(const std::string& host, std::uint16_t port, std::error_code& ec, std::string& detail) {
   addrinfo* res = resolve(host, port, true, ec, detail);
   if (res == nullptr) return -1;
+  // A name on several addresses (localhost on 127.0.0.1 and ::1) listens on its first IPv4 one,
+  // where scripts naming 127.0.0.1 find it; a client given the name tries every address.
+  std::vector<addrinfo*> order;
+  for (addrinfo* ai = res; ai != nullptr; ai = ai->ai_next)
+    if (ai->ai_family == AF_INET) order.push_back(ai);
+  for (addrinfo* ai = res; ai != nullptr; ai = ai->ai_next)
+    if (ai->ai_family != AF_INET) order.push_back(ai);
   int fd = -1;
-  for (addrinfo* ai = res; ai != nullptr; ai = ai->ai_next) {
+  for (addrinfo* ai : order) {
     fd = socket(ai->ai_family, ai->ai_socktype, ai->ai_protocol);
     if (fd < 0) {
       ec = errc::no_stream_socket;
@@ -125,8 +133,15 @@ int listen_tcp(const std::string& host, std::uint16_t port, std::error_code& ec,
     // A restarted daemon must not wait out TIME_WAIT to get its port back.
     (void)setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
     if (bind(fd, ai->ai_addr, ai->ai_addrlen) != 0) {
+      const int err = errno;
       ec = errc::bind_failed;
-      detail = std::strerror(errno);
+      detail = std::strerror(err);
+      // The port is taken at this name: say so, rather than listen beside its owner.
+      if (err == EADDRINUSE) {
+        ::close(fd);
+        fd = -1;
+        break;
+      }
     } else if (listen(fd, 128) != 0) {
       ec = errc::listen_failed;
       detail = std::strerror(errno);

@@ -68,11 +68,16 @@ bool load_secret(const std::string& path, std::string& secret, std::string& err)
 
 // By the addresses the name resolves to, not by its spelling: "127.example.org" may be anywhere,
 // and a host name the hosts file puts on 127.0.1.1 is on loopback.
-bool is_loopback_host(const std::string& host) {
+bool is_loopback_host(const std::string& host, std::string* unresolved) {
   addrinfo hints{};
   hints.ai_socktype = SOCK_STREAM;
   addrinfo* found = nullptr;
-  if (host.empty() || getaddrinfo(host.c_str(), nullptr, &hints, &found) != 0) return false;
+  if (host.empty() || host == "*") return false;  // every address
+  const int rc = getaddrinfo(host.c_str(), nullptr, &hints, &found);
+  if (rc != 0) {
+    if (unresolved) *unresolved = rc == EAI_SYSTEM ? std::strerror(errno) : gai_strerror(rc);
+    return false;
+  }
   bool loopback = true;
   for (addrinfo* ai = found; ai != nullptr; ai = ai->ai_next) {
     if (ai->ai_family == AF_INET) {

@@ -132,7 +132,10 @@ int main(int argc, char** argv) {
   if (!opt.secret_file.empty()) {
     settings.secret_file = absolute(opt.secret_file);
     if (!appcom::load_secret(settings.secret_file, settings.secret, err)) return fail(2, err);
-  } else if (!appcom::is_loopback_host(at.host)) {
+  } else if (std::string unresolved; !appcom::is_loopback_host(at.host, &unresolved)) {
+    // A mistyped name is not a reason to ask for a secret.
+    if (!unresolved.empty())
+      return fail(1, "cannot listen on " + appcom::format_endpoint(at.host, at.port) + ": " + reason_of(unresolved));
     return fail(2, "listening on " + appcom::format_endpoint(at.host, at.port) +
                        ", beyond loopback, needs --secret-file FILE: every connection must then prove it "
                        "holds the secret");

@@ -158,7 +158,13 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
     err = "--script runs with no network: --daemon and --listen do not apply";
     return false;
   }
-  if (out.script.empty() && out.secret_file.empty() && !appcom::is_loopback_host(out.listen.host)) {
+  std::string unresolved;
+  if (out.script.empty() && out.secret_file.empty() && !appcom::is_loopback_host(out.listen.host, &unresolved)) {
+    // A mistyped name is not a reason to ask for a secret.
+    if (!unresolved.empty()) {
+      err = "cannot listen on " + appcom::format_endpoint(out.listen.host, out.listen.port) + ": " + unresolved;
+      return false;
+    }
     err = "listening on " + appcom::format_endpoint(out.listen.host, out.listen.port) +
           ", beyond loopback, needs --secret-file FILE: every connection must then prove it holds the secret";
     return false;

@@ -60,6 +60,35 @@ TEST_CASE("listening beyond loopback without a secret, or with a secret others c
   CHECK(err.find("cannot read secret file") != std::string::npos);
 }
 
+TEST_CASE("a --listen name that does not resolve is refused for that, not for a missing secret") {
+  rel::TempDir dir;
+  std::string secret = secret_file(dir, kSecret, 0600);
+  std::string err, with_secret;
+  // asnd says what it says with a secret: the name is the mistake, and a secret would not mend it.
+  CHECK(asn::test::run_to_completion({rel::bin("asnd"), "--foreground", "--listen", "no-such-host.invalid:0"}, &err) ==
+        1);
+  INFO(err);
+  CHECK(err.find("asnd: cannot listen on no-such-host.invalid:0: ") == 0);
+  CHECK(err.find("needs --secret-file") == std::string::npos);
+  CHECK(asn::test::run_to_completion({rel::bin("asnd"), "--foreground", "--listen", "no-such-host.invalid:0",
+                                      "--secret-file", secret},
+                                     &with_secret) == 1);
+  CHECK(with_secret == err);
+  CHECK(asn::test::run_to_completion({rel::bin("asnr"), "--name", "d", "--listen", "no-such-host.invalid:0"}, &err) ==
+        2);
+  CHECK(err.find("asnr: cannot listen on no-such-host.invalid:0: ") == 0);
+  CHECK(err.find("needs --secret-file") == std::string::npos);
+  // "*", every address, is beyond loopback as before.
+  CHECK(asn::test::run_to_completion({rel::bin("asnd"), "--foreground", "--listen", "*:0"}, &err) == 2);
+  CHECK(err.find("asnd: listening on *:0, beyond loopback, needs --secret-file FILE") == 0);
+  std::string why;
+  CHECK_FALSE(appcom::is_loopback_host("no-such-host.invalid", &why));
+  CHECK_FALSE(why.empty());
+  why.clear();
+  CHECK_FALSE(appcom::is_loopback_host("*", &why));
+  CHECK(why.empty());
+}
+
 TEST_CASE("asnr with a secret evaluates nothing from a connection until it proves it holds the secret") {
   rel::TempDir keys;
   std::string secret = secret_file(keys, kSecret + "\n", 0600);

@@ -26,8 +26,9 @@ bool load_secret(const std::string& path, std::string& secret, std::string& err)
 
 // True when every address host resolves to is in 127.0.0.0/8 or is ::1
 // ("localhost", "127.0.0.1", "::1"): the addresses that need no secret.
-// A name that does not resolve is not loopback.
-bool is_loopback_host(const std::string& host);
+// A name that does not resolve is not loopback; unresolved (if given) then
+// receives the resolver's reason ("Name or service not known").
+bool is_loopback_host(const std::string& host, std::string* unresolved = nullptr);
 
 // 32 random bytes from the system's generator, as 64 lowercase hex digits.
 std::string make_challenge();

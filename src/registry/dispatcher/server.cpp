@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "appcom/endpoint.hpp"
 #include "appcom/errors.hpp"
 #include "appcom/limits.hpp"
 #include "appcom/secret.hpp"
@@ -15,6 +16,10 @@
 namespace asn::reg {
 
 using appcom::Frame;
+
+namespace {
+constexpr std::chrono::seconds kRegistrationWait{10};  // for asnd's answer to a registration
+}  // namespace
 
 Server::Server(std::string name, appcom::Log& plog)
     : plog_(plog), registry_(std::move(name), this, &plog) {
@@ -409,12 +414,27 @@ void Server::keep_daemon_channel(Clock::time_point now) {
   f.payload = "ASND-register-registry " + registry_.name() + " " + info() + " " +
               std::to_string(::getpid());
   p.replies[f.seq] = 0;
+  daemon_asked_ = now;
+  daemon_silence_logged_ = false;
   ec = p.conn->send(f);
   if (ec) {
     p.broken = true;
     p.why = p.conn->describe(ec);
   }
   daemon_failure_logged_ = false;
+}
+
+// A --daemon that takes the connection and never answers (not an asnd: a port
+// another program holds, or a stuck asnd) used to leave the registry unfound
+// without a word. asnd answers a registration at once.
+void Server::warn_unanswered_registration(Clock::time_point now) {
+  if (daemon_peer_ == 0 || daemon_silence_logged_ || now - daemon_asked_ < kRegistrationWait) return;
+  auto it = peers_.find(daemon_peer_);
+  if (it == peers_.end() || it->second.replies.count(daemon_register_seq_) == 0) return;
+  daemon_silence_logged_ = true;
+  plog_.warn("asnd at " + appcom::format_endpoint(daemon_->host, daemon_->port) +
+             " has not answered the registration within " + std::to_string(kRegistrationWait.count()) +
+             " s: it may not be an asnd, and no agent can find this registry through it");
 }
 
 // Both worked out from the value in force, so a new rate or ping-interval
@@ -458,6 +478,7 @@ void Server::run(const volatile bool& stop_requested, volatile bool* hangup) {
     loop_.run_once(wait_time(now));
     // 1. the daemon's, the control agents' and the other agents' messages
     service();
+    warn_unanswered_registration(Clock::now());
     drop_stalled(Clock::now());
     reap();
     answer_deferred(false);

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "appcom/listener.hpp"
 #include "support/agent_client.hpp"
 #include "support/process.hpp"
 #include "temp_dir.hpp"
@@ -585,6 +586,26 @@ TEST_CASE("logs an earlier registry left in the middle of a line are kept as the
   const std::string said = plog_after(text_log + "\n", trace.substr(0, trace.find('\n') + 1), whole);
   CHECK_THAT(said, Catch::Contains("kept as " + (whole / "logs/dude.log.1") + " and " + (whole / "logs/dude.jsonl.1")));
   CHECK(said.find("cut short") == std::string::npos);
+}
+
+TEST_CASE("a --daemon that takes the connection and never answers is named in the process log") {
+  TempDir dir;
+  // A listener that accepts nothing: the registry's connection lands in its backlog, and no
+  // answer ever comes, as from a port another program holds.
+  std::error_code ec;
+  auto silent = appcom::Listener::listen("127.0.0.1", 0, ec);
+  REQUIRE(silent);
+  const std::string daemon = "127.0.0.1:" + std::to_string(silent->port());
+  ChildProcess reg({asnr_bin(), "--name", "dude", "--listen", "127.0.0.1:0", "--daemon", daemon, "--log-dir",
+                    dir / "logs", "--log", dir / "asnr.log"});
+  const std::uint16_t port = reg.wait_for_port();
+  CHECK(log_gets(dir, "asnr.log",
+                 "warn: asnd at " + daemon +
+                     " has not answered the registration within 10 s: it may not be an asnd, and no agent can "
+                     "find this registry through it"));
+  // The registry serves its agents all the same.
+  AgentClient c("127.0.0.1", port);
+  CHECK(c.request(1, "ASNR-register-unregistered-agent").ok);
 }
 
 TEST_CASE("a second registry of one name in one log folder refuses to start, and leaves the first one's logs alone") {

@@ -95,6 +95,7 @@ class Server : public Outbox {
   void reap();
   void sync_masks();
   void keep_daemon_channel(Clock::time_point now);
+  void warn_unanswered_registration(Clock::time_point now);
   std::chrono::milliseconds wait_time(Clock::time_point now) const;
   Clock::time_point next_step() const;   // when spreading next takes a step
   Clock::time_point next_check() const;  // when disabled agents are next checked
@@ -122,6 +123,8 @@ class Server : public Outbox {
   bool daemon_lost_ = false;  // the channel broke, and no asnd has taken it since
   pid_t spawner_ = 0;
   std::uint32_t daemon_register_seq_ = 0;
+  Clock::time_point daemon_asked_{};      // when the registration was sent
+  bool daemon_silence_logged_ = false;    // its going unanswered is logged
 
   std::string secret_;
   std::size_t max_connections_ = 1024;

@@ -40,6 +40,13 @@ bool parse_endpoint(const std::string& text, Endpoint& out, std::string& err) {
     err = "address '" + text + "' has an empty host";
     return false;
   }
+  // As the port is: " 127.0.0.1:9500" used to pass, and fail later as an unknown host " 127.0.0.1".
+  for (char c : host) {
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      err = "address '" + text + "' has a blank in its host";
+      return false;
+    }
+  }
   if (port.empty() || port.size() > 5) {
     err = "address '" + text + "' has port '" + port + "', expected a number from 0 to 65535";
     return false;

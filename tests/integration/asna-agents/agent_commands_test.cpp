@@ -112,6 +112,17 @@ TEST_CASE("ASN_DAEMON sets the default daemon address for scripts") {
                    Catch::Contains("is not a daemon address (port 0): expected host:port, the port from 1 to 65535"));
         Tcl_DeleteInterp(interp);
     }
+    {
+        // A blank before the host, as a shell line with a stray space gives it: refused at once,
+        // where it used to be taken for a host " 127.0.0.1" no connection could reach.
+        EnvVar blank("ASN_DAEMON", " 127.0.0.1:9612");
+        Tcl_Interp* interp = Tcl_CreateInterp();
+        CHECK(asna::register_agent_commands(interp) == TCL_ERROR);
+        CHECK_THAT(Tcl_GetStringResult(interp),
+                   Catch::Contains("ASN_DAEMON= 127.0.0.1:9612 is not a daemon address (address ' 127.0.0.1:9612' "
+                                   "has a blank in its host)"));
+        Tcl_DeleteInterp(interp);
+    }
 }
 
 TEST_CASE("A daemon that cannot be reached is a clear error") {

@@ -46,6 +46,7 @@ TEST_CASE("bad command lines are refused with status 2 and the reason") {
            {{"--bogus"}, "asnd: unknown option '--bogus'"},
            {{"--listen"}, "asnd: option --listen needs a value"},
            {{"--listen", "nonsense"}, "asnd: bad --listen address"},
+           {{"--listen", " 127.0.0.1:0"}, "asnd: bad --listen address: address ' 127.0.0.1:0' has a blank in its host"},
            {{"--spawn-timeout", "soon"}, "asnd: option --spawn-timeout expects a number of seconds"},
            {{"--log-level", "loud"}, "asnd: bad log level 'loud'"},
            {{"--foreground=yes"}, "asnd: option --foreground takes no value"},

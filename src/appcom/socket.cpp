@@ -111,18 +111,21 @@ int connect_tcp(const std::string& host, std::uint16_t port, std::chrono::millis
   return fd;
 }
 
+std::vector<const addrinfo*> listen_order(const addrinfo* resolved) {
+  std::vector<const addrinfo*> order;
+  for (const addrinfo* ai = resolved; ai != nullptr; ai = ai->ai_next)
+    if (ai->ai_family == AF_INET) order.push_back(ai);
+  for (const addrinfo* ai = resolved; ai != nullptr; ai = ai->ai_next)
+    if (ai->ai_family != AF_INET) order.push_back(ai);
+  return order;
+}
+
 int listen_tcp(const std::string& host, std::uint16_t port, std::error_code& ec, std::string& detail) {
   addrinfo* res = resolve(host, port, true, ec, detail);
   if (res == nullptr) return -1;
-  // A name on several addresses (localhost on 127.0.0.1 and ::1) listens on its first IPv4 one,
-  // where scripts naming 127.0.0.1 find it; a client given the name tries every address.
-  std::vector<addrinfo*> order;
-  for (addrinfo* ai = res; ai != nullptr; ai = ai->ai_next)
-    if (ai->ai_family == AF_INET) order.push_back(ai);
-  for (addrinfo* ai = res; ai != nullptr; ai = ai->ai_next)
-    if (ai->ai_family != AF_INET) order.push_back(ai);
+  // A client given the name tries every address; the listener takes the first that binds.
   int fd = -1;
-  for (addrinfo* ai : order) {
+  for (const addrinfo* ai : listen_order(res)) {
     fd = socket(ai->ai_family, ai->ai_socktype, ai->ai_protocol);
     if (fd < 0) {
       ec = errc::no_stream_socket;

@@ -96,38 +96,21 @@ TEST_CASE("a taken port gives a clear error and a non-zero status") {
   CHECK(daemonized.err == "asnd: cannot listen on " + d.address + ": address already in use\n");
 }
 
-// argv run with a hosts file of its own, in a mount namespace of its own, so that a name can be
-// put on 127.0.0.1 and ::1 as Debian's hosts file puts localhost; empty where that cannot be
-// done (unshare needs root).
-static std::vector<std::string> with_hosts(const std::string& hosts, const std::vector<std::string>& argv) {
-  std::string unshare = std::filesystem::exists("/usr/bin/unshare") ? "/usr/bin/unshare" : "/bin/unshare";
-  if (run({unshare, "-m", "true"}).status != 0) return {};
-  std::vector<std::string> v = {unshare, "-m", "sh", "-c", "mount --bind \"$0\" /etc/hosts && exec \"$@\"", hosts};
-  v.insert(v.end(), argv.begin(), argv.end());
-  return v;
-}
-
-TEST_CASE("a name on 127.0.0.1 and ::1 is listened on at 127.0.0.1, and a port taken there is reported") {
+TEST_CASE("localhost is listened on at 127.0.0.1, and a port taken there is reported") {
+  // Where the hosts file puts localhost on ::1 too (Debian's default), the resolver gives ::1
+  // first: asnd used to take it, and asna, finding nobody at 127.0.0.1, started a second asnd
+  // on the same port. (The order itself is appcom's unit test.)
   TempDir dir;
-  const std::string hosts = dir.write("hosts", "::1 dude-host\n127.0.0.1 dude-host\n");
-  auto first = with_hosts(hosts, {bin("asnd"), "--foreground", "--listen", "dude-host:0", "--log", dir.path + "/asnd.log"});
-  if (first.empty()) {
-    WARN("no mount namespace for a hosts file of the test's own here: not checked");
-    return;
-  }
-  Process d(first);
+  Process d({bin("asnd"), "--foreground", "--listen", "localhost:0", "--log", dir.path + "/asnd.log"});
   std::string address;
   REQUIRE(d.read_line(address));
-  INFO(address);
-  // Where scripts naming 127.0.0.1, as the thesis' do, find it: asnd used to take ::1, and asna,
-  // finding nobody at 127.0.0.1, started a second asnd on the same port.
   CHECK(address.rfind("127.0.0.1:", 0) == 0);
   const std::string port = address.substr(address.rfind(':') + 1);
   CHECK(ask("127.0.0.1:" + port, "ASND-ping").payload == "pong");
   // Another asnd on the same name and port is told the port is taken, rather than listening beside it.
-  Outcome second = run(with_hosts(hosts, {bin("asnd"), "--foreground", "--listen", "dude-host:" + port}));
+  Outcome second = run({bin("asnd"), "--foreground", "--listen", "localhost:" + port});
   CHECK(second.status == 1);
-  CHECK(second.err == "asnd: cannot listen on dude-host:" + port + ": address already in use\n");
+  CHECK(second.err == "asnd: cannot listen on localhost:" + port + ": address already in use\n");
 }
 
 TEST_CASE("without --foreground asnd returns once the daemon listens, and the pid file names it") {

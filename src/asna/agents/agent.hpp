@@ -42,6 +42,7 @@ struct Agent {
     bool disabled = false;
     unsigned long ignored = 0;  // registry messages ignored while disabled
     std::string gone;  // why the agent no longer works (killed, amputated, connection lost)
+    int pins = 0;      // code that holds the agent while Tcl runs (AgentPin): it is not freed
     // Its registry's connection broke and asna is reaching the registry again; commands on it
     // wait until then (at the latest until back_by).
     bool reconnecting = false;
@@ -49,6 +50,16 @@ struct Agent {
 
     // "agent3 (sensor door-is-open)", for messages.
     std::string describe() const;
+};
+
+// Held while code keeps one agent across Tcl code it runs or waits on (the agent's script, a
+// command waiting for the registry's answer): that agent, gone meanwhile, is not freed.
+struct AgentPin {
+    explicit AgentPin(Agent& a) : agent(a) { ++agent.pins; }
+    ~AgentPin() { --agent.pins; }
+    AgentPin(const AgentPin&) = delete;
+    AgentPin& operator=(const AgentPin&) = delete;
+    Agent& agent;
 };
 
 }  // namespace asna

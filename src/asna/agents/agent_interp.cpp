@@ -64,6 +64,7 @@ Tcl_Interp* agent_interp(Agent& a, std::string& why) {
 int run_agent_script(Agent& a, const std::string& script, long step, std::string& error) {
     Tcl_Interp* interp = agent_interp(a, error);
     if (interp == nullptr) return TCL_ERROR;
+    AgentPin pin(a);
     Tcl_Preserve(interp);
     if (step >= 0) Tcl_SetVar2Ex(interp, "step", nullptr, Tcl_NewLongObj(step), TCL_GLOBAL_ONLY);
     Tcl_Obj* code = Tcl_NewStringObj(script.c_str(), -1);

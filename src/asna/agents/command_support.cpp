@@ -40,6 +40,7 @@ int gone_error(Tcl_Interp* interp, const Agent& a) {
 }
 
 int await_agent(Tcl_Interp* interp, Agent& a) {
+    AgentPin pin(a);
     if (a.reconnecting && a.gone.empty()) {
         using namespace std::chrono;
         const auto left = duration_cast<milliseconds>(a.back_by - steady_clock::now());
@@ -53,6 +54,7 @@ int await_agent(Tcl_Interp* interp, Agent& a) {
 
 int agent_request(Tcl_Interp* interp, Agent& a, Tcl_Obj* command,
                   std::optional<std::chrono::milliseconds> timeout, AfterLoss after) {
+    AgentPin pin(a);
     appcom::Frame reply;
     for (bool again = false;; again = true) {
         if (await_agent(interp, a) != TCL_OK) return TCL_ERROR;

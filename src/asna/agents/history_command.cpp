@@ -16,8 +16,9 @@ int history_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const ob
     }
     const bool filtered = objc == 2;
     const std::string only = filtered ? Tcl_GetString(objv[1]) : "";
-    // "-" is asna itself; any other name ("" too) must be an agent's, live or gone.
-    if (filtered && only != "-" && static_cast<Manager*>(data)->any(interp, objv[1]) == nullptr)
+    // "-" is asna itself; any other name ("" too) must be an agent's, live or gone (freed too:
+    // the records name it by its handle).
+    if (filtered && only != "-" && !static_cast<Manager*>(data)->made(interp, objv[1]))
         return TCL_ERROR;
     Tcl_Obj* out = Tcl_NewListObj(0, nullptr);
     for (const MessageRecord& r : static_cast<Manager*>(data)->history().records()) {

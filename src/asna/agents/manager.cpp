@@ -6,6 +6,7 @@
 #include <set>
 
 #include "appcom/endpoint.hpp"
+#include "asna/agents.hpp"
 #include "asna/completion.hpp"
 #include "asna/wait.hpp"
 #include "client_secret.hpp"
@@ -47,12 +48,24 @@ void release_interp(Agent& a) {
     a.interp = nullptr;
 }
 
+int agents_in_use = 0;
+
+// The number N of a handle "agentN", or 0.
+unsigned handle_number(const std::string& h) {
+    const bool numbered = h.rfind("agent", 0) == 0 && h.size() > 5 && h.size() < 15 &&
+                          h.find_first_not_of("0123456789", 5) == std::string::npos;
+    return numbered ? static_cast<unsigned>(std::stoul(h.substr(5))) : 0;
+}
+
 double now_seconds() {
     using namespace std::chrono;
     return duration<double>(system_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace
+
+AgentsInUse::AgentsInUse() { ++agents_in_use; }
+AgentsInUse::~AgentsInUse() { --agents_in_use; }
 
 Manager::Manager(Tcl_Interp* interp) : interp_(interp) {
     static const bool source_added = [] {
@@ -77,6 +90,11 @@ Manager::~Manager() {
 
 Manager* Manager::of(Tcl_Interp* interp) {
     return static_cast<Manager*>(Tcl_GetAssocData(interp, kAssocKey, nullptr));
+}
+
+std::size_t agents_held(Tcl_Interp* interp) {
+    const Manager* m = Manager::of(interp);
+    return m != nullptr ? m->held() : 0;
 }
 
 std::shared_ptr<Link> Manager::registry_link(const std::string& host, std::uint16_t port,
@@ -126,6 +144,7 @@ void Manager::attach(const std::shared_ptr<Link>& link, const std::string& key) 
 }
 
 Agent& Manager::add(Role role, const std::string& registry, std::shared_ptr<Link> link) {
+    forget_gone();
     const unsigned n = next_handle_++;
     auto a = std::make_unique<Agent>();
     a->handle = "agent" + std::to_string(n);
@@ -153,6 +172,26 @@ void Manager::retire(Agent& a, const std::string& why) {
     tags_.erase({a.link.get(), a.tag});
     // The structure stays (a body may still be running in it); only the interpreter goes.
     release_interp(a);
+    gone_.push_back(handle_number(a.handle));
+}
+
+void Manager::forget_gone() {
+    if (agents_in_use > 0) return;
+    for (auto g = gone_.begin(); g != gone_.end() && gone_.size() > kGoneKept;) {
+        auto it = agents_.find(*g);
+        if (it != agents_.end() && it->second->pins > 0) {
+            ++g;  // a script of its own, or a command on it, still runs
+            continue;
+        }
+        g = gone_.erase(g);
+        if (it == agents_.end()) continue;
+        for (auto& [key, r] : registries_) {
+            for (Registry::Setting& s : r.settings) {
+                if (s.from == it->second.get()) s.from = nullptr;
+            }
+        }
+        agents_.erase(it);
+    }
 }
 
 void Manager::kill(Agent& a, const std::string& why) {
@@ -185,16 +224,29 @@ void Manager::remember_setting(const Agent& from, const std::string& key, const 
 Agent* Manager::any(Tcl_Interp* interp, Tcl_Obj* handle) {
     const std::string h = Tcl_GetString(handle);
     // Handles are "agentN": look N up rather than comparing every handle.
-    unsigned n = 0;
-    const bool numbered = h.rfind("agent", 0) == 0 && h.size() > 5 && h.size() < 15 &&
-                          h.find_first_not_of("0123456789", 5) == std::string::npos;
-    if (numbered) n = static_cast<unsigned>(std::stoul(h.substr(5)));
-    auto it = numbered ? agents_.find(n) : agents_.end();
+    const unsigned n = handle_number(h);
+    auto it = n > 0 ? agents_.find(n) : agents_.end();
     if (it != agents_.end() && it->second->handle == h) return it->second.get();
+    if (n > 0 && n < next_handle_ && "agent" + std::to_string(n) == h) {
+        const std::string m = "agent " + h + " is gone: it went before the last " +
+                              std::to_string(kGoneKept) + " agents gone, and asna keeps no more of it";
+        Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
+        Tcl_SetErrorCode(interp, "ASNA", "GONE", h.c_str(), nullptr);
+        return nullptr;
+    }
     const std::string m = "no agent named \"" + h + "\" (ASNA-agents lists them)";
     Tcl_SetObjResult(interp, Tcl_NewStringObj(m.c_str(), -1));
     Tcl_SetErrorCode(interp, "ASNA", "UNKNOWN", h.c_str(), nullptr);
     return nullptr;
+}
+
+bool Manager::made(Tcl_Interp* interp, Tcl_Obj* handle) {
+    if (any(interp, handle) != nullptr) return true;
+    const std::string h = Tcl_GetString(handle);
+    const unsigned n = handle_number(h);
+    if (n == 0 || n >= next_handle_ || "agent" + std::to_string(n) != h) return false;
+    Tcl_ResetResult(interp);
+    return true;
 }
 
 Agent* Manager::find(Tcl_Interp* interp, Tcl_Obj* handle) {

@@ -5,6 +5,7 @@
 // the registry again through the daemon and registers its agents again, as they are now.
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <string>
@@ -21,6 +22,19 @@
 namespace asna {
 
 inline constexpr std::size_t kHistoryLimit = 10000;
+// How many gone agents asna keeps whole (why they went, what they registered); older
+// ones are freed, so agents made and killed for hours do not grow asna without bound.
+inline constexpr std::size_t kGoneKept = 256;
+
+// Held while a reconnection's registrations wait for their answers, whose handlers hold their
+// agents: no gone agent is freed meanwhile.
+struct AgentsInUse {
+    AgentsInUse();
+    ~AgentsInUse();
+    AgentsInUse(const AgentsInUse&) = delete;
+    AgentsInUse& operator=(const AgentsInUse&) = delete;
+};
+
 // How long asna tries to reach a lost registry again, unless ::asna::reconnect_seconds says.
 inline constexpr double kDefaultReconnectSeconds = 30;
 
@@ -48,8 +62,12 @@ public:
 
     // The live agent named by handle, or nullptr with a message in interp's result.
     Agent* find(Tcl_Interp* interp, Tcl_Obj* handle);
-    // The same, gone agents included (their history stays).
+    // The same, gone agents included (their history stays), as long as they are kept.
     Agent* any(Tcl_Interp* interp, Tcl_Obj* handle);
+    // Whether handle names an agent ever made here, kept or freed; if not, says so in interp.
+    bool made(Tcl_Interp* interp, Tcl_Obj* handle);
+    // Agents held, live and gone (at most kGoneKept gone ones, and those still pinned).
+    std::size_t held() const { return agents_.size(); }
     std::vector<const Agent*> live() const;
     // The live agents on link, oldest first.
     std::vector<Agent*> on_link(const Link* link);
@@ -84,7 +102,7 @@ private:
         struct Setting {
             std::string key;
             std::string command;
-            const Agent* from;  // agents are never freed while the manager lives
+            const Agent* from;  // nullptr once that agent, gone, is freed
         };
         std::vector<Setting> settings;  // in the order they were first made
     };
@@ -99,6 +117,9 @@ private:
     void give_up(const std::string& key, const std::string& why);
     double reconnect_seconds();
     void record(Link* link, const appcom::Frame& f, bool sent);
+    // Frees the oldest gone agents beyond kGoneKept, but those pinned (and all of them while
+    // a reconnection's registrations are answered).
+    void forget_gone();
     Agent* by_tag(Link* link, std::uint32_t tag);
 
     Tcl_Interp* interp_;
@@ -106,6 +127,7 @@ private:
     std::map<std::pair<Link*, std::uint32_t>, Agent*> tags_;
     std::map<std::string, Registry> registries_;  // by "host:port/registry"
     unsigned next_handle_ = 1;
+    std::deque<unsigned> gone_;  // gone agents' numbers, in the order they went
     MessageHistory history_{kHistoryLimit};
 };
 

@@ -25,7 +25,8 @@ struct Manager::Replay {
     std::string registry;
     std::string where;
     std::chrono::steady_clock::time_point lost_at;
-    std::map<const Agent*, int> unanswered;  // agents are never freed while the manager lives
+    std::map<const Agent*, int> unanswered;
+    AgentsInUse in_use;  // the answers' handlers hold their agents
     int registered = 0;
     int refused = 0;
     bool broken = false;  // the new connection broke too
@@ -115,7 +116,7 @@ void Manager::resume(const std::string& key, std::shared_ptr<Link> link) {
     for (const Registry::Setting& s : r.settings) {
         Agent* by = nullptr;
         for (Agent* a : agents) {
-            if (a == s.from) by = a;
+            if (s.from != nullptr && a == s.from) by = a;
             if (by == nullptr && a->role == Role::unregistered) by = a;
         }
         if (by == nullptr) {

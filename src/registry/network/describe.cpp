@@ -21,7 +21,7 @@ void sensor_block(const Network::Impl& m, Id p, std::string& out) {
   const Prop& pr = m.props[p];
   out += "sensor info:\n  sensor pv:\n";
   if (pr.has_sensor)
-    out += "    pv pair: proposition = " + pr.name + " value = " + m.values[pr.sensor_value] + "\n";
+    out += "    pv pair: proposition = " + pr.name + " value = " + pr.sensor_text + "\n";
   else
     out += "    proposition = " + pr.name + " has no sensor\n";
   static const char* tag[3] = {"sk_c", "sk_a", "sk_d"};

@@ -25,6 +25,9 @@ namespace asn::net {
 
 using Id = std::uint32_t;
 inline constexpr Id kNone = std::numeric_limits<Id>::max();
+// A sensor's value that no goal or skill names: not interned (a sensor reporting a number keeps
+// no table of every number it reported), and never equal to an entry's or a goal's value.
+inline constexpr Id kUnnamed = kNone - 1;
 
 // Heterogeneous lookup, so a string_view finds a std::string key unallocated.
 struct SvHash {
@@ -88,7 +91,8 @@ struct alignas(64) Lane {  // a cache line of its own: two lanes never share one
 struct Prop {
   std::string name;
   bool has_sensor = false;
-  Id sensor_value = kNone;  // kNone when no sensor: never equal to an entry's value
+  Id sensor_value = kNone;  // kNone when no sensor, kUnnamed when no entry names it
+  std::string sensor_text;  // the sensor's value as reported
   Id sensor_pv = kNone;     // pv id of (this, sensor_value), kNone when unknown
   double sensor_weight = 1.0;
   std::uint32_t effect_skills = 0;  // skills with at least one effect on p
@@ -205,6 +209,8 @@ struct Network::Impl {
   Id intern_value(std::string_view v);
   Id intern_pv(Id prop, Id value);
   Id find_prop(std::string_view name) const;
+  // The id of a value a sensor reports: its interned id, or kUnnamed if nothing names it.
+  Id sensed(std::string_view v) const;
   Id find_value(std::string_view v) const;
   Id find_pv(Id prop, Id value) const;
   Id find_slot(std::string_view name) const;

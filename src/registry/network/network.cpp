@@ -42,7 +42,15 @@ Id Network::Impl::intern_value(std::string_view v) {
   Id id = static_cast<Id>(values.size());
   values.emplace_back(v);
   value_ids.emplace(std::string(v), id);
+  // A sensor may report it already; no entry names it yet, so no truth flips.
+  for (Id p : sensors)
+    if (props[p].sensor_value == kUnnamed && props[p].sensor_text == v) props[p].sensor_value = id;
   return id;
+}
+
+Id Network::Impl::sensed(std::string_view v) const {
+  const Id id = find_value(v);
+  return id == kNone ? kUnnamed : id;
 }
 
 static std::uint64_t pv_key(Id prop, Id value) {
@@ -165,7 +173,8 @@ Status Network::register_sensor(std::string_view proposition, std::string_view v
     pr.has_sensor = true;
     m.sensors.push_back(p);
   }
-  m.sense(p, m.intern_value(value));
+  pr.sensor_text = std::string(value);
+  m.sense(p, m.sensed(value));
   ++m.state_version;
   for (Observer* o : m.observers) o->on_register_sensor(*this, proposition, value);
   return Status::success();
@@ -177,7 +186,8 @@ Status Network::update_sensor(std::string_view proposition, std::string_view val
   if (p == kNone || !m.props[p].has_sensor)
     return Status::fail("no sensor measures " + quoted(proposition));
   if (value.empty()) return Status::fail("sensor " + quoted(proposition) + ": the value is empty");
-  m.sense(p, m.intern_value(value));
+  m.props[p].sensor_text = std::string(value);
+  m.sense(p, m.sensed(value));
   for (Observer* o : m.observers) o->on_sensor(*this, proposition, value);
   return Status::success();
 }
@@ -190,6 +200,7 @@ Status Network::amputate_sensor(std::string_view proposition) {
   Prop& pr = m.props[p];
   pr.has_sensor = false;
   m.sense(p, kNone);
+  pr.sensor_text.clear();
   pr.sensor_weight = 1.0;
   m.sensors.erase(std::find(m.sensors.begin(), m.sensors.end(), p));
   ++m.state_version;

@@ -62,15 +62,17 @@ std::vector<SensorInfo> Network::sensors() const {
   std::vector<SensorInfo> out;
   for (Id p : impl_->sensors) {
     const Prop& pr = impl_->props[p];
-    out.push_back({pr.name, impl_->values[pr.sensor_value], pr.sensor_weight});
+    out.push_back({pr.name, pr.sensor_text, pr.sensor_weight});
   }
   return out;
 }
 
+std::size_t Network::value_count() const { return impl_->values.size(); }
+
 std::optional<std::string> Network::sensor_value(std::string_view proposition) const {
   Id p = impl_->find_prop(proposition);
   if (p == kNone || !impl_->props[p].has_sensor) return std::nullopt;
-  return impl_->values[impl_->props[p].sensor_value];
+  return impl_->props[p].sensor_text;
 }
 
 std::vector<GoalInfo> Network::goals() const {

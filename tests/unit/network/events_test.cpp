@@ -342,3 +342,31 @@ TEST_CASE("the state's input follows every change made between steps") {
   REQUIRE(net.update_sensor("p", "T").ok());
   CHECK(gained() == Approx(40));
 }
+
+TEST_CASE("a sensor's values that no goal or skill names are not kept, and a later one sees it") {
+  Network net;
+  REQUIRE(net.register_sensor("health", "100").ok());
+  REQUIRE(net.register_goal("door", "T").ok());
+  const std::size_t held = net.value_count();
+  // A sensor reporting a number, 500 times a different one.
+  for (int i = 0; i < 500; ++i) REQUIRE(net.update_sensor("health", std::to_string(i)).ok());
+  CHECK(net.value_count() == held);
+  CHECK(net.sensor_value("health") == "499");
+  CHECK(net.sensors().at(0).value == "499");
+  CHECK(net.describe_agent("health").value->find("value = 499\n") != std::string::npos);
+  // A goal and a skill that name the value the sensor reports now find it true.
+  REQUIRE(net.register_goal("health", "499").ok());
+  CHECK(net.goal_achieved("health", "499"));
+  REQUIRE(net.register_skill({"heal", {{"health", "499"}}, {{"door", "T"}}, {}, {}}).ok());
+  net.step();
+  CHECK(net.skill("heal")->executable);
+  // Away from it and back: the entries follow.
+  REQUIRE(net.update_sensor("health", "500").ok());
+  CHECK_FALSE(net.goal_achieved("health", "499"));
+  net.step();
+  CHECK_FALSE(net.skill("heal")->executable);
+  REQUIRE(net.update_sensor("health", "499").ok());
+  net.step();
+  CHECK(net.skill("heal")->executable);
+  CHECK(net.value_count() == held + 1);
+}

@@ -142,6 +142,7 @@ struct Network::Impl {
 
   // Interning.
   NameMap<Id> prop_ids;
+  std::vector<Id> free_props;  // slots of propositions nothing names, for new names
   NameMap<Id> value_ids;
   std::vector<Prop> props;
   // C(p), A(p), D(p), E(p) (effects: distinct per skill), by proposition.
@@ -206,6 +207,8 @@ struct Network::Impl {
 
   // --- helpers (network.cpp) ---
   Id intern_prop(std::string_view name);
+  // Gives p's slot back for a new name once no sensor, goal or skill names it any more.
+  void release_prop(Id p);
   Id intern_value(std::string_view v);
   Id intern_pv(Id prop, Id value);
   Id find_prop(std::string_view name) const;

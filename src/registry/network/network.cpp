@@ -27,6 +27,15 @@ Network& Network::operator=(Network&& o) noexcept {
 Id Network::Impl::intern_prop(std::string_view name) {
   auto it = prop_ids.find(name);
   if (it != prop_ids.end()) return it->second;
+  if (!free_props.empty()) {
+    const Id id = free_props.back();
+    free_props.pop_back();
+    props[id] = Prop{};
+    props[id].name = std::string(name);
+    prop_ids.emplace(std::string(name), id);
+    state_in[id] = 0.0;
+    return id;
+  }
   Id id = static_cast<Id>(props.size());
   props.emplace_back();
   props.back().name = std::string(name);
@@ -34,6 +43,18 @@ Id Network::Impl::intern_prop(std::string_view name) {
   for (auto& l : lists) l.add({});
   state_in.push_back(0.0);
   return id;
+}
+
+void Network::Impl::release_prop(Id p) {
+  Prop& pr = props[p];
+  if (pr.name.empty() || pr.has_sensor || pr.effect_skills > 0) return;
+  for (const auto& l : lists)
+    if (l.size(p) > 0) return;
+  for (const Goal& g : goals)
+    if (g.prop == p) return;
+  prop_ids.erase(prop_ids.find(pr.name));
+  pr.name.clear();
+  free_props.push_back(p);
 }
 
 Id Network::Impl::intern_value(std::string_view v) {
@@ -205,6 +226,7 @@ Status Network::amputate_sensor(std::string_view proposition) {
   m.sensors.erase(std::find(m.sensors.begin(), m.sensors.end(), p));
   ++m.state_version;
   for (Observer* o : m.observers) o->on_amputate_sensor(*this, proposition);
+  m.release_prop(p);
   return Status::success();
 }
 
@@ -246,8 +268,10 @@ Status Network::remove_goal(std::string_view proposition, std::string_view value
   auto it = find_goal(m, proposition, value);
   if (it == m.goals.end())
     return Status::fail("no goal " + quoted(std::string(proposition) + " " + std::string(value)));
+  const Id p = it->prop;
   m.goals.erase(it);
   for (Observer* o : m.observers) o->on_remove_goal(*this, proposition, value);
+  m.release_prop(p);
   return Status::success();
 }
 

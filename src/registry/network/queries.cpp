@@ -69,6 +69,8 @@ std::vector<SensorInfo> Network::sensors() const {
 
 std::size_t Network::value_count() const { return impl_->values.size(); }
 
+std::size_t Network::proposition_count() const { return impl_->prop_ids.size(); }
+
 std::optional<std::string> Network::sensor_value(std::string_view proposition) const {
   Id p = impl_->find_prop(proposition);
   if (p == kNone || !impl_->props[p].has_sensor) return std::nullopt;

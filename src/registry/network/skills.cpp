@@ -117,6 +117,9 @@ Status Network::amputate(std::string_view name) {
   if (slot == kNone) return Status::fail("no skill " + quoted(name));
   Skill& sk = m.skills[slot];
   std::string gone = sk.name;
+  std::vector<Id> named;  // its propositions, given back below if nothing else names them
+  for (int k = 0; k < 4; ++k)
+    for (const Entry& e : m.list(slot, k)) named.push_back(e.prop);
 
   // Uncount and unhook its entries (swap-remove inside each prop list).
   const auto eff = m.list(slot, kEff);
@@ -208,6 +211,7 @@ Status Network::amputate(std::string_view name) {
   pop(m.disabled);
   m.order_dirty = true;
   for (Observer* o : m.observers) o->on_amputated(*this, gone);
+  for (Id p : named) m.release_prop(p);
   return Status::success();
 }
 

@@ -370,3 +370,36 @@ TEST_CASE("a sensor's values that no goal or skill names are not kept, and a lat
   CHECK(net.skill("heal")->executable);
   CHECK(net.value_count() == held + 1);
 }
+
+TEST_CASE("propositions nothing names any more are given back, and their slots serve new names") {
+  Network net;
+  REQUIRE(net.register_sensor("door", "T").ok());
+  // 300 characters come and go, each with propositions of its own.
+  for (int i = 0; i < 300; ++i) {
+    const std::string me = "npc" + std::to_string(i);
+    REQUIRE(net.register_sensor(me + "-hungry", "T").ok());
+    REQUIRE(net.register_goal(me + "-fed", "T").ok());
+    REQUIRE(net.register_skill({me + "-eat", {{me + "-hungry", "T"}, {"door", "T"}}, {{me + "-fed", "T"}},
+                                {{me + "-hungry", "T"}}, {}})
+                .ok());
+    net.step();
+    REQUIRE(net.amputate(me + "-eat").ok());
+    REQUIRE(net.remove_goal(me + "-fed", "T").ok());
+    REQUIRE(net.amputate_sensor(me + "-hungry").ok());
+  }
+  CHECK(net.proposition_count() == 1);
+  // A proposition still named by one agent stays: a goal on a sensor's proposition, here.
+  REQUIRE(net.register_sensor("light", "F").ok());
+  REQUIRE(net.register_goal("light", "T").ok());
+  REQUIRE(net.amputate_sensor("light").ok());
+  CHECK(net.proposition_count() == 2);
+  CHECK_FALSE(net.goal_achieved("light", "T"));
+  REQUIRE(net.register_sensor("light", "T").ok());
+  CHECK(net.goal_achieved("light", "T"));
+  // A new name in a given-back slot starts afresh.
+  REQUIRE(net.register_skill({"open", {{"door", "T"}}, {{"opened", "T"}}, {}, {}}).ok());
+  net.step();
+  CHECK(net.skill("open")->executable);
+  CHECK(net.proposition_count() == 3);
+  CHECK(net.describe().find("npc") == std::string::npos);
+}

@@ -157,6 +157,8 @@ class Network {
   std::optional<std::string> sensor_value(std::string_view proposition) const;
   // Distinct values held: those goals and skills name (a sensor's other values are not kept).
   std::size_t value_count() const;
+  // Propositions held: those a sensor, goal or skill names now.
+  std::size_t proposition_count() const;
   std::vector<GoalInfo> goals() const;        // registration order
   bool goal_achieved(std::string_view proposition, std::string_view value) const;
   bool all_goals_achieved() const;            // true with no goals

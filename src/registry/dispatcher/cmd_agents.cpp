@@ -66,7 +66,7 @@ int AmputateCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
     asn::net::PvPair pv;
     std::string err;
     if (!parse_pv_pair(interp, objv[1], pv, err) || !reg.net().remove_goal(pv.proposition, pv.value).ok()) {
-      return cmd_error(interp, objv[0], "no skill, sensor or goal named <" + name + ">");
+      return cmd_error(interp, objv[0], "no skill, sensor or goal named <" + named(name) + ">");
     }
   }
   return cmd_result(interp, "ok");

@@ -42,7 +42,7 @@ int SetCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   if (name == "run")
     return cmd_error(interp, objv[0], "run cannot be set: a run begins when the first agent registers after the last one left");
   if (!reg.net().get(name).ok()) {
-    return cmd_error(interp, objv[0], "unknown parameter \"" + name + "\": should be one of" +
+    return cmd_error(interp, objv[0], "unknown parameter \"" + named(name) + "\": should be one of" +
                                           all_names());
   }
   auto st = reg.net().set(name, value);
@@ -68,7 +68,7 @@ int GetCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   if (name == "run") return cmd_result(interp, std::to_string(reg.run()));
   auto r = reg.net().get(name);
   if (!r.ok()) {
-    return cmd_error(interp, objv[0], "unknown parameter \"" + name + "\": should be one of" +
+    return cmd_error(interp, objv[0], "unknown parameter \"" + named(name) + "\": should be one of" +
                                           all_names() + " threshold n step run log-files");
   }
   return cmd_result(interp, *r.value);
@@ -79,7 +79,7 @@ namespace {
 bool weight_of(Tcl_Obj* obj, double& w, std::string& err) {
   auto r = asn::net::parse_number(Tcl_GetString(obj));
   if (!r.ok() || *r.value < 0) {
-    err = std::string("weight must be a number >= 0, not \"") + Tcl_GetString(obj) + "\"";
+    err = std::string("weight must be a number >= 0, not \"") + named(Tcl_GetString(obj)) + "\"";
     return false;
   }
   w = *r.value;

@@ -85,14 +85,14 @@ int RegisterSkillCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const
     const char* opt = Tcl_GetString(objv[i]);
     if (std::strcmp(opt, "-max-invocations") != 0) {
       return cmd_error(interp, objv[0],
-                       std::string("unknown option \"") + opt + "\": should be -max-invocations");
+                       std::string("unknown option \"") + named(opt) + "\": should be -max-invocations");
     }
     Tcl_WideInt n = 0;
     if (!whole_arg(objv[i + 1], 1, 2147483647, n)) {
       return cmd_error(interp, objv[0],
                        std::string("-max-invocations must be a whole number >= 1 and at most "
                                    "2147483647, not \"") +
-                           Tcl_GetString(objv[i + 1]) + "\"");
+                           named(Tcl_GetString(objv[i + 1])) + "\"");
     }
     spec.max_invocations = static_cast<int>(n);
   }

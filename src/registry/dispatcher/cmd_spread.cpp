@@ -1,4 +1,5 @@
 // Spreading control and the per-step tick.
+#include "asn/dispatcher/pv_list.hpp"
 #include "commands.hpp"
 #include "safe_interp.hpp"
 
@@ -22,7 +23,7 @@ int SpreadForCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
   if (!whole_arg(objv[1], 0, 1000000000000000, n)) {
     return cmd_error(interp, objv[0],
                      std::string("steps must be a whole number >= 0, not \"") +
-                         Tcl_GetString(objv[1]) + "\"");
+                         named(Tcl_GetString(objv[1])) + "\"");
   }
   if (reg.script_mode() && n > kMaxScriptSteps) {
     // They run inside this one command, where no time limit can reach.

@@ -15,7 +15,7 @@ bool may_update(Registry& reg, const std::string& p, std::string& err) {
   Agent* self = reg.agent(reg.caller().agent);
   if (self && self->name == p) return true;
   err = "sensor <" + (self ? self->name : std::string("?")) +
-        "> may only update its own value, not <" + p + ">";
+        "> may only update its own value, not <" + named(p) + ">";
   return false;
 }
 
@@ -63,7 +63,7 @@ int UpdateSensorsCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const
       return cmd_error(interp, objv[0], err);
     }
     if (!reg.net().sensor_value(pv.proposition)) {
-      return cmd_error(interp, objv[0], "no sensor for proposition <" + pv.proposition + ">");
+      return cmd_error(interp, objv[0], "no sensor for proposition <" + named(pv.proposition) + ">");
     }
     pvs.push_back(std::move(pv));
   }
@@ -121,7 +121,7 @@ int CompletedCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
   if (reg.caller().role == Role::skill && (!self || self->name != name)) {
     return cmd_error(interp, objv[0],
                      "skill <" + (self ? self->name : std::string("?")) +
-                         "> may only report its own completion, not <" + name + ">");
+                         "> may only report its own completion, not <" + named(name) + ">");
   }
   auto r = reg.net().complete(name);
   if (!r.ok()) return cmd_error(interp, objv[0], r.error);

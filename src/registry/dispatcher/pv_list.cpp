@@ -94,6 +94,10 @@ bool check_text(std::string_view text, std::string& err) {
   return true;
 }
 
+std::string named(std::string_view word) {
+  return word.size() <= kMaxNameLength ? std::string(word) : shown(word);
+}
+
 bool check_name(std::string_view word, std::string_view what, std::string& err) {
   const char* why = nullptr;
   std::string bad;
@@ -122,7 +126,7 @@ bool check_names(const asn::net::PvList& list, std::string_view what, std::strin
 
 bool parse_pv_pair(Tcl_Interp* interp, Tcl_Obj* pair, asn::net::PvPair& out, std::string& err) {
   if (is_pair(interp, pair, &out)) return true;
-  err = "expected a {proposition value} pair, got \"" + std::string(Tcl_GetString(pair)) + "\"";
+  err = "expected a {proposition value} pair, got \"" + named(Tcl_GetString(pair)) + "\"";
   return false;
 }
 
@@ -131,7 +135,7 @@ bool parse_pv_list(Tcl_Interp* interp, Tcl_Obj* list, std::string_view what, asn
   int n = 0;
   Tcl_Obj** v = nullptr;
   if (Tcl_ListObjGetElements(interp, list, &n, &v) != TCL_OK) {
-    err = "malformed " + std::string(what) + " \"" + Tcl_GetString(list) +
+    err = "malformed " + std::string(what) + " \"" + named(Tcl_GetString(list)) +
           "\": " + Tcl_GetStringResult(interp);
     Tcl_ResetResult(interp);
     return false;
@@ -169,8 +173,8 @@ bool parse_pv_list(Tcl_Interp* interp, Tcl_Obj* list, std::string_view what, asn
   for (int i = 0; i < n; ++i) {
     asn::net::PvPair p;
     if (!is_pair(interp, v[i], &p)) {
-      err = "malformed " + std::string(what) + " \"" + Tcl_GetString(list) + "\": element " +
-            std::to_string(i + 1) + " \"" + Tcl_GetString(v[i]) +
+      err = "malformed " + std::string(what) + " \"" + named(Tcl_GetString(list)) + "\": element " +
+            std::to_string(i + 1) + " \"" + named(Tcl_GetString(v[i])) +
             "\" is not a {proposition value} pair";
       return false;
     }

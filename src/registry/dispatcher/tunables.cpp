@@ -3,6 +3,7 @@
 #include <cmath>
 #include <thread>
 
+#include "asn/dispatcher/pv_list.hpp"
 #include "asn/network/params.hpp"
 
 namespace asn::reg {
@@ -18,7 +19,7 @@ bool positive(std::string_view name, std::string_view text, bool allow_zero, dou
   auto r = asn::net::parse_number(text);
   if (!r.ok() || *r.value < 0 || (!allow_zero && *r.value == 0)) {
     err = std::string(name) + " must be a number " + (allow_zero ? ">= 0" : "> 0") + ", not \"" +
-          std::string(text) + "\"";
+          named(text) + "\"";
     return false;
   }
   out = *r.value;
@@ -31,7 +32,7 @@ bool positive(std::string_view name, std::string_view text, bool allow_zero, dou
 bool whole(std::string_view name, std::string_view text, bool allow_zero, double most,
            const char* range, double& out, std::string& err) {
   if (positive(name, text, allow_zero, out, err) && out == std::floor(out) && out <= most) return true;
-  err = std::string(name) + " must be a whole number " + range + ", not \"" + std::string(text) + "\"";
+  err = std::string(name) + " must be a whole number " + range + ", not \"" + named(text) + "\"";
   return false;
 }
 
@@ -46,7 +47,7 @@ bool seconds(std::string_view name, std::string_view text, double& out, std::str
   // whole core, or stop every command before it starts.
   if (out >= kMinSeconds && out <= kMaxSeconds) return true;
   err = std::string(name) + " must be from 0.001 seconds (a millisecond) to 86400 (a day), not \"" +
-        std::string(text) + "\"";
+        named(text) + "\"";
   return false;
 }
 
@@ -64,7 +65,7 @@ bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std
   if (name == "rate") {
     if (positive(name, value, true, d, err)) {
       if (d > 0 && 1 / d > kMaxSeconds)
-        err = "rate must be 0 or at least one step a day (1/86400), not \"" + std::string(value) + "\"";
+        err = "rate must be 0 or at least one step a day (1/86400), not \"" + named(value) + "\"";
       else
         t.rate = d;
     }
@@ -74,7 +75,7 @@ bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std
     } else if (value == "off" || value == "0" || value == "false") {
       t.lockstep = false;
     } else {
-      err = "lockstep must be on or off, not \"" + std::string(value) + "\"";
+      err = "lockstep must be on or off, not \"" + named(value) + "\"";
     }
   } else if (name == "logging") {
     if (value == "all") {
@@ -84,7 +85,7 @@ bool set_tunable(Tunables& t, std::string_view name, std::string_view value, std
     } else if (value == "off") {
       t.logging = Logging::off;
     } else {
-      err = "logging must be all, jsonl or off, not \"" + std::string(value) + "\"";
+      err = "logging must be all, jsonl or off, not \"" + named(value) + "\"";
     }
   } else if (name == "log-flow-limit") {
     // Whole numbers up to a billion: more flows than that in one step would

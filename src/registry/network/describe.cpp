@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "impl.hpp"
+#include "quoted.hpp"
 
 namespace asn::net {
 
@@ -134,7 +135,7 @@ Result<std::string> Network::describe_agent(std::string_view name) const {
         return Result<std::string>::success(out);
       }
   }
-  return Result<std::string>::fail("no skill, sensor or goal named \"" + std::string(name) + "\"");
+  return Result<std::string>::fail("no skill, sensor or goal named " + quoted(name));
 }
 
 }  // namespace asn::net

@@ -16,8 +16,8 @@ std::string_view to_string(Semantics s) {
 Result<Semantics> parse_semantics(std::string_view text) {
   if (text == "thesis") return Result<Semantics>::success(Semantics::thesis);
   if (text == "effects") return Result<Semantics>::success(Semantics::effects);
-  return Result<Semantics>::fail("semantics must be thesis or effects, not \"" +
-                                 std::string(text) + "\"");
+  return Result<Semantics>::fail("semantics must be thesis or effects, not " +
+                                 quoted(text));
 }
 
 const char* const* param_names() {

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -441,6 +442,30 @@ TEST_CASE("an answer too large for one frame is refused with its size, and the r
   CHECK(theta.text == "45");
   std::string log = reg.dir.slurp("logs/dude.log");
   CHECK(log.find("network: n = 6000") != std::string::npos);
+}
+
+TEST_CASE("a refused word of a megabyte is shown by its start and its size, not echoed whole") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  const std::string big(1048576 - 64, 'x');
+  const std::string cut = std::string(40, 'x') + "... (" + std::to_string(big.size()) + " bytes)";
+  for (const std::string& cmd : {"ASNR-amputate " + big, "ASNR-show-agent " + big, "ASNR-spread-for " + big,
+                                 "ASNR-set gamma " + big, "ASNR-set " + big + " 1", "ASNR-set rate " + big,
+                                 "ASNR-set-weight skill " + big + " 1", "ASNR-disable " + big}) {
+    const Reply r = c.request(1, cmd);
+    INFO(cmd.substr(0, 30));
+    CHECK_FALSE(r.ok);
+    // The error names the word; it used to be the word itself, and the
+    // answer, larger than a frame, was refused as "answer too large".
+    CHECK(r.text.find(cut) != std::string::npos);
+    CHECK(r.text.size() < 400);
+  }
+  CHECK(c.request(1, "ASNR-get theta").text == "45");
+  // Each refusal's error record is short too: the command record holds the word once.
+  std::ifstream in(reg.jsonl());
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("{\"type\":\"error\"", 0) == 0) CHECK(line.size() < big.size() + 600);
 }
 
 TEST_CASE("a goal held by two agents stays until the last one leaves; ASNR-amputate {p v} amputates its agents") {

@@ -34,6 +34,9 @@ bool check_name(std::string_view word, std::string_view what, std::string& err);
 // On failure err says what is wrong and where, as a predicate of the
 // text ("holds a NUL byte at byte 3", "is not UTF-8 text: byte 0xff ...").
 bool check_text(std::string_view text, std::string& err);
+// A word as an error shows it: whole up to kMaxNameLength bytes, else (it
+// names nothing) its first 40 bytes and its size, "xxxx... (1048576 bytes)".
+std::string named(std::string_view word);
 // check_name() for every proposition and value in a parsed list.
 bool check_names(const asn::net::PvList& list, std::string_view what, std::string& err);
 

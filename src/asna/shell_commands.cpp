@@ -9,7 +9,7 @@ namespace {
 // asna::errorinfo -- the errorInfo (message and Tcl stack) of the last command that failed.
 int errorinfo_cmd(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
     if (objc != 1) {
-        Tcl_WrongNumArgs(interp, 1, objv, "");
+        Tcl_WrongNumArgs(interp, 1, objv, nullptr);
         return TCL_ERROR;
     }
     const std::string& info = last_error_info();

@@ -25,7 +25,7 @@ int ShowAgentCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
 int ShowNetworkCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Registry& reg = reg_of(cd);
   if (objc != 1) {
-    Tcl_WrongNumArgs(interp, 1, objv, "");
+    Tcl_WrongNumArgs(interp, 1, objv, nullptr);
     return TCL_ERROR;
   }
   std::string text = reg.net().describe();
@@ -77,7 +77,7 @@ int AmputateCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
 int UnregisterCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Registry& reg = reg_of(cd);
   if (objc != 1) {
-    Tcl_WrongNumArgs(interp, 1, objv, "");
+    Tcl_WrongNumArgs(interp, 1, objv, nullptr);
     return TCL_ERROR;
   }
   reg.amputate_agent(reg.caller().agent, "unregistered by its agent", false);
@@ -109,7 +109,7 @@ int EnableCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]
 int ListAgentsCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Registry& reg = reg_of(cd);
   if (objc != 1) {
-    Tcl_WrongNumArgs(interp, 1, objv, "");
+    Tcl_WrongNumArgs(interp, 1, objv, nullptr);
     return TCL_ERROR;
   }
   // One {role name tag disabled} element per agent, in registration order;

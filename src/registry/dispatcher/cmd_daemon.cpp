@@ -6,7 +6,7 @@ namespace asn::reg {
 int InfoCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Registry& reg = *static_cast<Registry*>(cd);
   if (objc != 1) {
-    Tcl_WrongNumArgs(interp, 1, objv, "");
+    Tcl_WrongNumArgs(interp, 1, objv, nullptr);
     return TCL_ERROR;
   }
   if (!reg.outbox()) return cmd_error(interp, objv[0], "a script registry listens nowhere");
@@ -16,7 +16,7 @@ int InfoCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) 
 int ShutdownCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Registry& reg = *static_cast<Registry*>(cd);
   if (objc != 1) {
-    Tcl_WrongNumArgs(interp, 1, objv, "");
+    Tcl_WrongNumArgs(interp, 1, objv, nullptr);
     return TCL_ERROR;
   }
   reg.note("shutting down at the daemon's request");

@@ -105,7 +105,7 @@ int RegisterSkillCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const
 int RegisterUnregisteredCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Registry& reg = reg_of(cd);
   if (objc != 1) {
-    Tcl_WrongNumArgs(interp, 1, objv, "");
+    Tcl_WrongNumArgs(interp, 1, objv, nullptr);
     return TCL_ERROR;
   }
   reg.add_agent(reg.caller(), Role::control, "", "");

@@ -64,7 +64,7 @@ int StartSpreadingCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* cons
 int StopSpreadingCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Registry& reg = reg_of(cd);
   if (objc != 1) {
-    Tcl_WrongNumArgs(interp, 1, objv, "");
+    Tcl_WrongNumArgs(interp, 1, objv, nullptr);
     return TCL_ERROR;
   }
   reg.stop_spreading();
@@ -76,7 +76,7 @@ namespace {
 int ticks(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[], bool on) {
   Registry& reg = reg_of(cd);
   if (objc != 1) {
-    Tcl_WrongNumArgs(interp, 1, objv, "");
+    Tcl_WrongNumArgs(interp, 1, objv, nullptr);
     return TCL_ERROR;
   }
   Agent* self = reg.agent(reg.caller().agent);

@@ -95,7 +95,7 @@ int UpdateGoalCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const ob
 int WithdrawGoalCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Registry& reg = reg_of(cd);
   if (objc != 1) {
-    Tcl_WrongNumArgs(interp, 1, objv, "");
+    Tcl_WrongNumArgs(interp, 1, objv, nullptr);
     return TCL_ERROR;
   }
   Agent* self = reg.agent(reg.caller().agent);

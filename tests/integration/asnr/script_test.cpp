@@ -803,3 +803,20 @@ TEST_CASE("after an amputation the logs list flows in registration order, as the
   CHECK(flow_lines(text, 2) == want);
   CHECK(text.find("skill <k2> = 7.142857\nskill <k3> = 7.142857\nskill <m> = 20.000000\n") != std::string::npos);
 }
+
+TEST_CASE("a command that takes no arguments names itself alone when given one") {
+  TempDir dir;
+  std::string script = dir.file("none.tcl",
+                                "ASNR-stop-spreading now\n"
+                                "ASNR-show-network all\n"
+                                "ASNR-list-agents all\n");
+  std::string err;
+  int rc = asn::test::run_to_completion(
+      {asnr_bin(), "--script", script, "--log-dir", dir / "logs", "--keep-going"}, &err);
+  CHECK(rc == 1);
+  // Tcl's usage line used to end in a space before the quote: "ASNR-stop-spreading ".
+  CHECK(err.find("none.tcl:1: wrong # args: should be \"ASNR-stop-spreading\"\n") != std::string::npos);
+  CHECK(err.find("none.tcl:2: wrong # args: should be \"ASNR-show-network\"\n") != std::string::npos);
+  CHECK(err.find("none.tcl:3: wrong # args: should be \"ASNR-list-agents\"\n") != std::string::npos);
+  CHECK(dir.slurp("logs/none.jsonl").find("should be \\\"ASNR-stop-spreading\\\"\"") != std::string::npos);
+}

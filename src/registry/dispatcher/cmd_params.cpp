@@ -77,9 +77,11 @@ int GetCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
 namespace {
 
 bool weight_of(Tcl_Obj* obj, double& w, std::string& err) {
+  // Both ends of the range in one message, whichever was missed, with the
+  // word as the user wrote it ("1e16", not "1e+16").
   auto r = asn::net::parse_number(Tcl_GetString(obj));
-  if (!r.ok() || *r.value < 0) {
-    err = std::string("weight must be a number >= 0, not \"") + named(Tcl_GetString(obj)) + "\"";
+  if (!r.ok() || *r.value < 0 || *r.value > 1e15) {
+    err = std::string("weight must be a number from 0 to 1e15, not \"") + named(Tcl_GetString(obj)) + "\"";
     return false;
   }
   w = *r.value;

@@ -101,7 +101,9 @@ int cmd_error(Tcl_Interp* interp, Tcl_Obj* cmd, const std::string& why) {
 
 bool whole_arg(Tcl_Obj* obj, long long least, long long most, Tcl_WideInt& out) {
   std::string_view t = Tcl_GetString(obj);
-  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  const bool plus = !t.empty() && t[0] == '+';
+  if (plus) t.remove_prefix(1);
+  if (plus && !t.empty() && t[0] == '-') return false;  // one sign only: "+-0" is not a count
   long long v = 0;
   auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size() || v < least || v > most) return false;

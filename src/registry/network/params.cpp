@@ -58,9 +58,11 @@ Result<double> parse_number(std::string_view text) {
   double v = 0;
   const char* b = text.data();
   const char* e = b + text.size();
-  if (b != e && *b == '+') ++b;  // from_chars refuses a leading '+'
+  // from_chars refuses a leading '+'; one sign only ("+-5" is not -5).
+  if (b != e && *b == '+') ++b;
   auto r = std::from_chars(b, e, v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(v))
+  if (text.empty() || (b != text.data() && b != e && *b == '-') || r.ec != std::errc() || r.ptr != e ||
+      !std::isfinite(v))
     return Result<double>::fail(quoted(text) + " is not a finite number");
   // "-0" is 0: a parameter or a weight of -0 would send flows of -0 and log them so.
   return Result<double>::success(v + 0.0);

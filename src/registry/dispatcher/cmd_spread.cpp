@@ -56,6 +56,10 @@ int StartSpreadingCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* cons
     std::string err;
     set_tunable(reg.tunables(), "rate", Tcl_GetString(objv[1]), err);
     if (!err.empty()) return cmd_error(interp, objv[0], err);
+    // The trace tells the rate taken, as ASNR-set rate's does.
+    std::string took;
+    get_tunable(reg.tunables(), "rate", took);
+    reg.record("tunable", json_field("name", "rate") + json_field("value", took));
   }
   reg.start_spreading();
   return cmd_result(interp, std::to_string(reg.steps()));

@@ -444,6 +444,24 @@ TEST_CASE("an answer too large for one frame is refused with its size, and the r
   CHECK(log.find("network: n = 6000") != std::string::npos);
 }
 
+TEST_CASE("ASNR-start-spreading with a rate writes the rate's tunable record, as ASNR-set rate does") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-start-spreading 1e3").ok);
+  REQUIRE(c.request(1, "ASNR-stop-spreading").ok);
+  CHECK(c.request(1, "ASNR-get rate").text == "1000");
+  CHECK_FALSE(c.request(1, "ASNR-start-spreading -1").ok);
+  REQUIRE(c.request(1, "ASNR-start-spreading").ok);
+  REQUIRE(c.request(1, "ASNR-stop-spreading").ok);
+  // It used to change the rate with no record: a trace told a rate it no longer had.
+  const std::string trace = reg.dir.slurp("logs/dude.jsonl");
+  const std::string rec = "\"type\":\"tunable\",\"step\":0,\"name\":\"rate\",\"value\":\"1000\"}";
+  CHECK(trace.find(rec) != std::string::npos);
+  // One record: the refused rate and the start without one change nothing.
+  CHECK(trace.find(rec) == trace.rfind("\"type\":\"tunable\""));
+}
+
 TEST_CASE("a refused word of a megabyte is shown by its start and its size, not echoed whole") {
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);

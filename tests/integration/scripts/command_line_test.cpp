@@ -53,6 +53,8 @@ TEST_CASE("the scripts refuse arguments they do not take, with status 2 and the 
            {"setup", {"--quiet"}, "setup: unknown argument --quiet"},
            {"fuzz", {"soon"}, "fuzz: SECONDS-PER-TARGET must be a whole number above 0, not 'soon'"},
            {"fuzz", {"0"}, "fuzz: SECONDS-PER-TARGET must be a whole number above 0, not '0'"},
+           // libFuzzer reads 00 as 0, which is no time limit at all.
+           {"fuzz", {"00"}, "fuzz: SECONDS-PER-TARGET must be a whole number above 0, not '00'"},
            {"fuzz", {"-5"}, "fuzz: SECONDS-PER-TARGET must be a whole number above 0, not '-5'"},
            {"fuzz", {"10", "20"}, "fuzz: one argument at most"}}) {
     Copy copy(c.script);

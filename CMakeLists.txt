@@ -39,6 +39,17 @@ set(ASN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(ASN_THESIS_LOGS ${CMAKE_CURRENT_SOURCE_DIR}/tests/reference/thesis-logs.json)
 
 add_subdirectory(src)
+
+# cmake --install: the four programs into bin/ (asna finds asnd, and asnd finds asnr, beside
+# itself), the thesis' scenario scripts with their simulated world into
+# share/build-a-dude/scripts/, and the README and docs/ into share/doc/build-a-dude/.
+include(GNUInstallDirs)
+install(TARGETS asnd asnr asna asn-log RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES scripts/world.tcl scripts/dude-take1.tcl scripts/dude-take2.tcl scripts/dude-take3.tcl
+              scripts/cat-step.tcl scripts/dtrt.tcl
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/build-a-dude/scripts)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
 if(ASN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -298,16 +298,17 @@ static std::vector<Spawn> spawns_in(const std::string& log, const std::string& n
   return out;
 }
 
-Asnd::Asnd(const std::vector<std::string>& extra_args, Registries kind) : registries(kind), extra(extra_args) {
+Asnd::Asnd(const std::vector<std::string>& extra_args, Registries kind, std::string asnd)
+    : registries(kind), extra(extra_args), program(asnd.empty() ? bin("asnd") : std::move(asnd)) {
   logs = dir.path + "/logs";
   start(extra, "127.0.0.1:0");
 }
 
 void Asnd::start(const std::vector<std::string>& more, const std::string& listen) {
-  std::vector<std::string> argv = {bin("asnd"), "--foreground", "--listen", listen, "--log", dir.path + "/asnd.log",
+  std::vector<std::string> argv = {program, "--foreground", "--listen", listen, "--log", dir.path + "/asnd.log",
                                    "--log-dir", logs};
   // asnd refuses an option given twice: a test's own --asnr replaces the default.
-  if (std::find(more.begin(), more.end(), "--asnr") == more.end()) {
+  if (registries != Registries::beside && std::find(more.begin(), more.end(), "--asnr") == more.end()) {
     argv.push_back("--asnr");
     argv.push_back(bin(registries == Registries::real ? "asnr" : "asnd-faulty-registry"));
   }

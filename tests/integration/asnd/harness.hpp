@@ -85,6 +85,7 @@ std::string bin(const std::string& program);  // ASN_BIN_DIR/program
 enum class Registries {
   real,    // asnr
   faulty,  // asnd-faulty-registry: its name picks how it fails
+  beside,  // no --asnr: the asnr beside the asnd run (an installed one, say)
 };
 
 // One registry process asnd started, as its log tells it.
@@ -102,7 +103,8 @@ struct Asnd {
   std::unique_ptr<Process> proc;
   std::string address;
 
-  explicit Asnd(const std::vector<std::string>& extra = {}, Registries registries = Registries::real);
+  explicit Asnd(const std::vector<std::string>& extra = {}, Registries registries = Registries::real,
+                std::string program = {});
   ~Asnd();
   // Starts (again) with the same directories; listen overrides --listen.
   void start(const std::vector<std::string>& extra, const std::string& listen);
@@ -117,6 +119,7 @@ struct Asnd {
 
   Registries registries;
   std::vector<std::string> extra;
+  std::string program;  // the asnd to run: the build's own unless a test names another
 
  private:
   mutable int probes_ = 0;

@@ -27,6 +27,16 @@ using asn::test::Reply;
 
 namespace {
 
+// The registry's step once it reaches `step`, asked by agent 1 every `pause`, 600 times at most.
+int step_reached(AgentClient& c, int step, std::chrono::milliseconds pause) {
+  int now = 0;
+  for (int i = 0; i < 600 && now < step; ++i) {
+    now = std::stoi(c.request(1, "ASNR-get step").text);
+    if (now < step) std::this_thread::sleep_for(pause);
+  }
+  return now;
+}
+
 struct Registry {
   TempDir dir;
   std::unique_ptr<ChildProcess> proc;
@@ -302,12 +312,7 @@ TEST_CASE("a rate raised while spreading counts from the last step at once") {
   REQUIRE(c.request(1, "ASNR-start-spreading").ok);
   REQUIRE(c.request(1, "ASNR-set rate 50").ok);
   // Three steps at 50 a second, not in three quarters of an hour.
-  int step = 0;
-  for (int i = 0; i < 600 && step < 3; ++i) {
-    step = std::stoi(c.request(1, "ASNR-get step").text);
-    if (step < 3) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  CHECK(step >= 3);
+  CHECK(step_reached(c, 3, std::chrono::milliseconds(100)) >= 3);
   REQUIRE(c.request(1, "ASNR-stop-spreading").ok);
 }
 
@@ -322,12 +327,7 @@ TEST_CASE("a tick subscriber slower than the steps owes one tick, not one per st
   REQUIRE(c.request(3, "ASNR-subscribe-ticks").ok);
   c.mute(3);  // a frame loop busy with its first tick: it answers none
   REQUIRE(c.request(1, "ASNR-start-spreading").ok);
-  int step = 0;
-  for (int i = 0; i < 600 && step < 500; ++i) {
-    step = std::stoi(c.request(1, "ASNR-get step").text);
-    if (step < 500) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  REQUIRE(step >= 500);
+  REQUIRE(step_reached(c, 500, std::chrono::milliseconds(10)) >= 500);
   // The stop's answer comes after every tick sent before it, on the same connection.
   REQUIRE(c.request(1, "ASNR-stop-spreading").ok);
   int ticks = 0;

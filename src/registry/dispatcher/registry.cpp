@@ -422,6 +422,9 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
                         "ASNR-register-unregistered-agent)"
                   : caller.role == Role::script
                       ? " (not a registry-side command)"
+                  : out.text.rfind("invalid command name \"ASNR-register-", 0) == 0
+                      ? " (this tag is registered already, as a " + std::string(to_string(caller.role)) +
+                            " agent: each agent registers once, under a tag of its own)"
                       : " (not available to a " + std::string(to_string(caller.role)) +
                             " agent)";
     }

@@ -444,6 +444,21 @@ TEST_CASE("an answer too large for one frame is refused with its size, and the r
   CHECK(log.find("network: n = 6000") != std::string::npos);
 }
 
+TEST_CASE("a registered agent that registers again is told its tag is taken, not that the command is unknown") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(2, "ASNR-register-sensor door-is-open F").ok);
+  const Reply again = c.request(2, "ASNR-register-skill open-door {{door-is-open F}} {{door-is-open T}}");
+  CHECK_FALSE(again.ok);
+  CHECK(again.text == "invalid command name \"ASNR-register-skill\" (this tag is registered already, as a sensor "
+                      "agent: each agent registers once, under a tag of its own)");
+  // Another command a sensor may not send keeps its own words.
+  CHECK(c.request(2, "ASNR-spread-for 1").text ==
+        "invalid command name \"ASNR-spread-for\" (not available to a sensor agent)");
+  // The same registration under a tag of its own is taken.
+  CHECK(c.request(3, "ASNR-register-skill open-door {{door-is-open F}} {{door-is-open T}}").ok);
+}
+
 TEST_CASE("ASNR-start-spreading with a rate writes the rate's tunable record, as ASNR-set rate does") {
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);

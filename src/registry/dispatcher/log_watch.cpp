@@ -32,8 +32,10 @@ void LogWatch::add(std::string path, Registry& reg, bool jsonl, bool reopen) {
 std::vector<LogWatch::Finding> LogWatch::check(std::uint64_t step) {
   std::vector<Finding> out;
   const std::string from = "from step " + std::to_string(step) + " on";
+  // One flush writes out both logs and notes a failed write in either (every file watched is
+  // one registry's).
+  if (!files_.empty()) files_.front().reg->flush_logs();
   for (Watched& w : files_) {
-    w.reg->flush_logs();
     const Registry::WriteFault fault = w.reg->write_fault(w.jsonl);
     if (fault.failed && !w.write_failed) {
       w.write_failed = true;

@@ -27,21 +27,20 @@ Network& Network::operator=(Network&& o) noexcept {
 Id Network::Impl::intern_prop(std::string_view name) {
   auto it = prop_ids.find(name);
   if (it != prop_ids.end()) return it->second;
-  if (!free_props.empty()) {
-    const Id id = free_props.back();
+  Id id;
+  if (!free_props.empty()) {  // a slot nothing names any more: its lists are empty already
+    id = free_props.back();
     free_props.pop_back();
     props[id] = Prop{};
-    props[id].name = std::string(name);
-    prop_ids.emplace(std::string(name), id);
     state_in[id] = 0.0;
-    return id;
+  } else {
+    id = static_cast<Id>(props.size());
+    props.emplace_back();
+    for (auto& l : lists) l.add({});
+    state_in.push_back(0.0);
   }
-  Id id = static_cast<Id>(props.size());
-  props.emplace_back();
-  props.back().name = std::string(name);
+  props[id].name = std::string(name);
   prop_ids.emplace(std::string(name), id);
-  for (auto& l : lists) l.add({});
-  state_in.push_back(0.0);
   return id;
 }
 

@@ -54,6 +54,25 @@ std::error_code Connection::fail(std::error_code ec, std::string detail) {
   return ec;
 }
 
+// Bytes that are no frame of ours cannot be skipped: where the next frame would start is
+// unknown. The peer is told why in an error frame before the close, with seq 0 (its own
+// seq was never read), in whatever the socket takes at once. What it sent after is
+// drained first, so the close does not reset the connection and lose that frame.
+std::error_code Connection::refuse(std::error_code ec, std::string detail) {
+  Frame why;
+  why.flags = kString | kReply | kError;
+  why.payload = describe_error(ec, peer_, detail);
+  encode(why, out_);
+  char buf[65536];
+  for (std::size_t drained = 0; drained < kReadCapPerCall;) {
+    ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
+    if (n <= 0) break;
+    drained += static_cast<std::size_t>(n);
+  }
+  if (!on_writable() && queued() == 0) ::shutdown(fd_, SHUT_WR);
+  return fail(ec, std::move(detail));
+}
+
 std::string Connection::describe(std::error_code ec) const { return describe_error(ec, peer_, detail_); }
 
 std::error_code Connection::send(const Frame& f) {
@@ -108,7 +127,7 @@ std::error_code Connection::on_readable(std::vector<Frame>& out) {
     detail_.clear();
     return errc::connection_closed;
   }
-  if (deferred_) return fail(std::exchange(deferred_, {}), detail_);
+  if (deferred_) return refuse(std::exchange(deferred_, {}), detail_);
   const std::size_t delivered = out.size();
   char buf[65536];
   std::size_t total = 0;
@@ -118,7 +137,7 @@ std::error_code Connection::on_readable(std::vector<Frame>& out) {
       total += static_cast<std::size_t>(n);
       std::size_t before = out.size();
       if (auto ec = parser_.feed(buf, static_cast<std::size_t>(n), out)) {
-        if (out.size() == delivered) return fail(ec, parser_.error_detail());
+        if (out.size() == delivered) return refuse(ec, parser_.error_detail());
         // Whole frames came before the bad bytes: they are handed over now and can still be
         // answered. The error, and the close, come with the next call, which the read side
         // shut down makes the next poll ask for at once.

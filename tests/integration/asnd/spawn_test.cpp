@@ -489,21 +489,27 @@ TEST_CASE("random bytes, oversized frames and binary frames do not stop asnd ser
   auto bystander = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
   REQUIRE(bystander);
 
-  {  // not appcom at all: the connection is closed
+  {  // not appcom at all: told why, then closed
     auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
     REQUIRE(c);
     std::string junk = "GET / HTTP/1.0\r\n\r\n\x01\xff\x00garbage";
     REQUIRE(::send(c->fd(), junk.data(), junk.size(), 0) == static_cast<ssize_t>(junk.size()));
     appcom::Frame f;
+    REQUIRE_FALSE(c->receive(f, 30s));
+    CHECK(f.has(appcom::kError));
+    CHECK(f.payload.find("is not appcom (bad magic): first byte 0x47, expected 0x41") != std::string::npos);
     CHECK(c->receive(f, 30s) == appcom::errc::connection_closed);
   }
-  {  // a frame over asnd's 64 KiB limit: closed
+  {  // a frame over asnd's 64 KiB limit: told why, then closed
     auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
     REQUIRE(c);
     appcom::Frame big, reply;
     big.flags = appcom::kString;
     big.payload = "ASND-ping " + std::string(100000, 'x');
-    CHECK(c->request(big, reply, 30s) != std::error_code{});
+    CHECK(c->request(big, reply, 30s) == appcom::errc::connection_closed);
+    REQUIRE(c->pending().size() == 1);  // the refusal has seq 0, so it answers no request
+    CHECK(c->pending()[0].has(appcom::kError));
+    CHECK(c->pending()[0].payload.find("too large: 100010 > 65536 bytes") != std::string::npos);
   }
   {  // a binary frame: an error reply, and the connection stays usable
     auto c = appcom::Connection::connect(ep.host, ep.port, 10s, ec);

@@ -61,10 +61,12 @@ TEST_CASE("both daemons answer the whole frames that came before garbage, then c
     rel::RawSocket s(d.port);
     REQUIRE(s.put(frame_bytes("ASND-ping", 0) + frame_bytes("ASND-list", 0) + garbage));
     auto got = frames_until_closed(s);
-    REQUIRE(got.size() == 2);
+    REQUIRE(got.size() == 3);
     CHECK(got[0].has(appcom::kReply));
     CHECK(got[0].payload == "pong");
     CHECK(got[1].payload == "");  // no registry yet
+    CHECK(got[2].has(appcom::kError));  // then why the rest was refused
+    CHECK(got[2].payload.find("is not appcom (bad magic): first byte 0x47") != std::string::npos);
   }
   CHECK(good.request(0, "ASND-ping").text == "pong");
   CHECK(rel::eventually([&] { return d.log().find("is not appcom (bad magic)") != std::string::npos; }));
@@ -76,9 +78,12 @@ TEST_CASE("both daemons answer the whole frames that came before garbage, then c
     rel::RawSocket s(reg.port);
     REQUIRE(s.put(frame_bytes("ASNR-register-unregistered-agent") + garbage));
     auto got = frames_until_closed(s);
-    REQUIRE_FALSE(got.empty());
+    REQUIRE(got.size() == 2);
     CHECK(got[0].has(appcom::kReply));
     CHECK_FALSE(got[0].has(appcom::kError));
+    CHECK(got[1].has(appcom::kError));
+    CHECK(got[1].seq == 0);
+    CHECK(got[1].payload.find("is not appcom (bad magic)") != std::string::npos);
   }
   CHECK(agent.request(1, "ASNR-spread-for 2").text == "2");
   CHECK(rel::eventually([&] { return reg.plog().find("is not appcom (bad magic)") != std::string::npos; }));

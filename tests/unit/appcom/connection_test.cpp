@@ -98,6 +98,24 @@ TEST_CASE("connection: garbage from the peer is a bad magic error") {
                                          " is not appcom (bad magic): first byte 0x47, expected 0x41");
 }
 
+TEST_CASE("connection: a peer sending what is no frame is told why before the close") {
+  auto lb = make_loopback();
+  std::string bad("\x41\x43\x01\x00", 4);
+  bad += std::string("\x00\x98\x96\x7f", 4);  // 9999999
+  bad += std::string(12, '\0');
+  // Much of the refused payload follows: unread, it would make the close a reset.
+  send_raw(*lb.client, bad + std::string(200000, 'p'));
+  std::vector<Frame> got;
+  REQUIRE(read_until_error(*lb.server, got) == errc::data_too_large);
+  Frame why;
+  REQUIRE(!lb.client->receive(why, 5s));
+  CHECK(why.has(kReply));
+  CHECK(why.has(kError));
+  CHECK(why.seq == 0);
+  CHECK(why.payload == "appcom: frame from " + lb.server->peer() + " too large: 9999999 > 1048576 bytes");
+  REQUIRE(lb.client->receive(why, 5s) == errc::connection_closed);
+}
+
 TEST_CASE("connection: a peer that vanishes mid-frame gives truncated_frame") {
   auto lb = make_loopback();
   std::string s;

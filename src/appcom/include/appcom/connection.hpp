@@ -68,7 +68,8 @@ class Connection {
   // Reads what is available (at most kReadCapPerCall bytes per call) and
   // appends complete frames to out. Returns connection_closed at a clean EOF,
   // truncated_frame at EOF mid-frame, or the parser's error; each closes the
-  // connection after the frames before it are appended. A parser error after
+  // connection after the frames before it are appended. A parser error is
+  // also sent to the peer first, as an error frame with seq 0. A parser error after
   // whole frames of the same call is returned by the next call instead, so
   // the owner can still answer them (the read side is shut down meanwhile).
   std::error_code on_readable(std::vector<Frame>& out);
@@ -102,6 +103,7 @@ class Connection {
 
  private:
   std::error_code fail(std::error_code ec, std::string detail);
+  std::error_code refuse(std::error_code ec, std::string detail);
   std::error_code wait_io(std::chrono::steady_clock::time_point deadline, std::error_code on_timeout);
 
   int fd_;

@@ -3,11 +3,14 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "asna/interrupt.hpp"
 
 namespace asna {
 namespace {
+
+std::vector<const std::function<bool()>*> open_waits;  // innermost last
 
 void mark_expired(ClientData expired) { *static_cast<bool*>(expired) = true; }
 
@@ -20,6 +23,7 @@ int interrupted(Tcl_Interp* interp) {
 }
 
 int wait_loop(Tcl_Interp* interp, const std::function<bool()>& done, const bool* expired) {
+    const WaitScope scope(done);
     const unsigned long seen = interrupt_count();
     while (!done()) {
         if (expired != nullptr && *expired) return TCL_BREAK;
@@ -35,6 +39,14 @@ int wait_loop(Tcl_Interp* interp, const std::function<bool()>& done, const bool*
 }
 
 }  // namespace
+
+WaitScope::WaitScope(const std::function<bool()>& done) { open_waits.push_back(&done); }
+
+WaitScope::~WaitScope() { open_waits.pop_back(); }
+
+bool a_wait_is_over() {
+    return std::any_of(open_waits.begin(), open_waits.end(), [](auto* done) { return (*done)(); });
+}
 
 int wait_until(Tcl_Interp* interp, const std::function<bool()>& done,
                std::chrono::milliseconds timeout, std::string_view what) {

@@ -42,6 +42,7 @@ Link::Link(std::unique_ptr<appcom::Connection> c, bool authenticated)
 
 Link::~Link() {
     if (!closed_) Tcl_DeleteFileHandler(fd_);
+    if (later_) Tcl_CancelIdleCall(on_later, this);
 }
 
 // Writable only while output waits, or the notifier would spin.
@@ -134,9 +135,15 @@ int Link::request(Tcl_Interp* interp, appcom::Frame f, appcom::Frame& reply,
     }
     const std::uint32_t seq = f.seq;
     waiting_[seq];
-    auto done = [&] { return closed_ || waiting_[seq].has_value() || (abandon && abandon()); };
-    serve_directly(done);
-    const int code = timeout ? wait_until(interp, done, *timeout, what) : wait_until(interp, done);
+    const std::function<bool()> done = [&] {
+        return closed_ || waiting_[seq].has_value() || (abandon && abandon());
+    };
+    int code;
+    {
+        const WaitScope scope(done);  // serve_directly serves handlers too
+        serve_directly(done);
+        code = timeout ? wait_until(interp, done, *timeout, what) : wait_until(interp, done);
+    }
     std::optional<appcom::Frame> got = std::move(waiting_[seq]);
     waiting_.erase(seq);  // a late reply to an abandoned wait is dropped on arrival
     if (code != TCL_OK) return code;
@@ -221,17 +228,33 @@ void Link::serve(int mask) {
 }
 
 // One message at a time, in order: a handler that waits serves events, and the messages that
-// arrive meanwhile queue behind it instead of overtaking it.
+// arrive meanwhile queue behind it instead of overtaking it. In a busy run new messages keep
+// coming while each is handled (a skill's body completing it lets the registry select the
+// next), so one call handles only those already here, and stops early once a wait further up
+// the stack (a script's request whose reply came meanwhile) is over, or that wait would last
+// as long as the run. The rest is handled when Tcl's loop next has a turn, or by the next
+// request's wait.
 void Link::dispatch() {
     if (dispatching_) return;
     dispatching_ = true;
     // Once closed nothing can be answered, and the agents have moved on (reconnecting).
-    while (!inbox_.empty() && !closed_) {
+    for (std::size_t n = inbox_.size(), done = 0; n > 0 && !inbox_.empty() && !closed_; --n, ++done) {
+        if (done > 0 && a_wait_is_over()) break;  // one at least, or a loop of requests starves them
         appcom::Frame f = std::move(inbox_.front());
         inbox_.pop_front();
         if (message_) message_(f);
     }
     dispatching_ = false;
+    if (!inbox_.empty() && !closed_ && !later_) {
+        Tcl_DoWhenIdle(on_later, this);
+        later_ = true;
+    }
+}
+
+void Link::on_later(ClientData data) {
+    auto self = static_cast<Link*>(data)->shared_from_this();
+    self->later_ = false;
+    self->dispatch();
 }
 
 }  // namespace asna

@@ -3,7 +3,8 @@
 // always and writable only while output is queued, so agents keep being served while the user
 // types or a script vwaits. Replies are matched to waiting requests at once; every other frame
 // is handed to the message handler strictly in arrival order, one at a time, even when a
-// handler waits (and so serves events) before returning. With a secret, the link proves it
+// handler waits (and so serves events) before returning; a message that arrives while others
+// are handled waits for the next turn, so a request is not held up by a run that never pauses. With a secret, the link proves it
 // holds it (the shared-secret handshake) before anything else is sent.
 #include <chrono>
 #include <cstdint>
@@ -72,6 +73,7 @@ private:
     void watch();
     void serve_directly(const std::function<bool()>& done);
     void dispatch();
+    static void on_later(ClientData data);
     bool asks_for_secret(const appcom::Frame& f) const;
 
     std::unique_ptr<appcom::Connection> conn_;
@@ -85,6 +87,7 @@ private:
     std::map<std::uint32_t, ReplyHandler> handlers_;
     std::deque<appcom::Frame> inbox_;
     bool dispatching_ = false;
+    bool later_ = false;  // a dispatch of what is left waits for Tcl's loop (on_later)
     MessageHandler message_;
     CloseHandler close_;
     Observer observer_;

@@ -4,6 +4,7 @@ asn_add_test(asna-agents
   agent_commands_test.cpp
   registry_failures_test.cpp
   churn_test.cpp
+  busy_registry_test.cpp
   ../scenarios/daemons.cpp
   LIBS asna_agents asn_test_support)
 # The console, in a pseudo-terminal, with the console tests' pty driver.

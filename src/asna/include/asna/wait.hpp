@@ -20,4 +20,19 @@ int wait_until(Tcl_Interp* interp, const std::function<bool()>& done,
 // The same with no timeout.
 int wait_until(Tcl_Interp* interp, const std::function<bool()>& done);
 
+// Makes done() known, while the scope lives, to whatever runs inside the wait: asna has one
+// thread, so a wait whose end has come still returns only once the handlers it is serving
+// have. wait_until opens one; a wait that serves events some other way first opens its own.
+class WaitScope {
+public:
+    explicit WaitScope(const std::function<bool()>& done);
+    ~WaitScope();
+    WaitScope(const WaitScope&) = delete;
+    WaitScope& operator=(const WaitScope&) = delete;
+};
+
+// True when a wait further up the stack is done: work that can be left for later (the next
+// of many queued messages) should be, so that wait can return.
+bool a_wait_is_over();
+
 }  // namespace asna

@@ -50,3 +50,16 @@ foreach(kind ${kinds})
     endif()
   endforeach()
 endforeach()
+
+# The benchmarks' own command lines (what they measure is not a test): --version and --help
+# exit 0, a word they do not take exits 2 with a clear message.
+if(ASN_BUILD_BENCH)
+  foreach(b step logs loop agents memory asnd asna appcom)
+    add_test(NAME "bench-cli: bench-${b} --version" COMMAND bench-${b} --version)
+    set_tests_properties("bench-cli: bench-${b} --version" PROPERTIES PASS_REGULAR_EXPRESSION "^bench-${b} [0-9]")
+    add_test(NAME "bench-cli: bench-${b} --help" COMMAND bench-${b} --help)
+    set_tests_properties("bench-cli: bench-${b} --help" PROPERTIES PASS_REGULAR_EXPRESSION "^usage: bench-${b}")
+    add_test(NAME "bench-cli: bench-${b} refuses a word it does not take"
+             COMMAND sh -c "\"$0\" --no-such-option; test $? -eq 2" $<TARGET_FILE:bench-${b}>)
+  endforeach()
+endif()

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "../command_line.hpp"
 #include "appcom/connection.hpp"
 #include "appcom/errors.hpp"
 #include "appcom/event_loop.hpp"
@@ -91,7 +92,8 @@ void round_trips(Connection& c, std::size_t payload, int count, double& median_u
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  asn::bench::command_line(argc, argv, "bench-appcom", "One-way throughput and round-trip latency of appcom over loopback, two threads with\nconnections of their own. Prints figures, asserts nothing.");
   std::error_code ec;
   std::string why;
   auto l = Listener::listen("127.0.0.1", 0, ec, &why);

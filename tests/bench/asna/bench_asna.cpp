@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../command_line.hpp"
 #include "daemons.hpp"
 
 using namespace asn::bench;
@@ -36,7 +37,8 @@ double run(Asnd& asnd, const std::vector<std::string>& args, const std::string& 
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  asn::bench::command_line(argc, argv, "bench-asna", "One real asna through asnd and asnr on loopback: 10,000 agents registered one by one,\nand closed loops with the default logging and with logging off. Medians of 3 runs.");
   Asnd asnd;
   std::printf("bench-asna: one real asna through asnd and asnr on loopback, medians of 3 runs\n");
   std::vector<double> reg;

@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 
+#include "../command_line.hpp"
 #include "daemons.hpp"
 #include "support/agent_client.hpp"
 
@@ -99,7 +100,8 @@ double spreading(AgentClient& c, double seconds, double* updates_per_s) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  asn::bench::command_line(argc, argv, "bench-agents", "10,000 agents registered on one registry from one client through asnd, and the steps/s\nof that registry spreading while the client updates sensors. Medians of 3 runs.");
   Asnd asnd;
   std::printf("bench-agents: 10,000 agents (5,000 sensors, 3 goals, 4,997 skills) from one client\n");
   std::vector<double> piped, seq;

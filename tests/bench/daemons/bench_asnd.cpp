@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "../command_line.hpp"
 #include "appcom/connection.hpp"
 #include "daemons.hpp"
 
@@ -39,7 +40,8 @@ double rate(appcom::Connection* shared, std::uint16_t port, double seconds) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  asn::bench::command_line(argc, argv, "bench-asnd", "ASND-registry-info requests/s for registries asnd knows, on one connection and with a\nnew connection per request. Medians of 5 runs.");
   Asnd asnd;
   for (const char* n : {"known-a", "known-b", "known-c"}) asnd.locate(n);
   std::error_code ec;

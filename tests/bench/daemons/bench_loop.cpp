@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 
+#include "../command_line.hpp"
 #include "daemons.hpp"
 #include "support/agent_client.hpp"
 
@@ -68,7 +69,8 @@ double loops(AgentClient& c, bool pipelined, double seconds) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  asn::bench::command_line(argc, argv, "bench-loop", "Closed loops/s through asnd and asnr with one client (a sensor update, one step, the\nexecution of the selected skill, its completion). Medians of 5 runs.");
   Asnd asnd;
   std::printf("bench-loop: closed loops (sensor update, one step, ASNA-execute to the selected "
               "skill, its completion) with one client, medians of 5 runs of 0.5 s\n");

@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "../command_line.hpp"
 #include "daemons.hpp"
 #include "support/agent_client.hpp"
 
@@ -35,7 +36,8 @@ void send_all(AgentClient& c, const std::vector<std::pair<std::uint32_t, std::st
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  asn::bench::command_line(argc, argv, "bench-memory", "VmRSS of a real asnr after 100,000 sensors, 3 goals and 100,000 skills are registered\nthrough the protocol from one client. Takes about a minute.");
   Asnd asnd;
   AgentClient c("127.0.0.1", asnd.locate("memory"));
   const pid_t pid = asnd.pid_of("memory");

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "asn/logs/jsonl_log.hpp"
 #include "asn/logs/text_log.hpp"
 #include "asn/network/network.hpp"
@@ -112,6 +113,10 @@ double to_chars_ns() {
 
 // bench-logs [--only NET.MODE] (e.g. dude.jsonl_flows.step: one figure, to profile it).
 int main(int argc, char** argv) {
+  asn::bench::command_line(argc, argv, "bench-logs [--only NET.MODE]",
+                           "What the log writers add to a step of the dude and a 10,000-skill network, per\n"
+                           "flush policy. --only NET.MODE (e.g. dude.jsonl_flows.step) runs one figure.",
+                           true);
   const std::string only = argc == 3 && std::string(argv[1]) == "--only" ? argv[2] : "";
   if (argc != 1 && only.empty()) {
     std::fprintf(stderr, "usage: bench-logs [--only NET.MODE]\n");

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "asn/logs/jsonl_log.hpp"
 #include "asn/network/network.hpp"
 #include "reference_network.hpp"
@@ -157,6 +158,11 @@ void check_agreement() {
 // bench-step [--only NAME]: NAME is dude, 100, 1000, 10000 or 100000 (to
 // profile one network; skips the agreement check and the registration timing).
 int main(int argc, char** argv) {
+  asn::bench::command_line(argc, argv, "bench-step [--only dude|100|1000|10000|100000]",
+                           "Steps/s of the skill network, logging off and with the JSONL trace, beside the\n"
+                           "naive reference; register/amputate in 100,000 skills. --only NAME runs one\n"
+                           "network (to profile it) and skips the agreement check.",
+                           true);
   const std::string only = argc == 3 && std::string(argv[1]) == "--only" ? argv[2] : "";
   if (argc != 1 && only.empty()) {
     std::fprintf(stderr, "usage: bench-step [--only dude|100|1000|10000|100000]\n");

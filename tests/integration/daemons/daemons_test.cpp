@@ -9,6 +9,7 @@
 #include <random>
 
 #include "appcom/endpoint.hpp"
+#include "appcom/errors.hpp"
 #include "harness.hpp"
 #include "support/agent_client.hpp"
 #include "thesis_runs.hpp"
@@ -205,7 +206,8 @@ TEST_CASE("bad input on every port gets errors and both daemons keep serving the
   REQUIRE(appcom::parse_endpoint(d.address, asnd_ep, err));
   REQUIRE(appcom::parse_endpoint(registry, reg_ep, err));
 
-  // Random bytes and an oversized frame, at each daemon: that connection closes.
+  // Random bytes and an oversized frame, at each daemon: the peer is told why, and that
+  // connection closes.
   std::mt19937 rng(1991);
   for (const appcom::Endpoint& ep : {asnd_ep, reg_ep}) {
     std::error_code ec;
@@ -215,7 +217,10 @@ TEST_CASE("bad input on every port gets errors and both daemons keep serving the
     for (char& ch : bytes) ch = static_cast<char>(rng());
     REQUIRE(::send(junk->fd(), bytes.data(), bytes.size(), MSG_NOSIGNAL) > 0);
     appcom::Frame f;
-    CHECK(junk->receive(f, 30s) != std::error_code{});
+    REQUIRE_FALSE(junk->receive(f, 30s));
+    CHECK(f.has(appcom::kError));
+    CHECK_THAT(f.payload, Catch::Contains("is not appcom (bad magic)"));
+    CHECK(junk->receive(f, 30s) == appcom::errc::connection_closed);
     auto big = appcom::Connection::connect(ep.host, ep.port, 10s, ec);
     REQUIRE(big);
     big->set_max_payload(std::size_t{4} << 20);

@@ -409,7 +409,7 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
   evaluating_ = text;
   failed_line_ = 0;
   out.ok = eval_bounded(role_interp(caller.role), text, tunables_.eval_time_limit, out.text,
-                        caller.role == Role::script);
+                        caller.role == Role::script, caller.role == Role::script ? &out.returned : nullptr);
   evaluating_ = {};
   if (!out.ok) {
     out.line = failed_line_;

@@ -37,6 +37,20 @@ const char* const kDelete[] = {
 constexpr const char* kVars = "asn_vars";
 // The helper that tells where the running command is (info frame), hidden too.
 constexpr const char* kFrame = "asn_frame";
+// The helper a script's commands are evaluated in (eval_bounded with `returned`), hidden too,
+// and the mark it leaves when what it evaluated returned.
+constexpr const char* kScript = "asn_script";
+constexpr const char* kReturned = "asn-returned";
+
+// Tcl turns a `return` into a plain result when it reaches the top level, so a script's
+// `return` would look like any other command. Evaluated inside this command, the code
+// arrives as it is: it is marked, and handed on for Tcl to turn as it would have.
+int ScriptEvalCmd(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  if (objc != 2) return TCL_ERROR;
+  const int code = Tcl_EvalObjEx(interp, objv[1], TCL_EVAL_GLOBAL);
+  if (code == TCL_RETURN) Tcl_SetAssocData(interp, kReturned, nullptr, interp);
+  return code;
+}
 
 }  // namespace
 
@@ -48,6 +62,8 @@ Tcl_Interp* make_safe_interp(Tcl_Interp* master, const char* name) {
   Tcl_Eval(child, kStrip);
   Tcl_HideCommand(child, kVars, kVars);
   Tcl_HideCommand(child, kFrame, kFrame);
+  Tcl_CreateObjCommand(child, kScript, ScriptEvalCmd, nullptr, nullptr);
+  Tcl_HideCommand(child, kScript, kScript);
   for (const char* const* c = kDelete; *c; ++c) Tcl_DeleteCommand(child, *c);
   // Commands that are hidden already (exec, open, source, file, ...) stay
   // hidden; the child cannot expose them.
@@ -57,19 +73,26 @@ Tcl_Interp* make_safe_interp(Tcl_Interp* master, const char* name) {
 
 namespace {
 
-// {path invokehidden helper args...} in interp's parent: the result, or nullopt.
-std::optional<std::string> invoke_hidden(Tcl_Interp* interp, std::initializer_list<const char*> words) {
+// {path invokehidden helper args...} in interp's parent: the code, with the result (or the
+// error message) in `result`; TCL_ERROR when interp has no parent.
+int invoke_hidden(Tcl_Interp* interp, std::initializer_list<std::string_view> words, std::string& result) {
   Tcl_Interp* parent = Tcl_GetMaster(interp);
-  if (!parent || Tcl_GetInterpPath(parent, interp) != TCL_OK) return std::nullopt;
+  if (!parent || Tcl_GetInterpPath(parent, interp) != TCL_OK) return TCL_ERROR;
   std::vector<Tcl_Obj*> objv{Tcl_NewStringObj(Tcl_GetStringResult(parent), -1), Tcl_NewStringObj("invokehidden", -1)};
-  for (const char* w : words) objv.push_back(Tcl_NewStringObj(w, -1));
+  for (std::string_view w : words) objv.push_back(Tcl_NewStringObj(w.data(), static_cast<int>(w.size())));
   for (Tcl_Obj* o : objv) Tcl_IncrRefCount(o);
-  std::optional<std::string> out;
-  if (Tcl_EvalObjv(parent, static_cast<int>(objv.size()), objv.data(), 0) == TCL_OK)
-    out = Tcl_GetStringResult(parent);
+  const int code = Tcl_EvalObjv(parent, static_cast<int>(objv.size()), objv.data(), 0);
+  result = Tcl_GetStringResult(parent);
   Tcl_ResetResult(parent);
   for (Tcl_Obj* o : objv) Tcl_DecrRefCount(o);
-  return out;
+  return code;
+}
+
+// The result of a helper that does not fail, or nullopt.
+std::optional<std::string> invoke_hidden(Tcl_Interp* interp, std::initializer_list<std::string_view> words) {
+  std::string result;
+  if (invoke_hidden(interp, words, result) != TCL_OK) return std::nullopt;
+  return result;
 }
 
 }  // namespace
@@ -150,14 +173,22 @@ void restart_time_limit(Tcl_Interp* interp, double seconds) {
 }
 
 bool eval_bounded(Tcl_Interp* interp, std::string_view script, double seconds, std::string& result,
-                  bool keep_variables) {
+                  bool keep_variables, bool* returned) {
   Tcl_LimitTypeSet(interp, TCL_LIMIT_TIME);
   restart_time_limit(interp, seconds);
   Tcl_LimitSetGranularity(interp, TCL_LIMIT_TIME, 1);
 
-  int rc = Tcl_EvalEx(interp, script.data(), static_cast<int>(script.size()), TCL_EVAL_GLOBAL);
-  if (rc == TCL_RETURN) rc = TCL_OK;
-  result = Tcl_GetStringResult(interp);
+  int rc;
+  if (returned) {
+    Tcl_DeleteAssocData(interp, kReturned);
+    rc = invoke_hidden(interp, {"-global", kScript, script}, result);
+    *returned = rc == TCL_OK && Tcl_GetAssocData(interp, kReturned, nullptr) != nullptr;
+    Tcl_DeleteAssocData(interp, kReturned);
+  } else {
+    rc = Tcl_EvalEx(interp, script.data(), static_cast<int>(script.size()), TCL_EVAL_GLOBAL);
+    if (rc == TCL_RETURN) rc = TCL_OK;
+    result = Tcl_GetStringResult(interp);
+  }
   if (rc != TCL_OK && Tcl_LimitExceeded(interp)) {
     result = "evaluation stopped: time limit exceeded";
   } else if (rc == TCL_BREAK || rc == TCL_CONTINUE) {

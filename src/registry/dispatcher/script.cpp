@@ -90,6 +90,7 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     counted = at;
     return counted_line;
   };
+  bool returned = false;
   while (p < end) {
     Tcl_Parse parse;
     int line = line_of(p);
@@ -108,6 +109,8 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
         cmd.pop_back();
       }
       Outcome out = reg.evaluate(Caller{}, cmd);
+      // A `return` at the top level ends the script, as it ends a file Tcl's source reads.
+      returned = out.ok && out.returned;
       // What a command answers (ASNR-get's value, ASNR-show-network's
       // listing, the step ASNR-spread-for reached) is the script's output;
       // the bare acknowledgement of a command that only acts is not.
@@ -131,7 +134,7 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
       status = 1;
       break;
     }
-    if (status != 0 && !opt.keep_going) break;
+    if (returned || (status != 0 && !opt.keep_going)) break;
   }
   Tcl_DeleteInterp(parser);
   check_logs();

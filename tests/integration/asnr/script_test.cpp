@@ -227,6 +227,8 @@ TEST_CASE("a command failing inside a loop's body is named by its own line") {
             ":6: ASNR-set: gamma must be > 0"},
            {"set i 0\nwhile {$i < 3} {\n  incr i\n  set g [\n    ASNR-get gamma$i\n  ]\n}\n",
             ":5: ASNR-get: unknown parameter \"gamma1\""},
+           {"ASNR-set phi 20\nswitch -- [ASNR-get phi] {\n  10 {}\n  20 {\n\n    ASNR-set gamma -1\n  }\n}\n",
+            ":6: ASNR-set: gamma must be > 0"},
            // A script built at run time counts its own lines: the command that ran it is named.
            {"\neval \"set y 1\\nASNR-set gamma -1\"\n", ":2: ASNR-set: gamma must be > 0"},
            // Tcl's own commands are named by the line their top-level command begins on.
@@ -237,6 +239,36 @@ TEST_CASE("a command failing inside a loop's body is named by its own line") {
     INFO(c.text);
     CHECK_THAT(err, Catch::StartsWith(script + c.says));
   }
+}
+
+TEST_CASE("a return at a script's top level ends the script, as it ends a file Tcl's source reads") {
+  TempDir dir;
+  const std::string start = "ASNR-register-sensor a T\nASNR-register-skill s {{a T}} {{b T}}\nASNR-spread-for 2\n";
+  std::string err, out;
+  // In the body of an if (or a loop) at the top level too; its value is the command's answer.
+  std::string script = dir.file("early.tcl", start + "if {[ASNR-get step] == 2} {\n  return enough\n}\nASNR-spread-for 5\n");
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 0);
+  CHECK(err.empty());
+  CHECK(out == "2\nenough\n");
+  CHECK(step_records(dir / "logs/early.jsonl").size() == 2);
+
+  // A return that a catch takes, or one that ends an apply's body, ends nothing.
+  script = dir.file("caught.tcl", start + "catch {return}\nset x [apply {{} {return 4}}]\nASNR-spread-for 1\n");
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 0);
+  CHECK(out == "2\n2\n4\n3\n");
+  CHECK(step_records(dir / "logs/caught.jsonl").size() == 3);
+
+  // With --keep-going the run still ends there, failed if a command failed before.
+  script = dir.file("kept.tcl", start + "ASNR-set gamma -1\nreturn\nASNR-spread-for 5\n");
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs", "--keep-going"},
+                                     &err, &out) == 1);
+  CHECK_THAT(err, Catch::StartsWith(script + ":4: ASNR-set: gamma must be > 0"));
+  CHECK(step_records(dir / "logs/kept.jsonl").size() == 2);
+
+  // return -code error is a failure of its own line.
+  script = dir.file("code.tcl", start + "return -code error {no more}\nASNR-spread-for 5\n");
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out) == 1);
+  CHECK(err == script + ":4: no more\n");
 }
 
 TEST_CASE("options may be written --opt=VALUE, and numbers with blanks are refused") {

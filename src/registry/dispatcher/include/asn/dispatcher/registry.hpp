@@ -46,6 +46,7 @@ struct Outcome {
   std::string text;                // the answer, or the error message
   std::uint64_t reply_at_step = 0; // non-zero: answer once this step has run
   int line = 0;                    // failed: the line of the message the failing command is on (0: unknown)
+  bool returned = false;           // a script's command ended in a top-level `return`: the script ends
 };
 
 // ,"key":"value" with the value escaped for JSON.

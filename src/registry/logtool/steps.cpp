@@ -74,8 +74,9 @@ class StepPrinter {
     }
   }
 
-  void step(const StepRecord& s) {
-    if (s.step < from_ || s.step > to_) return;
+  // Prints s if it is in the range; says whether it was.
+  bool step(const StepRecord& s) {
+    if (s.step < from_ || s.step > to_) return false;
     const auto& net = mirror_.net();
     text_.on_step_begin(net, s.step);
     if (s.flows_omitted > 0) text_.flows_omitted(s.flows_omitted, s.flow_limit);
@@ -91,9 +92,18 @@ class StepPrinter {
     asn::net::StepReport r{s.step, before, after, s.decayed, s.selected, s.threshold,
                            !s.selected.empty()};
     text_.on_step_end(net, r);
+    return true;
   }
 
   bool past_end(std::uint64_t step) const { return step > to_; }
+
+  // "step 5", "step 5 or later", "step from 5 to 9", "step up to 9": the range asked for.
+  std::string range() const {
+    if (from_ == to_) return "step " + std::to_string(from_);
+    if (to_ == UINT64_MAX) return "step " + std::to_string(from_) + " or later";
+    if (from_ <= 1) return "step up to " + std::to_string(to_);
+    return "step from " + std::to_string(from_) + " to " + std::to_string(to_);
+  }
 
   const std::ostringstream& held() const { return held_; }
 
@@ -150,15 +160,31 @@ int cmd_steps(const Words& words) {
   RunReader reader(resolve_run(args.positional[0]));
   StepPrinter printer(reader, args);
   StepRecord s;
+  std::uint64_t first = 0, last = 0;
+  bool printed = false;
   while (next_step(reader, s, [&](const Record& rec) { printer.event(rec); })) {
+    if (first == 0) first = s.step;
+    last = s.step;
     if (printer.past_end(s.step)) break;  // steps only grow: stop reading
-    printer.step(s);
+    printed = printer.step(s) || printed;
   }
   auto unknown = printer.unknown_skills();
   for (const auto& name : unknown)
     std::cerr << "asn-log: " << reader.path() << ": no skill '" << name << "' in this run\n";
   if (!unknown.empty()) return kFailure;
   std::cout << printer.held().str();
+  // A range that holds no step of the run (a step past its end, say) is a step that is not
+  // there, as for flows and graph; without --from and --to, a run with no step prints its events.
+  if (!printed && (args.has("--from") || args.has("--to"))) {
+    std::cout.flush();
+    std::cerr << "asn-log: " << reader.path() << ": no " << printer.range() << " in this run"
+              << (last == 0                 ? ""
+                  : !printer.past_end(last)     ? " (its last step is " + std::to_string(last) + ")"
+                  : printer.past_end(first)     ? " (its first step is " + std::to_string(first) + ")"
+                                                : "")  // a gap: the log was off for those steps
+              << '\n';
+    return kFailure;
+  }
   return finish(reader.errors());
 }
 

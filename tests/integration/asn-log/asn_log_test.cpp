@@ -286,6 +286,32 @@ TEST_CASE("steps prints the thesis-style text of a range, for some skills if ask
   CHECK(run("asn-log", {"steps", take2, "--from", "5", "--to", "2"}).status == 2);
 }
 
+TEST_CASE("steps of a range that holds no step of the run says so and exits 1, as flows does") {
+  Scratch dir;
+  std::string cat = make_trace("cat", dir);  // steps 1 to 46
+  Outcome past = run("asn-log", {"steps", cat, "--from", "47"});
+  CHECK(past.status == 1);
+  CHECK(!contains(past.out, "Time Step"));
+  CHECK(contains(past.err, ": no step 47 or later in this run (its last step is 46)"));
+  Outcome range = run("asn-log", {"steps", cat, "--from", "50", "--to", "60"});
+  CHECK(range.status == 1);
+  CHECK(contains(range.err, ": no step from 50 to 60 in this run (its last step is 46)"));
+  Outcome zero = run("asn-log", {"steps", cat, "--from", "0", "--to", "0"});
+  CHECK(zero.status == 1);
+  CHECK(contains(zero.err, ": no step 0 in this run (its first step is 1)"));
+  // A range reaching into the run prints what it holds, and a run with no step at all prints its
+  // events when no range is asked for.
+  Outcome edge = run("asn-log", {"steps", cat, "--from", "46", "--to", "50"});
+  CHECK(edge.status == 0);
+  CHECK(contains(edge.out, "**** Time Step [46]:"));
+  const std::string none = dir.file("none.jsonl");
+  write_file(none, "{\"type\":\"command\",\"step\":0,\"command\":\"ASNR-get n\"}\n");
+  Outcome all = run("asn-log", {"steps", none});
+  CHECK(all.status == 0);
+  CHECK(all.out == "Evaluating command: ASNR-get n\n");
+  CHECK(run("asn-log", {"steps", none, "--to", "3"}).status == 1);
+}
+
 TEST_CASE("plot writes a valid PNG and an SVG naming every skill") {
   Scratch dir;
   std::string trace = make_trace("dude-take2", dir);

@@ -97,9 +97,16 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     if (Tcl_ParseCommand(parser, p, static_cast<int>(end - p), 0, &parse) != TCL_OK) {
       // The command that cannot be parsed starts after blank lines and comments.
       line = line_of(command_start(p, end));
-      std::fprintf(err, "%s:%d: %s\n", opt.file.c_str(), line, Tcl_GetStringResult(parser));
+      // The rest of the file cannot be split into commands, --keep-going or not. Both logs
+      // say so too, as they tell a message the registry could not evaluate: the run ends here.
+      const std::string why = std::string(Tcl_GetStringResult(parser)) + ": the rest of the script cannot be "
+                              "split into commands, and is not run";
+      std::fprintf(err, "%s:%d: %s\n", opt.file.c_str(), line, why.c_str());
+      const std::string logged = "line " + std::to_string(line) + ": " + why;
+      reg.show("error: " + logged);
+      reg.record("error", json_field("error", logged));
       status = 1;
-      break;  // the rest of the file cannot be split into commands
+      break;
     }
     if (parse.numWords > 0) {
       line = line_of(parse.commandStart);

@@ -450,6 +450,20 @@ TEST_CASE("a command that cannot be parsed is named by the line it starts on, pa
   std::string err;
   CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err) == 1);
   CHECK_THAT(err, Catch::Contains("brace.tcl:6: missing close-brace"));
+
+  // --keep-going cannot go on past it: the rest of the file is not split into commands. Both
+  // logs end saying so, as they tell any command that failed.
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs", "--keep-going"},
+                                     &err) == 1);
+  CHECK(err == script + ":6: missing close-brace: the rest of the script cannot be split into commands, and is "
+                        "not run\n");
+  const std::string why = "line 6: missing close-brace: the rest of the script cannot be split into commands, "
+                          "and is not run";
+  const std::string text = dir.slurp("logs/brace.log");
+  CHECK_THAT(text, Catch::EndsWith("registered sensor <a> with value <T>.\nerror: " + why + "\n"));
+  const std::string trace = dir.slurp("logs/brace.jsonl");
+  CHECK_THAT(trace, Catch::EndsWith("\n{\"type\":\"error\",\"step\":0,\"error\":\"" + why + "\"}\n"));
+  CHECK(trace.find("ASNR-register-sensor b T") == std::string::npos);
 }
 
 TEST_CASE("a script whose logs cannot be written says so, once a log, and exits 1") {

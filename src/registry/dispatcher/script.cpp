@@ -3,7 +3,9 @@
 #include <tcl.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 
 #include "appcom/log.hpp"
@@ -91,6 +93,9 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
     return counted_line;
   };
   bool returned = false;
+  // Answers that cannot be written (stdout on a full disk, a reader gone) are reported once,
+  // and fail the run, as a log that cannot be written does; the run and its logs go on.
+  bool answers_lost = false;
   while (p < end) {
     Tcl_Parse parse;
     int line = line_of(p);
@@ -123,7 +128,12 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
       // the bare acknowledgement of a command that only acts is not.
       if (out.ok && !out.text.empty() && out.text != "ok") {
         std::printf("%s\n", out.text.c_str());
-        std::fflush(stdout);  // whoever reads it sees each answer as it comes
+        // Whoever reads it sees each answer as it comes.
+        if (std::fflush(stdout) != 0 && !answers_lost) {
+          std::fprintf(err, "asnr: cannot write the script's answers to stdout: %s; from line %d on they are "
+                       "lost (the logs hold the run)\n", std::strerror(errno), line);
+          answers_lost = true;
+        }
       }
       if (!out.ok) {
         // A command failing inside a loop's body is on a line of its own.
@@ -145,7 +155,7 @@ int run_script(const ScriptOptions& opt, appcom::Log& plog, std::FILE* err) {
   }
   Tcl_DeleteInterp(parser);
   check_logs();
-  return logs_lost ? 1 : status;
+  return logs_lost || answers_lost ? 1 : status;
 }
 
 }  // namespace asn::reg

@@ -526,6 +526,25 @@ TEST_CASE("a script whose disk fills says once a log after which step it is lost
   CHECK(std::filesystem::file_size(disk / "fills.log") <= 64 * 1024);
 }
 
+TEST_CASE("a script whose answers cannot be written says so once and exits 1, its run and logs whole") {
+  TempDir dir;
+  std::string script = dir.file("answers.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-skill s {{a T}} {{b T}}\n"
+                                "ASNR-get gamma\n"
+                                "ASNR-spread-for 2\n"
+                                "ASNR-get step\n");
+  // stdout on a full disk: /dev/full fails every write with ENOSPC.
+  REQUIRE(std::filesystem::exists("/dev/full"));
+  std::string err;
+  CHECK(asn::test::run_to_completion({"/bin/sh", "-c", "exec \"$0\" \"$@\" > /dev/full", asnr_bin(), "--script",
+                                      script, "--log-dir", dir / "logs"},
+                                     &err) == 1);
+  CHECK(err == "asnr: cannot write the script's answers to stdout: " + std::string(std::strerror(ENOSPC)) +
+                   "; from line 3 on they are lost (the logs hold the run)\n");
+  CHECK(step_records(dir / "logs/answers.jsonl").size() == 2);
+}
+
 TEST_CASE("a script declares a sensor once; a second declaration is refused with the update to use") {
   TempDir dir;
   std::string script = dir.file("twice.tcl",

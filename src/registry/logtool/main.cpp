@@ -1,5 +1,7 @@
 // asn-log: reads the JSONL traces registries write and tells their story,
 // prints steps and flows, draws plots and network pictures, compares runs.
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -42,6 +44,21 @@ struct Command {
 const Command kCommands[] = {{"summary", cmd_summary}, {"steps", cmd_steps}, {"flows", cmd_flows},
                              {"plot", cmd_plot},       {"graph", cmd_graph}, {"diff", cmd_diff}};
 
+// What a command printed must have reached stdout: output lost to a full disk (or a reader
+// that has gone) is a failure, said on stderr, not an answer cut short with exit status 0.
+// diff, which follows cmp, calls that trouble (2).
+int written(int status, bool diff) {
+  errno = 0;
+  std::cout.flush();  // cout writes through stdout's buffer (sync_with_stdio): this flushes it
+  const bool flush_failed = !std::cout || std::fflush(stdout) != 0;
+  const int e = errno;
+  if (!flush_failed && !std::ferror(stdout) && std::cout) return status;
+  // A write that failed earlier (stdio keeps no reason) is told without one, as cat says it.
+  std::cerr << "asn-log: write error on stdout" << (flush_failed && e ? std::string(": ") + std::strerror(e) : "")
+            << ": the output is incomplete\n";
+  return diff ? kUsage : kFailure;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,7 +89,7 @@ int main(int argc, char** argv) {
     if (first != c.name) continue;
     Words words(argv + 2, argv + argc);
     try {
-      return c.run(words);
+      return written(c.run(words), first == "diff");
     } catch (const UsageError& e) {
       std::cerr << "asn-log " << c.name << ": " << e.what() << "\nTry 'asn-log " << c.name
                 << " --help'.\n";

@@ -2,6 +2,8 @@
 // step, the thesis-style text, the pictures, diff, bad lines, usage.
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -310,6 +312,26 @@ TEST_CASE("steps of a range that holds no step of the run says so and exits 1, a
   CHECK(all.status == 0);
   CHECK(all.out == "Evaluating command: ASNR-get n\n");
   CHECK(run("asn-log", {"steps", none, "--to", "3"}).status == 1);
+}
+
+TEST_CASE("output that cannot be written to stdout is a failure, said on stderr") {
+  Scratch dir;
+  std::string cat = make_trace("cat", dir);
+  // stdout on a full disk: /dev/full fails every write with ENOSPC.
+  REQUIRE(std::filesystem::exists("/dev/full"));
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"summary", cat}, {"flows", cat, "--step", "36"}, {"steps", cat, "--to", "2"}}) {
+    Outcome r = run("asn-log", args, "/dev/full");
+    INFO(args[0] << ": " << r.err);
+    CHECK(r.status == 1);
+    CHECK(contains(r.err, "asn-log: write error on stdout"));
+    CHECK(contains(r.err, ": the output is incomplete"));
+  }
+  // diff, which follows cmp, calls it trouble.
+  Outcome d = run("asn-log", {"diff", cat, cat}, "/dev/full");
+  CHECK(d.status == 2);
+  CHECK(d.err == "asn-log: write error on stdout: " + std::string(std::strerror(ENOSPC)) + ": the output is incomplete\n");
+  CHECK(run("asn-log", {"summary", cat}).status == 0);
 }
 
 TEST_CASE("plot writes a valid PNG and an SVG naming every skill") {

@@ -48,7 +48,7 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-Outcome run(const std::string& program, const std::vector<std::string>& args) {
+Outcome run(const std::string& program, const std::vector<std::string>& args, const std::string& stdout_to) {
   Scratch io;
   std::string bin = std::string(ASN_BIN_DIR) + "/" + program;
   std::vector<char*> argv{const_cast<char*>(bin.c_str())};
@@ -58,7 +58,8 @@ Outcome run(const std::string& program, const std::vector<std::string>& args) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_addopen(&fa, 1, stdout_to.empty() ? out.c_str() : stdout_to.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0600);
   posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   pid_t pid = 0;
   int rc = posix_spawn(&pid, bin.c_str(), &fa, nullptr, argv.data(), environ);
@@ -67,7 +68,7 @@ Outcome run(const std::string& program, const std::vector<std::string>& args) {
   int status = 0;
   REQUIRE(waitpid(pid, &status, 0) == pid);
   REQUIRE(WIFEXITED(status));
-  return {WEXITSTATUS(status), read_file(out), read_file(err)};
+  return {WEXITSTATUS(status), stdout_to.empty() ? read_file(out) : std::string(), read_file(err)};
 }
 
 std::string make_trace(const std::string& name, const Scratch& dir) {

@@ -13,8 +13,9 @@ struct Outcome {
   std::string out, err;
 };
 
-// Runs ASN_BIN_DIR/<program> with `args`, stdout and stderr captured.
-Outcome run(const std::string& program, const std::vector<std::string>& args);
+// Runs ASN_BIN_DIR/<program> with `args`, stdout and stderr captured (stdout written to
+// `stdout_to` instead, /dev/full say, when one is given).
+Outcome run(const std::string& program, const std::vector<std::string>& args, const std::string& stdout_to = {});
 
 // A fresh directory for one test case, removed afterwards.
 struct Scratch {

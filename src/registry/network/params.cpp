@@ -33,6 +33,9 @@ Status check_param(std::string_view name, double v) {
     return Status::fail(n + " must be at most 1e15, not " + format_number(v));
   if (name == "gamma" || name == "pi" || name == "theta") {
     if (!(v > 0)) return Status::fail(n + " must be > 0, not " + format_number(v));
+    if (name == "gamma" && v < kMinGamma)
+      return Status::fail("gamma must be at least 1e-15, not " + format_number(v) +
+                          " (phi/gamma and delta/gamma would overflow)");
   } else if (name == "phi" || name == "delta") {
     if (!(v >= 0)) return Status::fail(n + " must be >= 0, not " + format_number(v));
   } else if (name == "theta-decay") {

@@ -95,6 +95,36 @@ TEST_CASE("parameters: set and get by name, with validation") {
   CHECK_FALSE(net.set_params(p).ok());
 }
 
+TEST_CASE("a gamma small enough to overflow phi/gamma is refused; the smallest taken stays finite") {
+  // gamma divides phi and delta (forward and conflicter flows). With phi 1e15 and gamma 1e-300
+  // a skill's forward flow was 1e15 * 1e15 / 1e-300: infinite, and the decay after it NaN.
+  Network net;
+  REQUIRE(net.register_sensor("p", "T").ok());
+  REQUIRE(net.register_goal("q", "T").ok());
+  REQUIRE(net.register_skill({"a", {{"p", "T"}}, {{"q", "T"}}, {}, {}}).ok());
+  REQUIRE(net.register_skill({"b", {{"q", "T"}}, {{"r", "T"}}, {{"p", "F"}}, {}}).ok());
+  REQUIRE(net.register_skill({"c", {{"p", "T"}}, {}, {{"q", "F"}}, {}}).ok());
+  REQUIRE(net.add_follower("a", "b", 1e15).ok());
+  REQUIRE(net.set_skill_weight("a", 1e15).ok());
+  REQUIRE(net.set("phi", "1e15").ok());
+  REQUIRE(net.set("delta", "1e15").ok());
+  REQUIRE(net.set("pi", "1e15").ok());
+  auto tiny = net.set("gamma", "1e-300");
+  CHECK(tiny.error.find("gamma must be at least 1e-15, not 1e-300") != std::string::npos);
+  CHECK_FALSE(net.set("gamma", "9.9e-16").ok());
+  CHECK(net.params().gamma == 70);
+  REQUIRE(net.set("gamma", "1e-15").ok());
+  for (int t = 0; t < 6; ++t) {
+    net.step();
+    for (const auto& s : net.skills()) {
+      INFO("step " << t + 1 << " skill " << s.name);
+      CHECK(std::isfinite(s.activation));
+      CHECK(s.activation >= 0);
+    }
+  }
+  CHECK(net.skill("a")->executing);  // a was selected, so its follower link carried flow
+}
+
 TEST_CASE("refused events change nothing and say why") {
   Network net;
   REQUIRE(net.register_sensor("p", "T").ok());

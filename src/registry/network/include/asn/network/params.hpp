@@ -34,15 +34,20 @@ struct Params {
 const char* const* param_names();
 
 // Checks one numeric parameter by name; empty error when acceptable.
-// gamma, pi, theta > 0; phi, delta >= 0; theta-decay in (0, 1];
-// max-invocations an integer >= 1; NaN, infinities and values above
-// kMaxMagnitude always refused.
+// gamma, pi, theta > 0 (gamma at least kMinGamma); phi, delta >= 0;
+// theta-decay in (0, 1]; max-invocations an integer >= 1; NaN, infinities
+// and values above kMaxMagnitude always refused.
 Status check_param(std::string_view name, double value);
 
 // The largest parameter (gamma, phi, delta, pi, theta) or weight taken:
 // products of a few of them stay far from overflowing a double, so every
 // activation stays a finite number that the logs can write.
 inline constexpr double kMaxMagnitude = 1e15;
+
+// The smallest gamma taken. gamma divides phi and delta in the forward and
+// conflicter flows; at 1e-15 those ratios stay at most 1e30, where a smaller
+// gamma (1e-300, with phi 1e15) made them infinite and the decay then NaN.
+inline constexpr double kMinGamma = 1e-15;
 
 // Shortest text that reads back to exactly the same double.
 std::string format_number(double value);

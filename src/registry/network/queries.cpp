@@ -20,7 +20,10 @@ SkillInfo info(const Network::Impl& m, Id x) {
   i.add = to_pvs(m, m.list(x, kAdd));
   i.del = to_pvs(m, m.list(x, kDel));
   i.activation = m.act[x];
-  i.executable = m.executable[x];
+  // Worked out now, as the step will: the step's own flags are those of the last step, stale
+  // after a sensor event (and all false before the first step).
+  i.executable = m.false_conds[x] == 0 &&
+                 (m.params.semantics == Semantics::thesis || m.open_effects[x] > 0);
   i.executing = m.executing[x];
   i.disabled = m.disabled[x];
   i.max_invocations = s.max_invocations;

@@ -35,6 +35,7 @@ void Network::Impl::hand_on_flows() {
 // Executable now: every condition true and, under effects, something to
 // change (a skill that can change nothing is not executable). The counts
 // are kept by the sensor events (Impl::sense).
+// (queries.cpp's info() asks the same of one skill.)
 void Network::Impl::mark_executable() {
   // Written without && so the loop has no branch to mispredict, and on
   // local pointers: a byte store may alias anything, so the vectors would

@@ -388,14 +388,20 @@ TEST_CASE("a sensor's values that no goal or skill names are not kept, and a lat
   REQUIRE(net.register_goal("health", "499").ok());
   CHECK(net.goal_achieved("health", "499"));
   REQUIRE(net.register_skill({"heal", {{"health", "499"}}, {{"door", "T"}}, {}, {}}).ok());
+  // Executable as the sensors are now, before any step and between steps.
+  CHECK(net.skill("heal")->executable);
+  CHECK(net.describe_agent("heal").value->find(", executable") != std::string::npos);
   net.step();
   CHECK(net.skill("heal")->executable);
   // Away from it and back: the entries follow.
   REQUIRE(net.update_sensor("health", "500").ok());
   CHECK_FALSE(net.goal_achieved("health", "499"));
+  CHECK_FALSE(net.skill("heal")->executable);
+  CHECK(net.describe_agent("heal").value->find(", executable") == std::string::npos);
   net.step();
   CHECK_FALSE(net.skill("heal")->executable);
   REQUIRE(net.update_sensor("health", "499").ok());
+  CHECK(net.skill("heal")->executable);
   net.step();
   CHECK(net.skill("heal")->executable);
   CHECK(net.value_count() == held + 1);

@@ -45,7 +45,7 @@ struct SkillInfo {
   PvList add;
   PvList del;
   double activation = 0.0;
-  bool executable = false;  // as of the last step
+  bool executable = false;  // as the sensors are now: the next step could select it
   bool executing = false;
   bool disabled = false;
   int max_invocations = 3;

@@ -64,6 +64,34 @@ bool locked_by_another(const std::string& path) {
   return taken;
 }
 
+// Held while a registry looks for another of its name and opens its logs, by every registry
+// writing that folder: the look and the open are one step, so two started at the same instant
+// cannot both find the logs free (both then wrote, renamed and truncated the same files). It
+// lasts milliseconds; the lock on the trace itself is what lasts the run.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& dir) : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    if (fd_ >= 0)
+      while (flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+      }
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+// Whether path is the file f has open: the trace this registry holds the lock on itself.
+bool is_open_as(const std::string& path, std::FILE* f) {
+  struct stat at {}, open {};
+  return f && ::stat(path.c_str(), &at) == 0 && fstat(fileno(f), &open) == 0 && at.st_dev == open.st_dev &&
+         at.st_ino == open.st_ino;
+}
+
 bool ends_with(const std::string& s, std::string_view end) {
   return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
@@ -140,6 +168,7 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
     return false;
   }
   log_base_ = (std::filesystem::path(dir) / name_).string();
+  const FolderLock folder(dir);
   if (locked_by_another(log_base_ + ".jsonl")) {
     err = "another registry " + name_ + " is running and writing its logs in " + dir +
           " (" + log_base_ + ".jsonl): two must not share them";
@@ -183,12 +212,14 @@ std::vector<std::string> Registry::log_paths() const {
 
 std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
   const std::string path = log_base_ + (jsonl ? ".jsonl" : ".log");
-  if (locked_by_another(log_base_ + ".jsonl")) {
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+  const FolderLock folder(std::filesystem::path(path).parent_path().string());
+  // The lock on a trace still in place is this registry's own (only the text log went).
+  if (!is_open_as(log_base_ + ".jsonl", jsonl_file_) && locked_by_another(log_base_ + ".jsonl")) {
     why = "another registry " + name_ + " writes it now (this one was replaced)";
     return nullptr;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
   std::vector<char> buf;
   std::FILE* f = ec ? nullptr : open_log_file(path, buf);
   if (!f) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -884,4 +885,38 @@ TEST_CASE("a command that takes no arguments names itself alone when given one")
   CHECK(err.find("none.tcl:2: wrong # args: should be \"ASNR-show-network\"\n") != std::string::npos);
   CHECK(err.find("none.tcl:3: wrong # args: should be \"ASNR-list-agents\"\n") != std::string::npos);
   CHECK(dir.slurp("logs/none.jsonl").find("should be \\\"ASNR-stop-spreading\\\"\"") != std::string::npos);
+}
+
+TEST_CASE("scripts of one name started at the same instant: one runs, the others are told why") {
+  TempDir dir;
+  std::string script = dir.file("same.tcl",
+                                "ASNR-register-sensor a T\n"
+                                "ASNR-register-goal b T\n"
+                                "ASNR-register-skill s {{a T}} {{b T}}\n"
+                                "ASNR-spread-for 50000\n");
+  constexpr int kRuns = 8;
+  std::vector<std::unique_ptr<asn::test::ChildProcess>> runs;
+  for (int i = 0; i < kRuns; ++i)
+    runs.push_back(std::make_unique<asn::test::ChildProcess>(
+        std::vector<std::string>{asnr_bin(), "--script", script, "--log-dir", dir / "logs"},
+        dir / ("err" + std::to_string(i) + ".txt")));
+  int ran = 0;
+  for (int i = 0; i < kRuns; ++i) {
+    const int rc = runs[i]->wait();
+    const std::string err = dir.slurp("err" + std::to_string(i) + ".txt");
+    INFO("run " << i << ": " << err);
+    if (rc == 0) {
+      ++ran;
+    } else {
+      CHECK(rc == 1);
+      CHECK(err.find("another registry same is running and writing its logs in ") != std::string::npos);
+    }
+  }
+  CHECK(ran == 1);
+  // The one that ran wrote its trace alone: every step once, each line whole (a line that is
+  // not JSON throws).
+  auto steps = step_records(dir / "logs/same.jsonl");
+  CHECK(steps.size() == 50000);
+  CHECK(steps.begin()->first == 1);
+  CHECK(steps.rbegin()->first == 50000);
 }

@@ -198,6 +198,23 @@ void build(AgentClient& c) {
 
 }  // namespace
 
+TEST_CASE("the text log alone removed while running: it is opened again beside the trace") {
+  rel::Asnr reg;
+  AgentClient c("127.0.0.1", reg.port);
+  build(c);
+  std::filesystem::remove(reg.dir / "logs/dude.log");
+  // The registry's own lock on the trace, still in place, is not taken for another registry's.
+  CHECK(rel::eventually([&] {
+    c.request(1, "ASNR-spread-for 1");
+    return reg.plog().find("dude.log was removed or renamed (or its directory was); it is open again") != std::string::npos;
+  }));
+  CHECK(reg.plog().find("another registry dude writes it now") == std::string::npos);
+  CHECK(c.request(1, "ASNR-spread-for 2").ok);
+  c.pump(std::chrono::milliseconds(300));
+  CHECK(reg.dir.slurp("logs/dude.log").find("**** Time Step [") != std::string::npos);
+  CHECK(reg.plog().find("dude.jsonl was removed") == std::string::npos);
+}
+
 TEST_CASE("the log directory removed while running: the logs begin again with the network, spreading goes on") {
   rel::Asnr reg;
   AgentClient c("127.0.0.1", reg.port);

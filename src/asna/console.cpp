@@ -118,6 +118,7 @@ int input_available() {
 }
 
 void on_stdin(ClientData, int) {
+    finish_output_line();  // a timer's output that ended mid-line, before readline draws
     read_keys();
     while (g.installed && !g.done && (keys_waiting() || g.eof)) rl_callback_read_char();
 }
@@ -233,6 +234,7 @@ int run_console(Tcl_Interp* interp, History& history) {
     show_prompt();
     while (!g.done) {
         Tcl_DoOneEvent(TCL_ALL_EVENTS);
+        finish_output_line();
         drop_spent_cancellations(interp);  // an interrupted timer's, say: nothing evaluates here
     }
     listen_to_stdin(false);

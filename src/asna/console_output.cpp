@@ -1,7 +1,7 @@
 #include "console_output.hpp"
 
 #include <cerrno>
-#include <cstdlib>
+#include <cstdio>
 
 #include <readline/readline.h>
 
@@ -17,25 +17,35 @@ Layer* g_layers[2] = {nullptr, nullptr};
 
 Tcl_Channel below(ClientData data) { return Tcl_GetStackedChannel(static_cast<Layer*>(data)->self); }
 
+// The line taken off the screen for output that has not ended its last line yet: Tcl writes
+// a long puts in pieces of its buffer's size, and a piece may end in the middle of a line.
+// Drawing the prompt there put it after that line's start, and taking it off again for the
+// next piece erased that start with it.
+Tcl_Channel g_unfinished = nullptr;  // the channel whose output ended mid-line, while off
+
+void draw_line_again() {
+    rl_on_new_line();
+    rl_redisplay();
+}
+
 int output(ClientData data, const char* buf, int size, int* error) {
-    const bool redraw = g_prompt_shown != nullptr && g_prompt_shown();
-    char* line = nullptr;
-    int point = 0;
-    if (redraw) {
-        point = rl_point;
-        line = rl_copy_text(0, rl_end);
-        rl_save_prompt();
-        rl_replace_line("", 0);
-        rl_redisplay();
+    if (g_prompt_shown == nullptr || !g_prompt_shown()) {
+        const int n = Tcl_WriteRaw(below(data), buf, size);
+        if (n < 0) *error = Tcl_GetErrno();
+        return n;
+    }
+    const bool was_off = g_unfinished != nullptr;
+    if (!was_off) {
+        rl_clear_visible_line();
+        std::fflush(rl_outstream);  // readline's own writes are buffered; this one is not
     }
     const int n = Tcl_WriteRaw(below(data), buf, size);
     if (n < 0) *error = Tcl_GetErrno();
-    if (redraw) {
-        rl_restore_prompt();
-        rl_replace_line(line, 0);
-        rl_point = point;
-        rl_redisplay();
-        std::free(line);
+    if (n > 0 ? buf[n - 1] != '\n' : was_off) {
+        g_unfinished = below(data);
+    } else {
+        g_unfinished = nullptr;
+        draw_line_again();
     }
     return n;
 }
@@ -90,7 +100,17 @@ void redraw_around_output(bool (*prompt_shown)()) {
     }
 }
 
+void finish_output_line() {
+    if (g_unfinished == nullptr) return;
+    const Tcl_Channel chan = g_unfinished;
+    g_unfinished = nullptr;
+    if (g_prompt_shown == nullptr || !g_prompt_shown()) return;
+    Tcl_WriteRaw(chan, "\n", 1);
+    draw_line_again();
+}
+
 void plain_output() {
+    g_unfinished = nullptr;
     for (Layer* l : g_layers) {
         if (l != nullptr) Tcl_UnstackChannel(nullptr, l->self);  // close2 forgets it
     }

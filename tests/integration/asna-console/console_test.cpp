@@ -1,4 +1,5 @@
 // The console in a real pseudo-terminal: keys in, screen text out.
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <string>
@@ -377,5 +378,43 @@ TEST_CASE("Ctrl-C of a timer's script leaves the other interpreters' timers work
   asna.send(kCtrlC);
   asna.expect("interrupted");
   asna.expect("42-from-idle");
+  quit(asna);
+}
+
+TEST_CASE("a timer's long output while a line is half typed comes whole, the line drawn after it") {
+  // Tcl writes a long puts in pieces of its buffer's size; the prompt used to be drawn after
+  // each piece, in the middle of an output line, and taken off again with that line's start.
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("after 300 {for {set i 0} {$i < 2000} {incr i} {append t [format line-%04d\\n $i]};"
+            " puts -nonewline $t; puts END-OF-OUTPUT}\r");
+  asna.expect(kPrompt);
+  asna.send("set half typed");
+  asna.expect("END-OF-OUTPUT\r\n");
+  asna.expect("asna> set half typed");
+  const std::string& screen = asna.transcript();
+  for (int i = 1; i < 2000; ++i) {
+    char line[32];
+    std::snprintf(line, sizeof line, "\nline-%04d\r\n", i);
+    INFO("line " << i);
+    REQUIRE(screen.find(line) != std::string::npos);
+  }
+  asna.send("\r");
+  asna.expect("\r\ntyped\r\n");
+  quit(asna);
+}
+
+TEST_CASE("a timer's output that ends mid-line while a line is half typed ends its line, the prompt on the next") {
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("after 300 {puts -nonewline PARTIAL; flush stdout}\r");
+  asna.expect(kPrompt);
+  asna.send("set half typed");
+  asna.expect("PARTIAL\r\n");
+  asna.expect("asna> set half typed");
+  asna.send("\r");
+  asna.expect("\r\ntyped\r\n");
   quit(asna);
 }

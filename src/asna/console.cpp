@@ -160,7 +160,8 @@ void on_line(char* line) {
     if (!g.pending.empty()) g.pending += '\n';
     g.pending += line;
     std::free(line);
-    if (!Tcl_CommandComplete(g.pending.c_str())) {
+    // With the newline the line ended with, as in a script: a backslash at its end goes on.
+    if (!Tcl_CommandComplete((g.pending + '\n').c_str())) {
         show_prompt();
         return;
     }

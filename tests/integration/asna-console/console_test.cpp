@@ -418,3 +418,17 @@ TEST_CASE("a timer's output that ends mid-line while a line is half typed ends i
   asna.expect("\r\ntyped\r\n");
   quit(asna);
 }
+
+TEST_CASE("a line ending in a backslash continues on the next, as in a script") {
+  // Without the newline the line ended with, the backslash was taken for the last character
+  // of the command: "puts \" printed a backslash, and the next line ran as a command.
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("puts \\\r");
+  asna.expect(kMore);
+  asna.send("word\r");
+  asna.expect("\r\nword\r\n");
+  quit(asna);
+  CHECK(home.history_lines() == std::vector<std::string>{"puts \\\\\\nword"});
+}

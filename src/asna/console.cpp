@@ -211,8 +211,16 @@ char** attempt_completion(const char* text, int start, int) {
     return rl_completion_matches(text, next_match);
 }
 
-// `exit` may run while readline holds the terminal (from a timer, say): give it back.
-void on_exit(ClientData) { release_terminal(); }
+// `exit` may run while readline holds the terminal (from a timer, say): give it back, and
+// end the prompt's line, as Ctrl-D does, so that the shell's prompt does not follow it there.
+void on_exit(ClientData) {
+    if (!g.installed) return;
+    flush_stdout();  // what was printed before the exit goes above the line, as usual
+    finish_output_line();
+    release_terminal();
+    std::fputs("\n", stdout);
+    std::fflush(stdout);
+}
 
 }  // namespace
 

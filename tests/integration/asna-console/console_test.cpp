@@ -432,3 +432,17 @@ TEST_CASE("a line ending in a backslash continues on the next, as in a script") 
   quit(asna);
   CHECK(home.history_lines() == std::vector<std::string>{"puts \\\\\\nword"});
 }
+
+TEST_CASE("exit from a timer while a line is half typed ends the prompt's line") {
+  // The shell's prompt used to come after the half-typed line, on the same line.
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("after 300 {puts -nonewline bye; exit 4}\r");
+  asna.expect(kPrompt);
+  asna.send("half typed");
+  asna.expect("bye\r\n");
+  asna.expect("asna> half typed");
+  CHECK(asna.wait_exit() == 4);
+  CHECK(PtySession::printable(asna.unmatched()) == PtySession::printable("\r\n"));
+}

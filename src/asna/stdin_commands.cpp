@@ -27,13 +27,22 @@ void listen(Reader& r, bool on) {
     }
 }
 
-// The handler is off while a command runs, so a vwait in it does not read the next line.
+// The handler is off while a command runs, so a vwait in it does not read the next line. A
+// command that reads stdin itself waits for its line, as in tclsh (non-blocking, it got
+// nothing when the line was still to come); one that closes stdin ends the input.
 void run_pending(Reader& r) {
     const std::string command = std::move(r.pending);
     r.pending.clear();
     if (command.find_first_not_of(" \t\r\n") == std::string::npos) return;
     listen(r, false);
+    Tcl_SetChannelOption(nullptr, r.in, "-blocking", "1");
     r.last_code = evaluate(r.interp, command, false);
+    if (Tcl_GetStdChannel(TCL_STDIN) != r.in) {  // closed: nothing more to read
+        r.in = nullptr;
+        r.done = true;
+        return;
+    }
+    Tcl_SetChannelOption(nullptr, r.in, "-blocking", "0");
     listen(r, true);
 }
 
@@ -67,7 +76,7 @@ int run_stdin_commands(Tcl_Interp* interp) {
     Tcl_SetChannelOption(nullptr, r.in, "-blocking", "0");
     listen(r, true);
     while (!r.done) Tcl_DoOneEvent(TCL_ALL_EVENTS);
-    listen(r, false);
+    if (r.in != nullptr) listen(r, false);
     return r.last_code == TCL_OK ? 0 : 1;
 }
 

@@ -13,7 +13,7 @@
 #include <catch2/catch.hpp>
 
 Outcome run_asna(const std::vector<std::string>& args, const std::string& input,
-                 const std::map<std::string, std::string>& env) {
+                 const std::map<std::string, std::string>& env, const Replies& replies) {
     int in[2], out[2], err[2];
     REQUIRE(pipe2(in, O_CLOEXEC) == 0);
     REQUIRE(pipe2(out, O_CLOEXEC) == 0);
@@ -38,8 +38,10 @@ Outcome run_asna(const std::vector<std::string>& args, const std::string& input,
     close(out[1]);
     close(err[1]);
     signal(SIGPIPE, SIG_IGN);  // asna may exit before reading all its input
+    std::string to_write = input;
     std::size_t written = 0;
-    if (input.empty()) {
+    std::size_t next_reply = 0;
+    if (input.empty() && replies.empty()) {
         close(in[1]);
         in[1] = -1;
     }
@@ -54,7 +56,8 @@ Outcome run_asna(const std::vector<std::string>& args, const std::string& input,
             FAIL("asna still running after a minute; stdout:\n" << o.out << "\nstderr:\n" << o.err);
         }
         struct pollfd p[3] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}, {in[1], POLLOUT, 0}};
-        if (poll(p, in[1] >= 0 ? 3 : 2, 100) < 0 && errno != EINTR) FAIL("poll failed");
+        const bool writing = in[1] >= 0 && written < to_write.size();
+        if (poll(p, writing ? 3 : 2, 100) < 0 && errno != EINTR) FAIL("poll failed");
         char buf[4096];
         for (int i = 0; i < 2; ++i) {
             if (!(p[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
@@ -65,13 +68,18 @@ Outcome run_asna(const std::vector<std::string>& args, const std::string& input,
                 (i == 0 ? out_open : err_open) = false;
             }
         }
-        if (in[1] >= 0 && (p[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
-            const ssize_t n = write(in[1], input.data() + written, input.size() - written);
+        for (; next_reply < replies.size() && o.out.find(replies[next_reply].first) != std::string::npos;
+             ++next_reply) {
+            to_write += replies[next_reply].second;
+        }
+        if (writing && (p[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
+            const ssize_t n = write(in[1], to_write.data() + written, to_write.size() - written);
             if (n > 0) written += static_cast<std::size_t>(n);
-            if (n < 0 || written == input.size()) {
-                close(in[1]);
-                in[1] = -1;
-            }
+            if (n < 0) written = to_write.size();
+        }
+        if (in[1] >= 0 && written == to_write.size() && next_reply == replies.size()) {
+            close(in[1]);
+            in[1] = -1;
         }
     }
     if (in[1] >= 0) close(in[1]);

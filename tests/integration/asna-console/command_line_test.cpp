@@ -121,3 +121,23 @@ TEST_CASE("asna -i FILE sources the file, then reads stdin") {
     CHECK(o.out == "hi-from-file\n");
     CHECK(o.status == 0);
 }
+
+TEST_CASE("piped commands: a command that reads stdin waits for its line, as in tclsh") {
+    // stdin was non-blocking under the command too: gets found no line yet and gave "".
+    const Outcome o = run_asna({}, "puts asking; flush stdout; gets stdin name; puts name=$name\n", {},
+                               {{"asking\n", "Alice\nputs next\n"}});
+    CHECK(o.err.empty());
+    CHECK(o.out == "asking\nname=Alice\nnext\n");
+    CHECK(o.status == 0);
+}
+
+TEST_CASE("piped commands: a command that closes stdin ends the input") {
+    // The reader went on with the closed channel, and asna waited for ever.
+    const Outcome closed = run_asna({}, "puts before; close stdin\nputs never\n");
+    CHECK(closed.err.empty());
+    CHECK(closed.out == "before\n");
+    CHECK(closed.status == 0);
+    const Outcome failed = run_asna({}, "close stdin; error last\nputs never\n");
+    CHECK(failed.err == "error: last\n");
+    CHECK(failed.status == 1);
+}

@@ -18,6 +18,7 @@
 #include "appcom/endpoint.hpp"
 #include "client_secret.hpp"
 #include "daemon_client.hpp"
+#include "note.hpp"
 
 namespace asna {
 
@@ -137,6 +138,11 @@ bool start_daemon(const std::string& host, std::uint16_t port, std::string& why)
               (told.empty() ? "" : ": " + told) + ")";
         return false;
     }
+    // The daemon runs on after this asna: the user is told it is there, and where its log is.
+    note("asna: no daemon answered at %s, so asna started one there; it keeps running after asna "
+         "exits (its log: %s)\n",
+         listen.c_str(), log.c_str());
+    if (!told.empty()) note("%s\n", told.c_str());  // what asnd warned of: no asnr beside it, say
     return true;
 }
 

@@ -393,3 +393,33 @@ puts "steps [ASNA-send $u {ASNR-spread-for 1}]"
   if (reg > 0) kill(reg, SIGTERM);
   kill(daemon_pid, SIGTERM);
 }
+
+TEST_CASE("asna says so when it starts a daemon, which runs on after it, and where its log is") {
+  // It used to start one without a word: the daemon ran on unseen after asna exited.
+  rel::TempDir run;
+  const std::uint16_t port = free_port();
+  EnvVar daemon("ASN_DAEMON", daemon_address(port).c_str());
+  EnvVar logs("ASN_LOG_DIR", (run / "logs").c_str());
+  const std::string script = kPrelude + R"(
+set u [ASNA-become-unregistered-agent {*}$at dude]
+puts "steps [ASNA-send $u {ASNR-spread-for 1}]"
+)";
+  auto first = asna(run, script);
+  CHECK(first->read_line() == "steps 1");
+  CHECK(first->wait() == 0);
+  const std::string err = run.slurp("asna.err");
+  CHECK(err == "asna: no daemon answered at " + daemon_address(port) +
+                   ", so asna started one there; it keeps running after asna exits (its log: " +
+                   std::filesystem::absolute(run / "logs").string() + "/asnd@" + std::to_string(port) +
+                   ".log)\n");
+  // The next asna finds it running, and has nothing to say.
+  auto second = asna(run, script);
+  CHECK(second->read_line() == "steps 1");
+  CHECK(second->wait() == 0);
+  CHECK(run.slurp("asna.err") == err);  // appended to: the first asna's words alone
+  const int daemon_pid = pid_with_command_line({"--listen", daemon_address(port)});
+  REQUIRE(daemon_pid > 0);
+  const int reg = registry_pid(port, "dude");
+  if (reg > 0) kill(reg, SIGTERM);
+  kill(daemon_pid, SIGTERM);
+}

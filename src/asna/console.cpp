@@ -171,6 +171,10 @@ void on_line(char* line) {
         g.history->add(command);
         listen_to_stdin(false);
         evaluate(g.interp, command, true);
+        if (Tcl_GetStdChannel(TCL_STDIN) == nullptr) {  // `close stdin`: no key can come now
+            g.done = true;
+            return;
+        }
         listen_to_stdin(true);
     }
     show_prompt();

@@ -446,3 +446,12 @@ TEST_CASE("exit from a timer while a line is half typed ends the prompt's line")
   CHECK(asna.wait_exit() == 4);
   CHECK(PtySession::printable(asna.unmatched()) == PtySession::printable("\r\n"));
 }
+
+TEST_CASE("close stdin at the console ends it, as end of input does") {
+  // The console went on waiting for keys from the closed terminal, for ever.
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("close stdin\r");
+  CHECK(asna.wait_exit() == 0);
+}

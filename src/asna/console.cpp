@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <csignal>
 #include <cwchar>
+#include <fcntl.h>
 #include <langinfo.h>
 #include <poll.h>
 #include <string>
@@ -43,6 +45,7 @@ struct State {
     bool eof = false;
 };
 State g;
+volatile sig_atomic_t g_prompt_up = 0;  // g.installed, as a signal handler may read it
 
 void on_line(char* line);
 
@@ -131,12 +134,14 @@ void show_prompt() {
     flush_stdout();
     rl_callback_handler_install(g.pending.empty() ? kPrompt : kContinuation, on_line);
     g.installed = true;
+    g_prompt_up = 1;
 }
 
 void release_terminal() {
     if (!g.installed) return;
     rl_callback_handler_remove();
     g.installed = false;
+    g_prompt_up = 0;
 }
 
 void listen_to_stdin(bool on) {
@@ -196,6 +201,50 @@ void discard_line() {
     show_prompt();
 }
 
+// Ctrl-Z stops asna as it stops any program (readline's own signal handling is off: see
+// run_console). The shell that resumes it has put the terminal back in its own mode meanwhile,
+// and the screen holds the shell's lines: the SIGCONT handler only writes a byte, and the
+// console then gives readline the terminal again and draws the prompt and typed text anew.
+// (Resumed, asna went on in the shell's mode: keys echoed twice, no prompt, editing keys dead.)
+int g_continued[2] = {-1, -1};
+
+void on_sigcont(int) {
+    const int saved = errno;
+    const char byte = g_prompt_up != 0 ? 1 : 0;
+    [[maybe_unused]] ssize_t n = write(g_continued[1], &byte, 1);
+    errno = saved;
+}
+
+void on_continued(ClientData, int) {
+    char buf[64];
+    bool at_prompt = false;
+    for (ssize_t n; (n = read(g_continued[0], buf, sizeof buf)) > 0;) {
+        for (ssize_t i = 0; i < n; ++i) at_prompt = at_prompt || buf[i] != 0;
+    }
+    // Stopped while a command ran, the terminal was in its usual mode, and the prompt that
+    // came after is on screen already.
+    if (!at_prompt || !g.installed) return;
+    const std::string line(rl_line_buffer, static_cast<std::size_t>(rl_end));
+    const int point = rl_point;
+    release_terminal();
+    show_prompt();
+    rl_replace_line(line.c_str(), 0);
+    rl_point = point;
+    rl_redisplay();
+}
+
+void watch_for_continue() {
+    if (g_continued[0] < 0) {
+        if (pipe2(g_continued, O_CLOEXEC | O_NONBLOCK) != 0) return;
+        struct sigaction action = {};
+        action.sa_handler = on_sigcont;
+        sigemptyset(&action.sa_mask);
+        action.sa_flags = SA_RESTART;
+        sigaction(SIGCONT, &action, nullptr);
+    }
+    Tcl_CreateFileHandler(g_continued[0], TCL_READABLE, on_continued, nullptr);
+}
+
 char* next_match(const char*, int state) {
     if (state == 0) g.next_match = 0;
     if (g.next_match >= g.matches.size()) return nullptr;
@@ -243,6 +292,7 @@ int run_console(Tcl_Interp* interp, History& history) {
     Tcl_CreateExitHandler(on_exit, nullptr);
 
     redraw_around_output([] { return g.installed; });
+    watch_for_continue();
     listen_to_stdin(true);
     show_prompt();
     while (!g.done) {
@@ -251,6 +301,7 @@ int run_console(Tcl_Interp* interp, History& history) {
         drop_spent_cancellations(interp);  // an interrupted timer's, say: nothing evaluates here
     }
     listen_to_stdin(false);
+    if (g_continued[0] >= 0) Tcl_DeleteFileHandler(g_continued[0]);
     plain_output();
     set_idle_interrupt_action(nullptr);
     return 0;

@@ -455,3 +455,25 @@ TEST_CASE("close stdin at the console ends it, as end of input does") {
   asna.send("close stdin\r");
   CHECK(asna.wait_exit() == 0);
 }
+
+TEST_CASE("Ctrl-Z at the prompt, then fg: the console takes the terminal again and draws its line") {
+  // Resumed, asna went on in the mode the shell had set: no prompt, and every key echoed twice,
+  // once by the terminal and once by readline.
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("set half typed");
+  asna.expect("set half typed");
+  asna.stop();
+  const std::size_t stopped_at = asna.transcript().size();
+  asna.resume_as_shell();
+  asna.expect("asna> set half typed");
+  asna.send("-and-more\r");
+  asna.expect("\r\ntyped-and-more\r\n");
+  quit(asna);
+  // Once as readline draws the line, once in the result.
+  const std::string since = asna.transcript().substr(stopped_at);
+  std::size_t seen = 0;
+  for (auto at = since.find("-and-more"); at != std::string::npos; at = since.find("-and-more", at + 1)) ++seen;
+  CHECK(seen == 2);
+}

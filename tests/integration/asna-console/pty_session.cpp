@@ -7,6 +7,7 @@
 #include <poll.h>
 #include <pty.h>
 #include <sys/wait.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -96,6 +97,30 @@ int PtySession::wait_exit(std::chrono::seconds timeout) {
         if (poll(&p, 1, 0) <= 0) break;
     }
     return status_;
+}
+
+void PtySession::stop(std::chrono::seconds timeout) {
+    REQUIRE(kill(pid_, SIGSTOP) == 0);
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    for (;;) {
+        int raw = 0;
+        const pid_t done = waitpid(pid_, &raw, WNOHANG | WUNTRACED);
+        if (done == pid_ && WIFSTOPPED(raw)) return;
+        REQUIRE(done == 0);
+        if (std::chrono::steady_clock::now() >= deadline) {
+            FAIL("asna did not stop; transcript:\n" << printable(screen_));
+        }
+        read_some(50);
+    }
+}
+
+void PtySession::resume_as_shell() {
+    struct termios mode = {};
+    REQUIRE(tcgetattr(master_, &mode) == 0);
+    mode.c_lflag |= ICANON | ECHO;
+    mode.c_iflag |= ICRNL;
+    REQUIRE(tcsetattr(master_, TCSANOW, &mode) == 0);
+    REQUIRE(kill(pid_, SIGCONT) == 0);
 }
 
 std::string PtySession::printable(std::string_view text) {

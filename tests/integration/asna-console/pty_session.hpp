@@ -27,6 +27,14 @@ public:
     // if it is still running after the timeout.
     int wait_exit(std::chrono::seconds timeout = std::chrono::seconds(30));
 
+    // Stops asna as Ctrl-Z does under a shell (a terminal's Ctrl-Z is not delivered here: asna
+    // leads a session of its own, an orphaned process group) and waits until it has stopped;
+    // fails the test if it has not within the timeout.
+    void stop(std::chrono::seconds timeout = std::chrono::seconds(30));
+    // As a shell's fg: the terminal put back in the shell's own mode (lines, echo), then
+    // SIGCONT.
+    void resume_as_shell();
+
     // Everything asna wrote so far, and the part after the last match.
     const std::string& transcript() const { return screen_; }
     std::string unmatched() const { return screen_.substr(cursor_); }

@@ -196,6 +196,15 @@ void build(AgentClient& c) {
   REQUIRE(c.request(1, "ASNR-spread-for 3").ok);
 }
 
+// Steps until the registry's process log says the log file (dude.log, dude.jsonl) is open again.
+bool opened_again(rel::Asnr& reg, AgentClient& c, const std::string& file) {
+  return rel::eventually([&] {
+    c.request(1, "ASNR-spread-for 1");
+    return reg.plog().find(file + " was removed or renamed (or its directory was); it is open again") !=
+           std::string::npos;
+  });
+}
+
 }  // namespace
 
 TEST_CASE("the text log alone removed while running: it is opened again beside the trace") {
@@ -204,10 +213,7 @@ TEST_CASE("the text log alone removed while running: it is opened again beside t
   build(c);
   std::filesystem::remove(reg.dir / "logs/dude.log");
   // The registry's own lock on the trace, still in place, is not taken for another registry's.
-  CHECK(rel::eventually([&] {
-    c.request(1, "ASNR-spread-for 1");
-    return reg.plog().find("dude.log was removed or renamed (or its directory was); it is open again") != std::string::npos;
-  }));
+  CHECK(opened_again(reg, c, "dude.log"));
   CHECK(reg.plog().find("another registry dude writes it now") == std::string::npos);
   CHECK(c.request(1, "ASNR-spread-for 2").ok);
   c.pump(std::chrono::milliseconds(300));
@@ -220,10 +226,7 @@ TEST_CASE("the log directory removed while running: the logs begin again with th
   AgentClient c("127.0.0.1", reg.port);
   build(c);
   std::filesystem::remove_all(reg.dir / "logs");
-  CHECK(rel::eventually([&] {
-    c.request(1, "ASNR-spread-for 1");
-    return reg.plog().find("dude.jsonl was removed or renamed (or its directory was); it is open again") != std::string::npos;
-  }));
+  CHECK(opened_again(reg, c, "dude.jsonl"));
   CHECK(c.request(2, "ASNR-update-sensor-value {door F}").ok);
   CHECK(c.request(1, "ASNR-spread-for 5").ok);
   c.pump(std::chrono::milliseconds(300));  // several more checks

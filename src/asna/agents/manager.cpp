@@ -194,13 +194,13 @@ void Manager::forget_gone() {
     }
 }
 
-void Manager::kill(Agent& a, const std::string& why) {
+void Manager::kill(Agent& a, const std::string& why, bool unregister) {
     if (!a.gone.empty()) return;
     auto link = a.link;
     bool shared = false;
     for (const Agent* other : live()) shared = shared || (other != &a && other->link == link);
     // Sent while the tag is still the agent's, so its history has it under its handle.
-    if (shared && !link->closed()) send_unawaited(*link, a.tag, "ASNR-unregister");
+    if (unregister && shared && !link->closed()) send_unawaited(*link, a.tag, "ASNR-unregister");
     retire(a, why);
     if (!shared) link->close("its last agent is gone: " + why);
 }

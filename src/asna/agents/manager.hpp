@@ -75,8 +75,9 @@ public:
     // Marks an agent as unusable, deleting its interpreter.
     void retire(Agent& a, const std::string& why);
     // Ends a registered agent: it unregisters (or its connection closes, when no other agent
-    // uses it), so the registry amputates it at once; then it is retired.
-    void kill(Agent& a, const std::string& why);
+    // uses it), so the registry amputates it at once; then it is retired. With unregister false
+    // the registry has let it go already (an ASNR-unregister sent through ASNA-send).
+    void kill(Agent& a, const std::string& why, bool unregister = true);
 
     // A setting the registry of from accepted through ASNA-send (a parameter, a weight, a
     // follower, an agent disabled, spreading started), sent again after the agents to a

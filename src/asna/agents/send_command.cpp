@@ -40,7 +40,10 @@ int send_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
     Tcl_Obj* command = objv[2];
     Tcl_IncrRefCount(command);
     const int code = agent_request(interp, *a, command);
-    if (code == TCL_OK) note_sent(m, *a, command);
+    // An agent that unregistered is gone, as after ASNA-kill: asna used to keep it, listed in
+    // ASNA-agents and registered again after a registry restart, while its commands were
+    // refused as a newcomer's.
+    if (code == TCL_OK && note_sent(m, *a, command)) m.kill(*a, "unregistered by ASNR-unregister", false);
     if (code != TCL_OK && std::string_view(Tcl_GetStringResult(interp)) == "interrupted") stop_steps(*a, command);
     Tcl_DecrRefCount(command);
     return code;

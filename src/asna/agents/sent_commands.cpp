@@ -55,11 +55,12 @@ Setting setting_of(const std::string& what, Tcl_Obj* const w[], int n) {
 
 namespace {
 
-// One command of what was sent, its words already known.
-void note_command(Manager& m, Agent& from, Tcl_Obj* const w[], int n, const std::string& text) {
+// One command of what was sent, its words already known; true for an ASNR-unregister.
+bool note_command(Manager& m, Agent& from, Tcl_Obj* const w[], int n, const std::string& text) {
     const std::string what = Tcl_GetString(w[0]);
     std::string p;
     std::string v;
+    if (what == "ASNR-unregister" && n == 1) return true;
     if (what == "ASNR-update-sensor-value" && n == 3) {
         set_sensor(m, from, Tcl_GetString(w[1]), Tcl_GetString(w[2]));
     } else if ((what == "ASNR-update-sensor-value" && n == 2) || what == "ASNR-update-sensors-values") {
@@ -79,19 +80,21 @@ void note_command(Manager& m, Agent& from, Tcl_Obj* const w[], int n, const std:
         // As it was written: the registry evaluates it again as it did the first time.
         m.remember_setting(from, s.key, s.undo ? std::string() : text);
     }
+    return false;
 }
 
 }  // namespace
 
 // The script is split into commands as Tcl would; a command whose words are all literal is
 // noted, one with a substitution is not (what it did was the registry's evaluation).
-void note_sent(Manager& m, Agent& from, Tcl_Obj* script) {
+bool note_sent(Manager& m, Agent& from, Tcl_Obj* script) {
+    bool unregistered = false;
     int size = 0;
     const char* p = Tcl_GetStringFromObj(script, &size);
     const char* end = p + size;
     while (p < end) {
         Tcl_Parse parse;
-        if (Tcl_ParseCommand(nullptr, p, static_cast<int>(end - p), 0, &parse) != TCL_OK) return;
+        if (Tcl_ParseCommand(nullptr, p, static_cast<int>(end - p), 0, &parse) != TCL_OK) return unregistered;
         std::vector<Tcl_Obj*> words;
         bool literal = true;
         const Tcl_Token* t = parse.tokenPtr;
@@ -104,12 +107,13 @@ void note_sent(Manager& m, Agent& from, Tcl_Obj* script) {
         if (literal && !words.empty()) {
             std::string text(parse.commandStart, static_cast<std::size_t>(parse.commandSize));
             while (!text.empty() && std::strchr(" \t\r\n;", text.back()) != nullptr) text.pop_back();
-            note_command(m, from, words.data(), static_cast<int>(words.size()), text);
+            unregistered = note_command(m, from, words.data(), static_cast<int>(words.size()), text) || unregistered;
         }
         for (Tcl_Obj* o : words) Tcl_DecrRefCount(o);
         p = parse.commandStart + parse.commandSize;
         Tcl_FreeParse(&parse);
     }
+    return unregistered;
 }
 
 }  // namespace asna

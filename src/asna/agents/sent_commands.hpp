@@ -10,7 +10,8 @@
 
 namespace asna {
 
-// Called once the registry has accepted command from agent from.
-void note_sent(Manager& m, Agent& from, Tcl_Obj* command);
+// Called once the registry has accepted command from agent from. True when command held a
+// literal ASNR-unregister: the registry no longer holds that agent.
+bool note_sent(Manager& m, Agent& from, Tcl_Obj* command);
 
 }  // namespace asna

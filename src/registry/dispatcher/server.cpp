@@ -280,7 +280,9 @@ void Server::handle(const Inbound& in) {
 void Server::reply(std::uint64_t id, const Frame& request, const std::string& text, bool error) {
   if (!request.has(appcom::kReplyExpected)) return;
   auto it = peers_.find(id);
-  if (it == peers_.end() || it->second.broken) return;
+  // A connection whose last agent has just left (ASNR-unregister) is closed once it has the
+  // answer: asna waits for it, and used to see the connection close instead, and reconnect.
+  if (it == peers_.end() || (it->second.broken && !it->second.emptied)) return;
   registry_.flush_logs();  // the log holds everything before the answer
   Frame r = appcom::make_reply(request, text, error);
   r.flags |= appcom::kString;
@@ -291,6 +293,7 @@ void Server::reply(std::uint64_t id, const Frame& request, const std::string& te
     r.flags |= appcom::kString;
   }
   std::error_code ec = it->second.conn->send(r);
+  if (!ec && it->second.emptied) ec = it->second.conn->flush(std::chrono::milliseconds(1000));
   if (ec && ec != appcom::errc::send_too_large) {
     it->second.broken = true;
     it->second.why = it->second.conn->describe(ec);
@@ -343,7 +346,7 @@ void Server::forget(const Agent& agent) {
   if (!registry_.has_agents_on(p.id)) {
     // No agent left on it: write what is queued (ASNA-amputated), then close.
     p.conn->flush(std::chrono::milliseconds(1000));
-    p.broken = true;
+    p.broken = p.emptied = true;
     p.why = "no agent left on the connection";
   }
 }

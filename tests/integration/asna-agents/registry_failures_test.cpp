@@ -286,6 +286,29 @@ TEST_CASE("ASNA-kill of one of several agents on a connection: the registry ampu
   CHECK_THAT(s.eval(std::string("ASNA-become-sensor ") + kAt + " crowd door-is-open F"), Catch::StartsWith("agent"));
 }
 
+TEST_CASE("An agent that sends ASNR-unregister through ASNA-send is gone, as after ASNA-kill") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " leaving]");
+  s.eval(std::string("set k [ASNA-become-skill ") + kAt + " leaving open-door {{door-is-open F}} {{door-is-open T}}]");
+  CHECK(s.eval("ASNA-send $k ASNR-unregister") == "ok");
+  // asna holds no agent the registry does not: it used to list the skill, enabled, and refer
+  // its later commands to the registry, which refused them as a newcomer's.
+  CHECK(s.eval("ASNA-agents") == "agent1");
+  CHECK(s.eval("ASNA-send $u ASNR-list-agents") == "{control {} 1 0}");
+  CHECK(s.error("ASNA-skill-completed $k") == "agent agent2 is gone: unregistered by ASNR-unregister");
+  // Sent once: asna does not unregister the tag a second time.
+  const std::string history = s.eval("ASNA-history $k");
+  CHECK(history.find("ASNR-unregister") == history.rfind("ASNR-unregister"));
+  // The connection's last agent: it closes, and the next agent opens another.
+  CHECK(s.eval("ASNA-send $u ASNR-unregister") == "ok");
+  CHECK(s.eval("ASNA-agents") == "");
+  CHECK_THAT(s.error("ASNA-send $u {ASNR-get step}"), Catch::Contains("is gone: unregistered by ASNR-unregister"));
+  s.eval(std::string("set w [ASNA-become-unregistered-agent ") + kAt + " leaving]");
+  CHECK(s.eval("llength [ASNA-send $w ASNR-list-agents]") == "1");
+}
+
 TEST_CASE("A failing -init unregisters its agent, so the mended command can be run again") {
   Daemons d;
   EnvVar daemon("ASN_DAEMON", d.address().c_str());

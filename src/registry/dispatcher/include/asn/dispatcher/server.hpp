@@ -66,6 +66,7 @@ class Server : public Outbox {
     int fd = -1;  // kept: appcom closes a failed connection itself
     bool daemon = false;
     bool broken = false;
+    bool emptied = false;  // broken since its last agent left: the answer to that message still goes
     std::string why;                                  // why it broke
     std::unordered_map<std::uint32_t, std::uint64_t> replies;  // seq we sent -> agent
     bool authenticated = true;  // false until the handshake, when there is a secret

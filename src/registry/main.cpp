@@ -20,6 +20,8 @@ namespace {
 
 volatile bool g_stop = false;
 volatile bool g_hangup = false;
+// How long a registry asnd spawned waits for the one of its name that holds its logs.
+constexpr std::chrono::seconds kTakenWait{5};
 
 void on_signal(int) { g_stop = true; }
 void on_hangup(int) { g_hangup = true; }
@@ -88,7 +90,26 @@ int main(int argc, char** argv) {
     return 2;
   }
   asn::reg::Server server(opt.name, plog);
-  if (!server.listen(opt.listen, err) || !server.open_logs(opt.log_dir, err)) {
+  const bool spawned = opt.daemon && std::getenv("ASN_ASND_PID") != nullptr;
+  bool ok = server.listen(opt.listen, err) && server.open_logs(opt.log_dir, err);
+  if (!ok && spawned && server.logs_taken()) {
+    // A registry that outlived its asnd registers again with the next one within a second or
+    // so; a request that new asnd got before then spawned this one, which finds the logs
+    // taken. Given the time, the other registry comes back, asnd sends the request there and
+    // stops this one. (This one used to fail at once, and so did the request.)
+    plog.info(err + "; waiting up to " + std::to_string(kTakenWait.count()) +
+              " s for it to register with asnd, which then stops this registry");
+    const auto until = std::chrono::steady_clock::now() + kTakenWait;
+    while (!ok && server.logs_taken() && !g_stop && std::chrono::steady_clock::now() < until) {
+      ::usleep(50 * 1000);
+      ok = server.open_logs(opt.log_dir, err);
+    }
+    if (!ok && g_stop) {
+      plog.info("registry " + opt.name + " stopped before it started: the other one serves its name");
+      return 0;
+    }
+  }
+  if (!ok) {
     plog.error(err);
     std::fprintf(stderr, "asnr: %s\n", err.c_str());
     if (opt.daemon) tell_daemon(*opt.daemon, secret, opt.name, err);

@@ -169,7 +169,8 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
   }
   log_base_ = (std::filesystem::path(dir) / name_).string();
   const FolderLock folder(dir);
-  if (locked_by_another(log_base_ + ".jsonl")) {
+  logs_taken_ = locked_by_another(log_base_ + ".jsonl");
+  if (logs_taken_) {
     err = "another registry " + name_ + " is running and writing its logs in " + dir +
           " (" + log_base_ + ".jsonl): two must not share them";
     return false;

@@ -162,6 +162,55 @@ TEST_CASE("asnd killed and restarted: registries and agents keep working, regist
   CHECK(kill(static_cast<pid_t>(pid), SIGTERM) == 0);
 }
 
+TEST_CASE("an agent that asks a restarted asnd before the surviving registry is back gets that registry") {
+  auto locate = [](std::uint16_t daemon, const std::string& name) {
+    AgentClient a("127.0.0.1", daemon);
+    Reply r = a.request(0, "ASND-registry-info " + name, std::chrono::seconds(30));
+    INFO(r.text);
+    REQUIRE(r.ok);
+    return static_cast<std::uint16_t>(std::stoi(r.text.substr(r.text.rfind(' ') + 1)));
+  };
+  auto first = std::make_unique<rel::Asnd>();
+  const std::uint16_t daemon_port = first->port;
+  const std::uint16_t reg_port = locate(daemon_port, "dude");
+  AgentClient c("127.0.0.1", reg_port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  AgentClient lister("127.0.0.1", daemon_port);
+  const std::string row = lister.request(0, "ASND-list").text;
+  const long pid = std::stol(row.substr(row.rfind(' ') + 1));
+  REQUIRE(pid > 0);
+
+  first->proc->signal(SIGKILL);
+  CHECK(first->proc->wait() == 128 + SIGKILL);
+  // The registry has seen its channel break; held stopped, it cannot call the next asnd back
+  // before the agent below asks for it, as a registry in its second of waiting cannot.
+  REQUIRE(rel::eventually([&] { return first->log().find("lost the asnd channel") != std::string::npos; }));
+  REQUIRE(kill(static_cast<pid_t>(pid), SIGSTOP) == 0);
+
+  // The same port and the same log folder, as a user restarts asnd.
+  rel::Asnd second({"--listen", "127.0.0.1:" + std::to_string(daemon_port), "--log-dir", first->dir / "logs"});
+  AgentClient asker("127.0.0.1", second.port);
+  const std::uint32_t seq = asker.send_request(0, "ASND-registry-info dude");
+  // asnd spawns a registry dude, which finds the survivor holding the logs; it used to fail
+  // at once, and the agent was told "another registry dude is running ...".
+  REQUIRE(rel::eventually([&] {
+    const std::string log = second.log();
+    return log.find("two must not share them") != std::string::npos;
+  }));
+  REQUIRE(kill(static_cast<pid_t>(pid), SIGCONT) == 0);
+  Reply r = asker.await(seq, std::chrono::seconds(60));
+  INFO(r.text);
+  INFO(second.log());
+  REQUIRE(r.ok);
+  CHECK(std::stoi(r.text.substr(r.text.rfind(' ') + 1)) == reg_port);
+  const std::string log = second.log();
+  CHECK(log.find("registry dude came back by itself; stopping the one being spawned") != std::string::npos);
+  CHECK(log.find("did not call back") == std::string::npos);
+  CHECK(locate(second.port, "dude") == reg_port);
+  CHECK(c.request(1, "llength [ASNR-list-agents]").text == "1");
+  CHECK(kill(static_cast<pid_t>(pid), SIGTERM) == 0);
+}
+
 namespace {
 
 std::size_t count(const std::string& text, const std::string& what) {

@@ -66,6 +66,9 @@ class Registry {
   // run per file: a script's are overwritten; a served registry first keeps
   // the ones an earlier registry of its name left (keep_earlier_logs).
   bool open_logs(const std::string& dir, std::string& err);
+  // Whether the last open_logs failed because another registry of this name
+  // holds the logs (its lock on NAME.jsonl), rather than for a folder or a file.
+  bool logs_taken() const { return logs_taken_; }
   // The text log (or the JSONL trace) was removed under the running
   // registry: opens a new file at its path (creating the directory again)
   // and begins it with a note and the network as it is now (Network::replay),
@@ -235,6 +238,7 @@ class Registry {
   bool cut_failed_log(bool jsonl);
   WriteFault text_fault_, jsonl_fault_;
 
+  bool logs_taken_ = false;
   std::string log_base_;  // DIR/NAME, the logs' paths without .log / .jsonl
   std::FILE* text_file_ = nullptr;
   std::FILE* jsonl_file_ = nullptr;

@@ -32,6 +32,7 @@ class Server : public Outbox {
 
   bool listen(const appcom::Endpoint& at, std::string& err);
   bool open_logs(const std::string& dir, std::string& err);
+  bool logs_taken() const { return registry_.logs_taken(); }
   // Registers with asnd at `daemon` and keeps the channel up from then on.
   void use_daemon(const appcom::Endpoint& daemon) { daemon_ = daemon; }
   // The pid of the asnd that started this registry (ASN_ASND_PID): once it is

@@ -651,7 +651,9 @@ void Daemon::spawn(const std::string& name, std::vector<Waiter> waiters) {
     argv = expand_template(tmpl, v);
   }
   std::string err;
-  pid_t pid = spawn_process(argv, !tmpl.empty(), settings_.child_mask, err);
+  // asnr's own `asnr NAME listening on` line on stdout, untimed, only repeated its process log's
+  // `registry NAME listening on` in asnd's log: asnd learns the address from the call back.
+  pid_t pid = spawn_process(argv, !tmpl.empty(), settings_.child_mask, err, tmpl.empty());
   if (pid < 0) {
     const std::string msg = "asnd: cannot spawn registry " + name + ": " + err + " (command: " +
                             format_command(argv) + ")";

@@ -12,7 +12,7 @@
 namespace asnd {
 
 pid_t spawn_process(const std::vector<std::string>& argv, bool search_path, const sigset_t& child_mask,
-                    std::string& err) {
+                    std::string& err, bool quiet_stdout) {
   if (argv.empty() || argv[0].empty()) {
     err = "empty command";
     return -1;
@@ -36,12 +36,13 @@ pid_t spawn_process(const std::vector<std::string>& argv, bool search_path, cons
   if (pid == 0) {
     close(report[0]);
     setsid();
-    int null = open("/dev/null", O_RDONLY);
+    int null = open("/dev/null", O_RDWR);
     if (null >= 0) {
       dup2(null, 0);
-      if (null > 0) close(null);
+      if (quiet_stdout) dup2(null, 1);
+      if (null > 1) close(null);
     }
-    dup2(2, 1);
+    if (!quiet_stdout || null < 0) dup2(2, 1);
     signal(SIGPIPE, SIG_DFL);
     sigprocmask(SIG_SETMASK, &child_mask, nullptr);
     if (search_path) {

@@ -9,7 +9,9 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "appcom/connection.hpp"
@@ -98,6 +100,28 @@ TEST_CASE("the first request spawns the registry, the second reaches the same on
   CHECK(log.find("spawning registry dtrt") != std::string::npos);
   CHECK(log.find("registry dtrt registered") != std::string::npos);
   CHECK(log.find("request from 127.0.0.1:") != std::string::npos);
+}
+
+TEST_CASE("every line of asnd's log is timed: a spawned registry's address is logged once") {
+  Asnd d;
+  auto at = locate(d.address, "timed");
+  kill(d.spawned_pids("timed").at(0), SIGKILL);
+  CHECK(eventually([&] { return !listed(d.address, "timed"); }));
+  auto again = locate(d.address, "timed");
+  CHECK(again != at);
+  const std::string log = d.log();
+  // Each registry's "registry timed listening on" line, and no untimed "asnr timed listening
+  // on" beside it (the registry's stdout went into the log too).
+  std::size_t lines = 0, listening = 0;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line); ++lines) {
+    INFO(line);
+    CHECK(std::regex_search(line, std::regex(R"(^\d{4}-\d\d-\d\d \d\d:\d\d:\d\d\.\d{3} (asnd|asnr)\[\d+\] )")));
+    listening += line.find("registry timed listening on 127.0.0.1:") != std::string::npos;
+  }
+  CHECK(lines > 10);
+  CHECK(listening == 2);
+  CHECK(log.find("asnr timed listening on") == std::string::npos);
 }
 
 TEST_CASE("a registry killed with SIGKILL is noticed and respawned on the next request") {

@@ -179,6 +179,15 @@ TEST_CASE("an agent that asks a restarted asnd before the surviving registry is 
   const std::string row = lister.request(0, "ASND-list").text;
   const long pid = std::stol(row.substr(row.rfind(' ') + 1));
   REQUIRE(pid > 0);
+  // The registry outlives both asnd: it is stopped here, woken first if a check failed while
+  // it was held stopped.
+  struct Stop {
+    pid_t pid;
+    ~Stop() {
+      kill(pid, SIGCONT);
+      kill(pid, SIGTERM);
+    }
+  } stop{static_cast<pid_t>(pid)};
 
   first->proc->signal(SIGKILL);
   CHECK(first->proc->wait() == 128 + SIGKILL);
@@ -208,7 +217,6 @@ TEST_CASE("an agent that asks a restarted asnd before the surviving registry is 
   CHECK(log.find("did not call back") == std::string::npos);
   CHECK(locate(second.port, "dude") == reg_port);
   CHECK(c.request(1, "llength [ASNR-list-agents]").text == "1");
-  CHECK(kill(static_cast<pid_t>(pid), SIGTERM) == 0);
 }
 
 namespace {

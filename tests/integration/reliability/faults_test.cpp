@@ -122,14 +122,20 @@ TEST_CASE("an agent stopped with SIGSTOP never blocks the registry: disabled, th
   hung->wait();
 }
 
+namespace {
+
+// The port of registry `name`, located (and so spawned if need be) through the asnd at `daemon`.
+std::uint16_t locate(std::uint16_t daemon, const std::string& name) {
+  AgentClient a("127.0.0.1", daemon);
+  Reply r = a.request(0, "ASND-registry-info " + name, std::chrono::seconds(30));
+  INFO(r.text);
+  REQUIRE(r.ok);
+  return static_cast<std::uint16_t>(std::stoi(r.text.substr(r.text.rfind(' ') + 1)));
+}
+
+}  // namespace
+
 TEST_CASE("asnd killed and restarted: registries and agents keep working, registries re-register") {
-  auto locate = [](std::uint16_t daemon, const std::string& name) {
-    AgentClient a("127.0.0.1", daemon);
-    Reply r = a.request(0, "ASND-registry-info " + name, std::chrono::seconds(30));
-    INFO(r.text);
-    REQUIRE(r.ok);
-    return static_cast<std::uint16_t>(std::stoi(r.text.substr(r.text.rfind(' ') + 1)));
-  };
   auto first = std::make_unique<rel::Asnd>();
   std::uint16_t daemon_port = first->port;
   std::uint16_t reg_port = locate(daemon_port, "dude");
@@ -163,13 +169,6 @@ TEST_CASE("asnd killed and restarted: registries and agents keep working, regist
 }
 
 TEST_CASE("an agent that asks a restarted asnd before the surviving registry is back gets that registry") {
-  auto locate = [](std::uint16_t daemon, const std::string& name) {
-    AgentClient a("127.0.0.1", daemon);
-    Reply r = a.request(0, "ASND-registry-info " + name, std::chrono::seconds(30));
-    INFO(r.text);
-    REQUIRE(r.ok);
-    return static_cast<std::uint16_t>(std::stoi(r.text.substr(r.text.rfind(' ') + 1)));
-  };
   auto first = std::make_unique<rel::Asnd>();
   const std::uint16_t daemon_port = first->port;
   const std::uint16_t reg_port = locate(daemon_port, "dude");

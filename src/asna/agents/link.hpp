@@ -4,8 +4,9 @@
 // types or a script vwaits. Replies are matched to waiting requests at once; every other frame
 // is handed to the message handler strictly in arrival order, one at a time, even when a
 // handler waits (and so serves events) before returning; a message that arrives while others
-// are handled waits for the next turn, so a request is not held up by a run that never pauses. With a secret, the link proves it
-// holds it (the shared-secret handshake) before anything else is sent.
+// are handled waits for the next turn, so a request is not held up by a run that never pauses.
+// With a secret, the link proves it holds it (the shared-secret handshake) before anything
+// else is sent.
 #include <chrono>
 #include <cstdint>
 #include <deque>

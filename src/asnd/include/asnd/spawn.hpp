@@ -12,9 +12,9 @@ namespace asnd {
 
 // Starts argv[0] with argv: execv(), or execvp() (a PATH search, still no
 // shell) when search_path is set. The child gets /dev/null as stdin, asnd's
-// stderr as stderr and as stdout (/dev/null instead with quiet_stdout), a session of its own (so a Ctrl-C meant for a
-// foreground asnd does not reach its registries), and child_mask as its signal
-// mask. Returns the pid, or -1 with err set when fork or exec failed (an exec
+// stderr as stderr and as stdout (/dev/null instead with quiet_stdout), a
+// session of its own (so a Ctrl-C meant for a foreground asnd does not reach
+// its registries), and child_mask as its signal mask. Returns the pid, or -1 with err set when fork or exec failed (an exec
 // failure is reported back through a close-on-exec pipe, so "no such file" is
 // an error here, not a mysterious exit status later).
 pid_t spawn_process(const std::vector<std::string>& argv, bool search_path, const sigset_t& child_mask,

@@ -2,8 +2,10 @@
 // is added, so a killed asna loses nothing; the file is rewritten when it grows past the limit.
 #include "history.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fcntl.h>
 #include <fstream>
 #include <unistd.h>
@@ -82,8 +84,20 @@ void History::add(const std::string& entry) {
     using_history();
     if (path_.empty()) return;
     create_private(path_);
+    errno = 0;
     std::ofstream out(path_, std::ios::app);
     out << escape(entry) << '\n';
+    out.flush();
+    if (!out) {
+        // Said once, before the command runs (the prompt is not on the screen): the user would
+        // otherwise find the history gone only in the next session.
+        if (!told_) {
+            std::fprintf(stderr, "asna: cannot write the history file %s%s%s; this session's history is kept "
+                         "in memory only\n", path_.c_str(), errno != 0 ? ": " : "", errno != 0 ? std::strerror(errno) : "");
+            told_ = true;
+        }
+        return;
+    }
     if (++lines_in_file_ > limit_) {
         out.close();
         rewrite();

@@ -15,7 +15,8 @@ public:
     // Reads the file into readline's list (the newest `limit` entries).
     void load();
 
-    // Adds an entry unless it repeats the previous one, and appends it to the file.
+    // Adds an entry unless it repeats the previous one, and appends it to the file (a file that
+    // cannot be written is said once on stderr; the entries stay in memory).
     void add(const std::string& entry);
 
     // $ASNA_HISTORY if set (empty: no file), else ~/.asna_history, else no file.
@@ -30,6 +31,7 @@ private:
     std::string path_;
     std::size_t limit_;
     std::size_t lines_in_file_ = 0;
+    bool told_ = false;  // that the file cannot be written
 };
 
 }  // namespace asna

@@ -108,6 +108,28 @@ TEST_CASE("a repeated command is stored in the history once") {
     CHECK(home.history_lines() == std::vector<std::string>{"expr 1", "expr 2"});
 }
 
+TEST_CASE("a history file that cannot be written is said once, and the history still works") {
+    Home home;
+    auto env = home.env();
+    env["ASNA_HISTORY"] = home.dir.path + "/no-such-folder/history";
+    PtySession asna({}, env);
+    asna.expect(kPrompt);
+    asna.send("expr 1\r");
+    asna.expect("asna: cannot write the history file " + home.dir.path +
+                "/no-such-folder/history: No such file or directory; this session's history is kept in memory only");
+    asna.expect("\r\n1\r\n");
+    asna.expect(kPrompt);
+    asna.send("expr 2\r");
+    asna.expect("\r\n2\r\n");
+    asna.expect(kPrompt);
+    CHECK(asna.unmatched().find("cannot write") == std::string::npos);
+    asna.send(std::string(kUp) + kUp + "\r");  // back to "expr 1", from memory
+    asna.expect("\r\n1\r\n");
+    quit(asna);
+    CHECK(asna.transcript().find("cannot write the history file") ==
+          asna.transcript().rfind("cannot write the history file"));
+}
+
 TEST_CASE("an unfinished command continues on the next line and is one history entry") {
     Home home;
     {

@@ -1,9 +1,11 @@
 #include "asn/dispatcher/options.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <vector>
 
 #include "appcom/registry_name.hpp"
 #include "appcom/secret.hpp"
@@ -54,6 +56,9 @@ const char kHelp[] =
 bool parse_options(int argc, char** argv, Options& out, std::string& err) {
   const char* env = std::getenv("ASN_LOG_DIR");
   out.log_dir = env && *env ? env : "./asn-logs";
+  bool listen_given = false;
+  std::vector<std::string> seen;  // the options given, for those that need a server
+  auto given = [&](const char* option) { return std::find(seen.begin(), seen.end(), option) != seen.end(); };
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     // --opt=VALUE is --opt VALUE, as asnd and asna take it.
@@ -62,6 +67,7 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
       inline_value = a.substr(eq + 1);
       a.resize(eq);
     }
+    seen.push_back(a);
     auto value = [&](std::string& dst) {
       if (inline_value) {
         dst = *inline_value;
@@ -114,6 +120,7 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
       if (!nonempty(out.script)) return false;
     } else if (a == "--listen") {
       if (!endpoint(out.listen)) return false;
+      listen_given = true;
     } else if (a == "--max-connections") {
       std::string text;
       if (!value(text)) return false;
@@ -154,10 +161,16 @@ bool parse_options(int argc, char** argv, Options& out, std::string& err) {
     err = "--name NAME is required (or --script FILE)";
     return false;
   }
-  if (!out.script.empty() && (out.daemon || out.listen.port != 0)) {
+  // (--listen HOST:0, a port of the system's choice, used to pass unnoticed.)
+  if (!out.script.empty() && (out.daemon || listen_given)) {
     err = "--script runs with no network: --daemon and --listen do not apply";
     return false;
   }
+  for (const char* served : {"--max-connections", "--frame-timeout", "--secret-file"})
+    if (!out.script.empty() && given(served)) {
+      err = std::string("--script runs with no network: ") + served + " does not apply";
+      return false;
+    }
   std::string unresolved;
   if (out.script.empty() && out.secret_file.empty() && !appcom::is_loopback_host(out.listen.host, &unresolved)) {
     // A mistyped name is not a reason to ask for a secret.

@@ -190,6 +190,17 @@ TEST_CASE("usage errors exit with status 2") {
   CHECK_THAT(err, Catch::Contains("bad registry name \"st*r\": a registry name holds only letters, digits"));
   CHECK(asn::test::run_to_completion({asnr_bin(), "--name", std::string(65, 'n')}, &err) == 2);
   CHECK_THAT(err, Catch::Contains("has at most 64 characters"));
+  // A served registry's options have no use in a script, and are refused rather than ignored
+  // (--listen HOST:0 used to pass).
+  for (std::vector<std::string> extra : {std::vector<std::string>{"--listen", "127.0.0.1:0"},
+                                         {"--daemon", "127.0.0.1:9"}, {"--max-connections", "5"},
+                                         {"--frame-timeout", "3"}, {"--secret-file", "s"}}) {
+    std::vector<std::string> argv{asnr_bin(), "--script", "x.tcl"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    INFO(extra[0]);
+    CHECK(asn::test::run_to_completion(argv, &err) == 2);
+    CHECK_THAT(err, Catch::Contains("--script runs with no network: "));
+  }
   // An empty NAME is refused, not taken for no --name at all.
   CHECK(asn::test::run_to_completion({asnr_bin(), "--script", "x.tcl", "--name", ""}, &err) == 2);
   CHECK_THAT(err, Catch::Contains("option --name needs a name, not an empty word"));

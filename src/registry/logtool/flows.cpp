@@ -54,9 +54,17 @@ std::string state_of(const asn::net::Network& net, const std::string& skill,
   return "executable";
 }
 
+// "from -> to", "goal = v -| to": the first column of a flow's line.
+std::string link_of(const FlowRecord& f, asn::net::FlowKind kind) {
+  std::string from = f.from;
+  if (!f.value.empty()) from += " = " + f.value;  // goals name their value
+  return from + (takes_away(kind) ? " -| " : " -> ") + f.to;
+}
+
 void print_flows(const StepRecord& s, const std::string& only_to, RunReader& reader) {
   std::size_t width = 4;
-  for (const auto& f : s.flows) width = std::max(width, f.from.size() + f.to.size() + 4);
+  for (const auto& f : s.flows)
+    if (auto kind = parse_kind(f.kind)) width = std::max(width, columns(link_of(f, *kind)));
   for (auto kind : kFlowKinds) {
     std::vector<const FlowRecord*> mine;
     for (const auto& f : s.flows)
@@ -64,16 +72,14 @@ void print_flows(const StepRecord& s, const std::string& only_to, RunReader& rea
     if (mine.empty()) continue;
     std::printf("%s:\n", std::string(heading(kind)).c_str());
     for (const FlowRecord* f : mine) {
-      std::string from = f->from;
-      if (!f->value.empty()) from += " = " + f->value;  // goals name their value
-      std::string link = from + (takes_away(kind) ? " -| " : " -> ") + f->to;
+      std::string link = link_of(*f, kind);
       bool plain = f->via.empty() || (kind == asn::net::FlowKind::state && f->via == f->from);
       std::string via = plain ? "" : "  via " + f->via;
       char amount[64];
       std::snprintf(amount, sizeof amount, "%c%-14.6f", takes_away(kind) ? '-' : '+', f->amount);
       std::string text = amount;
       if (via.empty()) text.erase(text.find_last_not_of(' ') + 1);  // no trailing blanks
-      std::printf("  %-*s %s%s\n", static_cast<int>(width), link.c_str(), text.c_str(), via.c_str());
+      std::printf("  %s %s%s\n", padded(link, width).c_str(), text.c_str(), via.c_str());
     }
   }
   for (const auto& f : s.flows)
@@ -97,9 +103,9 @@ void print_ranking(const StepRecord& s, const std::string& only_to, double thres
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const Level& a, const Level& b) { return a.activation > b.activation; });
   std::size_t width = 5;
-  for (const auto& l : ranked) width = std::max(width, l.skill.size());
+  for (const auto& l : ranked) width = std::max(width, columns(l.skill));
   std::printf("\nactivation (ranked after decay; flows use the previous step's levels):\n");
-  std::printf("  %-*s %12s %12s %14s %14s\n", static_cast<int>(width), "skill", "gained", "lost",
+  std::printf("  %s %12s %12s %14s %14s\n", padded("skill", width).c_str(), "gained", "lost",
               "before decay", "after decay");
   for (const auto& l : ranked) {
     if (!only_to.empty() && l.skill != only_to) continue;
@@ -109,7 +115,7 @@ void print_ranking(const StepRecord& s, const std::string& only_to, double thres
     const Totals& t = totals[l.skill];
     std::string after = s.decayed ? short_number(l.activation) : "(no decay)";
     std::string state = l.skill == s.selected ? "SELECTED" : state_of(net, l.skill, executing);
-    std::printf("  %-*s %12s %12s %14s %14s  %s\n", static_cast<int>(width), l.skill.c_str(),
+    std::printf("  %s %12s %12s %14s %14s  %s\n", padded(l.skill, width).c_str(),
                 signed_total('+', t.gained).c_str(), signed_total('-', t.lost).c_str(),
                 short_number(before).c_str(), after.c_str(), state.c_str());
   }

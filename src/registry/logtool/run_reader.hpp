@@ -120,6 +120,13 @@ bool next_step(RunReader& reader, StepRecord& step, OnOther&& other) {
 // %g-style short text for a number in tables ("12.5", "73.333336").
 std::string short_number(double v);
 
+// How many columns a name takes in a table: one per UTF-8 character, two for
+// the wide ones (CJK, Hangul, full-width forms); a byte that is not UTF-8 one.
+std::size_t columns(std::string_view text);
+// `text` and blanks up to `width` columns (printf's %-*s counts bytes, so a
+// name with accented letters or CJK characters used to pull its row's columns left).
+std::string padded(std::string_view text, std::size_t width);
+
 // The threshold in force for the next step, as the records tell it: theta
 // at the start and after ASNR-set theta, else the last step's. A log opened
 // again mid-run gives its own in its "reopened" record; the parameters

@@ -275,15 +275,15 @@ void Story::finish(std::uint64_t errors) {
   }
 
   std::size_t width = 5;
-  for (const auto& k : skills_) width = std::max(width, k.name.size());
-  std::printf("\n  %-*s %8s %6s %6s %11s %14s %6s\n", static_cast<int>(width), "skill", "selected",
+  for (const auto& k : skills_) width = std::max(width, columns(k.name));
+  std::printf("\n  %s %8s %6s %6s %11s %14s %6s\n", padded("skill", width).c_str(), "selected",
               "first", "last", "completions", "peak", "at");
   for (const auto& k : skills_) {
     std::string first = k.selected ? std::to_string(k.first) : "-";
     std::string last = k.selected ? std::to_string(k.last) : "-";
     std::string peak = k.peak_step ? short_number(k.peak) : "-";
     std::string at = k.peak_step ? std::to_string(k.peak_step) : "-";
-    std::printf("  %-*s %8llu %6s %6s %11llu %14s %6s%s\n", static_cast<int>(width), k.name.c_str(),
+    std::printf("  %s %8llu %6s %6s %11llu %14s %6s%s\n", padded(k.name, width).c_str(),
                 static_cast<unsigned long long>(k.selected), first.c_str(), last.c_str(),
                 static_cast<unsigned long long>(k.completions), peak.c_str(), at.c_str(),
                 // Not the skills that left with the run's end, after its last step.

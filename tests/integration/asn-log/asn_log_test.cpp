@@ -873,3 +873,58 @@ TEST_CASE("plot draws a skill whose name begins with a quote") {
   CHECK(contains(svg, ">'q'<"));
   CHECK(contains(svg, ">it's`x`<"));
 }
+
+namespace {
+
+// The column (counted in characters, CJK ones two wide) where `part` begins in `line`.
+std::size_t column_of(const std::string& line, const std::string& part) {
+  std::size_t at = line.find(part), col = 0;
+  for (std::size_t i = 0; i < at && i < line.size(); ++i) {
+    auto b = static_cast<unsigned char>(line[i]);
+    if ((b & 0xC0) == 0x80) continue;  // a UTF-8 continuation byte
+    col += b >= 0xE3 && b <= 0xE9 ? 2 : 1;  // U+3000..U+9FFF: CJK, two columns
+  }
+  return col;
+}
+
+}  // namespace
+
+TEST_CASE("summary and flows keep their columns with goal flows and names in UTF-8") {
+  Scratch dir;
+  write_file(dir.file("wide.tcl"),
+             "ASNR-register-sensor a T\n"
+             "ASNR-register-goal b T\n"
+             "ASNR-register-skill plain-skill {{a T}} {{b T}}\n"
+             "ASNR-register-skill \u00fcn\u00ef-\u6280\u80fd {{a T}} {{b T}}\n"
+             "ASNR-spread-for 2\n");
+  REQUIRE(run("asnr", {"--script", dir.file("wide.tcl"), "--log-dir", dir.path}).status == 0);
+  const std::string trace = dir.file("wide.jsonl"), wide = "\u00fcn\u00ef-\u6280\u80fd";
+
+  Outcome summary = run("asn-log", {"summary", trace});
+  REQUIRE(summary.status == 0);
+  std::string plain_row = line_starting(summary.out, "plain-skill"), wide_row = line_starting(summary.out, wide);
+  REQUIRE(!plain_row.empty());
+  REQUIRE(!wide_row.empty());
+  // Both rows' selection counts end in the same column as the header's "selected".
+  std::string header = line_starting(summary.out, "skill");
+  CHECK(column_of(plain_row, " 0 ") + 1 == column_of(header, "selected") + 7);
+  CHECK(column_of(wide_row, " 0 ") + 1 == column_of(header, "selected") + 7);
+
+  Outcome flows = run("asn-log", {"flows", trace, "--step", "2"});
+  INFO(flows.out << flows.err);
+  REQUIRE(flows.status == 0);
+  // Every flow's amount starts in one column: state lines, and goal lines with their " = T".
+  std::vector<std::size_t> amounts;
+  for (const auto& l : lines(flows.out))
+    if (contains(l, " -> ")) amounts.push_back(column_of(l, " +") + 1);
+  REQUIRE(amounts.size() == 4);
+  for (auto c : amounts) CHECK(c == amounts[0]);
+  // The ranking's gains, right-aligned, end in one column.
+  std::string ranked_plain = line_starting(flows.out, "plain-skill"), ranked_wide = line_starting(flows.out, wide);
+  REQUIRE(!ranked_wide.empty());
+  auto end_of_gain = [](const std::string& l) {
+    std::size_t at = l.find(" +");
+    return column_of(l, " +") + l.substr(at + 1).find(' ');
+  };
+  CHECK(end_of_gain(ranked_plain) == end_of_gain(ranked_wide));
+}

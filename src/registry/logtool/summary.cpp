@@ -130,12 +130,15 @@ void Story::record(const Record& rec) {
     if (agent == "sensor") sensors_[text_of(j, "proposition")] = text_of(j, "value");
     if (agent == "goal") {
       Goal g{text_of(j, "proposition"), text_of(j, "value")};
+      auto same = std::find_if(goals_.begin(), goals_.end(), [&](const Goal& o) {
+        return o.proposition == g.proposition && o.value == g.value;
+      });
       // Agents that register a goal already held share it: one goal, told once.
-      if (std::any_of(goals_.begin(), goals_.end(), [&](const Goal& o) {
-            return !o.removed && o.proposition == g.proposition && o.value == g.value;
-          }))
-        return;
-      goals_.push_back(g);
+      if (same != goals_.end() && !same->removed) return;
+      // One removed and registered again (a goal agent's value going T, F, T) is the same
+      // goal back, with what it reached before: one verdict, not one per registration.
+      if (same != goals_.end()) same->removed = false;
+      else goals_.push_back(g);
     }
     if (!started_) {
       (agent == "skill" ? pending_skills_ : agent == "goal" ? pending_goals_ : pending_sensors_)++;

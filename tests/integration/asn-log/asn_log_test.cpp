@@ -928,3 +928,25 @@ TEST_CASE("summary and flows keep their columns with goal flows and names in UTF
   };
   CHECK(end_of_gain(ranked_plain) == end_of_gain(ranked_wide));
 }
+
+TEST_CASE("summary tells a goal removed and registered again as one goal, with one verdict") {
+  Scratch dir;
+  write_file(dir.file("again.tcl"),
+             "ASNR-register-sensor a T\n"
+             "ASNR-register-sensor b F\n"
+             "ASNR-register-goal b T\n"
+             "ASNR-register-skill s {{a T}} {{b T}}\n"
+             "ASNR-spread-for 2\n"
+             "ASNR-amputate {b T}\n"
+             "ASNR-spread-for 2\n"
+             "ASNR-register-goal b T\n"
+             "ASNR-spread-for 2\n"
+             "ASNR-update-sensor-value {b T}\n"
+             "ASNR-spread-for 1\n");
+  REQUIRE(run("asnr", {"--script", dir.file("again.tcl"), "--log-dir", dir.path}).status == 0);
+  Outcome r = run("asn-log", {"summary", dir.file("again.jsonl")});
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  CHECK(contains(r.out, "  after 2    goal b = T removed\n  after 4    registered goal b = T\n"));
+  CHECK(contains(r.out, "\ngoals:\n  b = T: achieved after step 6\n\n"));
+}

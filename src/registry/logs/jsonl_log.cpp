@@ -206,6 +206,11 @@ void JsonlLog::on_register_skill(const asn::net::Network& net, std::string_view 
   pv_array(line_, "add", s->add);
   pv_array(line_, "delete", s->del);
   number(line_, "max_invocations", s->max_invocations);
+  // Only a log opened or switched on again meets a skill still executing (Network::replay).
+  if (s->executing) {
+    key(line_, "executing");
+    line_ += "true";
+  }
   finish();
 }
 

@@ -150,8 +150,7 @@ int cmd_flows(const Words& words) {
   Mirror mirror;
   std::set<std::string> executing;
   auto params = [&](const Record& rec) {
-    if (rec.type == "completed") executing.erase(text_of(rec.json, "skill"));
-    if (rec.type == "amputated") executing.erase(text_of(rec.json, "name"));
+    track_executing(rec, executing);
     std::string why = mirror.apply(rec);
     if (!why.empty() && rec.type != "param") reader.complain(rec.line, rec.type + " record: " + why);
     threshold.record(rec);

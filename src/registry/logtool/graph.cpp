@@ -272,8 +272,7 @@ int cmd_graph(const Words& words) {
   bool have_step = false;
   std::uint64_t last = 0;
   auto apply = [&](const Record& rec) {
-    if (rec.type == "completed") executing.erase(text_of(rec.json, "skill"));
-    if (rec.type == "amputated") executing.erase(text_of(rec.json, "name"));
+    track_executing(rec, executing);
     std::string why = mirror.apply(rec);
     if (!why.empty() && rec.type != "param") reader.complain(rec.line, rec.type + " record: " + why);
   };

@@ -33,6 +33,17 @@ std::string value_text(const Json& v) {
 
 }  // namespace
 
+void track_executing(const Record& rec, std::set<std::string>& executing) {
+  const Json& j = rec.json;
+  if (rec.type == "completed") executing.erase(text_of(j, "skill"));
+  if (rec.type == "amputated") executing.erase(text_of(j, "name"));
+  if (rec.type == "reopened") executing.clear();
+  if (rec.type == "register" && text_of(j, "agent") == "skill") {
+    auto it = j.find("executing");
+    if (it != j.end() && it->is_boolean() && it->get<bool>()) executing.insert(text_of(j, "name"));
+  }
+}
+
 bool Mirror::ever_registered(std::string_view skill) const {
   return std::find(all_skills_.begin(), all_skills_.end(), skill) != all_skills_.end();
 }

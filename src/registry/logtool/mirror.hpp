@@ -4,12 +4,18 @@
 // to it (the text log) hear each event exactly as during the run.
 #pragma once
 
+#include <set>
 #include <string>
 
 #include "asn/network/network.hpp"
 #include "run_reader.hpp"
 
 namespace asn::logtool {
+
+// The skills executing (selected, not yet completed), kept up to date from the
+// event records: a completion or an amputation ends one; a log opened or
+// switched on again tells them anew, with "executing": true on their register record.
+void track_executing(const Record& rec, std::set<std::string>& executing);
 
 class Mirror {
  public:

@@ -950,3 +950,27 @@ TEST_CASE("summary tells a goal removed and registered again as one goal, with o
   CHECK(contains(r.out, "  after 2    goal b = T removed\n  after 4    registered goal b = T\n"));
   CHECK(contains(r.out, "\ngoals:\n  b = T: achieved after step 6\n\n"));
 }
+
+TEST_CASE("a skill still executing when its log goes on again is executing in flows and graph") {
+  Scratch dir;
+  // s is selected at step 9, while the logs are off, and never completes; they go on after step 12.
+  write_file(dir.file("busy.tcl"),
+             "ASNR-register-sensor a T\n"
+             "ASNR-register-goal b T\n"
+             "ASNR-register-skill s {{a T}} {{b T}}\n"
+             "ASNR-set logging off\n"
+             "ASNR-spread-for 12\n"
+             "ASNR-set logging all\n"
+             "ASNR-spread-for 1\n");
+  REQUIRE(run("asnr", {"--script", dir.file("busy.tcl"), "--log-dir", dir.path}).status == 0);
+  const std::string trace = dir.file("busy.jsonl");
+  REQUIRE(!contains(read_file(trace), "\"selected\":\"s\""));
+  CHECK(contains(read_file(trace), "\"name\":\"s\",\"condition\":[[\"a\",\"T\"]],\"add\":[[\"b\",\"T\"]],"
+                                   "\"delete\":[],\"max_invocations\":3,\"executing\":true}"));
+  Outcome flows = run("asn-log", {"flows", trace, "--step", "13"});
+  INFO(flows.out << flows.err);
+  REQUIRE(flows.status == 0);
+  CHECK(ends_with(line_starting(flows.out, "s"), "  executing"));
+  REQUIRE(run("asn-log", {"graph", trace, "--step", "13", "-o", dir.file("busy.dot")}).status == 0);
+  CHECK(contains(node_line(read_file(dir.file("busy.dot")), "\"skill:s\""), "(executing)"));
+}

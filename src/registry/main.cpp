@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string>
 
+#include <sys/stat.h>
 #include <tcl.h>
 #include <unistd.h>
 
@@ -44,6 +45,13 @@ void tell_daemon(const appcom::Endpoint& daemon, const std::string& secret, cons
   f.payload = list;
   Tcl_Free(list);
   c->request(f, reply, limit);
+}
+
+// Whether descriptor fd is a regular file that is also descriptor other (none when other < 0).
+bool same_regular_file(int fd, int other) {
+  struct stat a, b;
+  if (other < 0 || fstat(fd, &a) != 0 || fstat(other, &b) != 0) return false;
+  return S_ISREG(a.st_mode) && a.st_dev == b.st_dev && a.st_ino == b.st_ino;
 }
 
 }  // namespace
@@ -125,8 +133,12 @@ int main(int argc, char** argv) {
   unsetenv("ASN_ASND_PID");  // not for whatever the registry might start
   std::string where = server.info();
   where[where.find(' ')] = ':';
-  std::printf("asnr %s listening on %s\n", opt.name.c_str(), where.c_str());
-  std::fflush(stdout);
+  // On a file that is also the process log (asnd's --log, which a template's command keeps as
+  // its stdout) the line would only repeat the timed one below, without its time.
+  if (!same_regular_file(1, opt.log_file.empty() ? 2 : -1)) {
+    std::printf("asnr %s listening on %s\n", opt.name.c_str(), where.c_str());
+    std::fflush(stdout);
+  }
   plog.info("registry " + opt.name + " listening on " + where);
   server.run(g_stop, &g_hangup);
   plog.info("registry " + opt.name + " stopped");

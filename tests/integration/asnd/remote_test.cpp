@@ -73,6 +73,10 @@ TEST_CASE("registries the config file places on another host are spawned through
         ssh + " render-3 " + bin("asnr") + " --name far-1 --daemon " + d.address + " --listen 127.0.0.1:0");
   CHECK(d.log().find("spawning registry far-1 on render-3") != std::string::npos);
   CHECK(d.log().find(ssh + " render-3 ") != std::string::npos);
+  // The template's command writes its stdout into asnd's log: the registry's address is there
+  // once, in its timed process log line, not a second time without a time.
+  CHECK(d.log().find("registry far-1 listening on 127.0.0.1:") != std::string::npos);
+  CHECK(d.log().find("asnr far-1 listening on") == std::string::npos);
 
   // A host without a spawn line of its own takes "spawn *".
   CHECK_FALSE(ask(d.address, "ASND-registry-info other").has(appcom::kError));

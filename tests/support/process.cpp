@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,9 +31,14 @@ int decode(int status) {
 ChildProcess::ChildProcess(std::vector<std::string> argv, std::string stderr_file) {
   int p[2];
   if (pipe(p) != 0) throw std::runtime_error("pipe failed");
+  pid_t parent = getpid();
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
+    // A daemon must not outlive a test or benchmark that is killed (a ctest
+    // timeout, `timeout`): it would hold its port and spin on.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(127);
     dup2(p[1], 1);
     close(p[0]);
     close(p[1]);

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -74,9 +75,12 @@ pid_t start(const std::vector<std::string>& argv, const std::map<std::string, st
   args.push_back(nullptr);
   for (auto& e : envs) envp.push_back(const_cast<char*>(e.c_str()));
   envp.push_back(nullptr);
+  pid_t parent = getpid();
   pid_t pid = fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);  // no daemon outlives a killed test
+    if (getppid() != parent) _exit(127);
     int null = open("/dev/null", O_RDONLY);
     dup2(null, 0);
     if (out_fd >= 0) dup2(out_fd, 1);

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <signal.h>
+#include <sys/wait.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -485,4 +486,48 @@ TEST_CASE("a registry started by hand under a name asnd already knows stops with
   // The first one serves on.
   AgentClient c("127.0.0.1", first.port);
   CHECK(c.request(1, "ASNR-register-unregistered-agent").ok);
+}
+
+namespace {
+
+// True once process `pid` has ended: gone, or a zombie nobody reaps.
+bool ended(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), {});
+  auto paren = text.rfind(')');
+  return paren == std::string::npos || text.compare(paren + 2, 1, "Z") == 0;
+}
+
+}  // namespace
+
+TEST_CASE("a test or benchmark killed outright takes the daemon it started with it") {
+  int p[2];
+  REQUIRE(pipe(p) == 0);
+  pid_t runner = fork();
+  REQUIRE(runner >= 0);
+  if (runner == 0) {
+    close(p[0]);
+    rel::Asnd asnd;  // what a test or benchmark starts
+    std::string words = std::to_string(asnd.proc->pid()) + " " + asnd.dir.path.string() + "\n";
+    if (write(p[1], words.data(), words.size()) < 0) _exit(1);
+    for (;;) pause();  // until killed, with no destructor to stop asnd
+  }
+  close(p[1]);
+  std::string words;
+  char c;
+  while (read(p[0], &c, 1) == 1 && c != '\n') words += c;
+  close(p[0]);
+  REQUIRE(!words.empty());
+  pid_t daemon = static_cast<pid_t>(std::stol(words));
+  std::string dir = words.substr(words.find(' ') + 1);
+  REQUIRE(!ended(daemon));
+
+  kill(runner, SIGKILL);
+  int st = 0;
+  waitpid(runner, &st, 0);
+  bool gone = rel::eventually([&] { return ended(daemon); }, std::chrono::seconds(20));
+  if (!gone) kill(daemon, SIGKILL);
+  CHECK(gone);
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
 }

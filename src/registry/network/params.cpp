@@ -3,6 +3,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <system_error>
 
 #include "quoted.hpp"
@@ -64,6 +66,10 @@ Result<double> parse_number(std::string_view text) {
   // from_chars refuses a leading '+'; one sign only ("+-5" is not -5).
   if (b != e && *b == '+') ++b;
   auto r = std::from_chars(b, e, v);
+  // Out of range is an overflow (not finite, below) or an underflow: say which.
+  if (r.ec == std::errc::result_out_of_range && r.ptr == e &&
+      !(b != text.data() && *b == '-') && std::fabs(std::strtod(std::string(text).c_str(), nullptr)) < 1)
+    return Result<double>::fail(quoted(text) + " is too close to 0 to be a number (the smallest above 0 is about 5e-324)");
   if (text.empty() || (b != text.data() && b != e && *b == '-') || r.ec != std::errc() || r.ptr != e ||
       !std::isfinite(v))
     return Result<double>::fail(quoted(text) + " is not a finite number");

@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     }
   }
   if (!ok) {
-    plog.error(err);
+    if (!plog.to_stderr()) plog.error(err);  // on stderr it is said once, as below
     std::fprintf(stderr, "asnr: %s\n", err.c_str());
     if (opt.daemon) tell_daemon(*opt.daemon, secret, opt.name, err);
     return 1;

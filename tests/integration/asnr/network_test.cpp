@@ -677,6 +677,8 @@ TEST_CASE("a second registry of one name in one log folder refuses to start, and
                                       reg.dir / "logs"},
                                      &err) == 1);
   CHECK_THAT(err, Catch::Contains("another registry dude is running and writing its logs in "));
+  // With no --log the process log is stderr: the reason is said there once, not twice.
+  CHECK(err.find("two must not share them") == err.rfind("two must not share them"));
   const std::string script = reg.dir.file("dude.tcl", "ASNR-register-sensor a T\n");
   CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", reg.dir / "logs"}, &err) == 1);
   CHECK_THAT(err, Catch::Contains("two must not share them"));

@@ -24,6 +24,8 @@ class Log {
 
   void set_level(Level l) { level_ = l; }
   Level level() const { return level_; }
+  // True until open() succeeds: lines go to stderr.
+  bool to_stderr() const { return !owned_; }
   // "debug", "info", "warn", "error" -> level; false for anything else.
   static bool parse_level(const std::string& name, Level& out);
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ const char* kHelp =
     "skills, registrations after the start, parameter changes, and goals as they become\n"
     "achieved. Then, per skill: times selected, first and last selection, completions and\n"
     "peak activation (after decay, the value selection compares with the threshold).\n"
+    "Skills still executing where the trace ends (a registry killed, a script that\n"
+    "ends before their completion) are named after the count of steps.\n"
     "RUN is a .jsonl trace or a registry name in $ASN_LOG_DIR (default ./asn-logs).\n";
 
 struct SkillStats {
@@ -68,6 +71,9 @@ class Story {
   // After a "reopened" record mid-run (a log switched on again): the network
   // it goes on with is told again, which is not news, up to the next command or step.
   bool replay_ = false;
+  std::uint64_t records_ = 0;  // records read so far, not counting steps
+  std::set<std::string> executing_;  // selected (or replayed as executing), not yet completed
+  std::map<std::string, std::uint64_t, std::less<>> selected_at_;  // the step of that selection
 };
 
 SkillStats& Story::skill(const std::string& name) {
@@ -123,10 +129,15 @@ void Story::record(const Record& rec) {
   const Json& j = rec.json;
   const std::string& t = rec.type;
   std::string when = after(rec.step);
+  ++records_;
   threshold_.record(rec);
+  track_executing(rec, executing_);
   if (t == "register") {
     std::string agent = text_of(j, "agent");
-    if (agent == "skill") skill(text_of(j, "name")).amputated = false;
+    if (agent == "skill") {
+      skill(text_of(j, "name")).amputated = false;
+      selected_at_.erase(text_of(j, "name"));  // a replayed execution began before this file
+    }
     if (agent == "sensor") sensors_[text_of(j, "proposition")] = text_of(j, "value");
     if (agent == "goal") {
       Goal g{text_of(j, "proposition"), text_of(j, "value")};
@@ -156,7 +167,14 @@ void Story::record(const Record& rec) {
     return;
   }
   if (t == "reopened") {
-    line(when, (started_ ? "the log goes on here: " : "the log begins here: ") + text_of(j, "note"));
+    line(when, (records_ > 1 ? "the log goes on here: " : "the log begins here: ") + text_of(j, "note"));
+    // The network is told again in full next: what was registered before the first step is
+    // not registered twice.
+    if (!started_) {
+      pending_sensors_ = pending_goals_ = pending_skills_ = 0;
+      pending_params_.clear();
+      goals_.clear();
+    }
     start_ = when;
     // Every skill there is now is registered again next; the others left meanwhile.
     for (auto& k : skills_) {
@@ -237,6 +255,8 @@ void Story::step(const StepRecord& s) {
   }
   if (!s.selected.empty()) {
     ++selections_;
+    executing_.insert(s.selected);
+    selected_at_[s.selected] = s.step;
     SkillStats& k = skill(s.selected);
     if (!k.selected) k.first = s.step;
     ++k.selected;
@@ -261,6 +281,16 @@ void Story::finish(std::uint64_t errors) {
               static_cast<unsigned long long>(commands_));
   if (errors) std::printf(", %llu unreadable lines", static_cast<unsigned long long>(errors));
   std::printf("\n");
+  if (!executing_.empty()) {
+    // An execution the trace never saw end: a registry killed, or a run stopped, mid-execution.
+    std::string names;
+    for (const auto& name : executing_) {
+      auto at = selected_at_.find(name);
+      names += (names.empty() ? "" : ", ") + name;
+      if (at != selected_at_.end()) names += " (selected at step " + std::to_string(at->second) + ")";
+    }
+    std::printf("still executing where the trace ends: %s\n", names.c_str());
+  }
 
   if (!goals_.empty()) {
     std::printf("\ngoals:\n");

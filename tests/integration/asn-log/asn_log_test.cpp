@@ -951,7 +951,7 @@ TEST_CASE("summary tells a goal removed and registered again as one goal, with o
   CHECK(contains(r.out, "\ngoals:\n  b = T: achieved after step 6\n\n"));
 }
 
-TEST_CASE("a skill still executing when its log goes on again is executing in flows and graph") {
+TEST_CASE("a skill still executing when its log goes on again is executing in flows, graph and summary") {
   Scratch dir;
   // s is selected at step 9, while the logs are off, and never completes; they go on after step 12.
   write_file(dir.file("busy.tcl"),
@@ -973,4 +973,41 @@ TEST_CASE("a skill still executing when its log goes on again is executing in fl
   CHECK(ends_with(line_starting(flows.out, "s"), "  executing"));
   REQUIRE(run("asn-log", {"graph", trace, "--step", "13", "-o", dir.file("busy.dot")}).status == 0);
   CHECK(contains(node_line(read_file(dir.file("busy.dot")), "\"skill:s\""), "(executing)"));
+  // summary: the registrations before the first step are told once, though the network is
+  // told again, and s is still executing where the trace ends (selected while logs were off).
+  Outcome summary = run("asn-log", {"summary", trace});
+  INFO(summary.out);
+  REQUIRE(summary.status == 0);
+  CHECK(contains(summary.out, "registered 1 sensor, 1 goal, 1 skill\n"));
+  CHECK(contains(summary.out, "\nstill executing where the trace ends: s\n"));
+  CHECK(contains(summary.out, "the log goes on here: "));
+}
+
+TEST_CASE("summary names the skills still executing where a trace ends, with their selections") {
+  Scratch dir;
+  const std::string net =
+      "ASNR-register-sensor a T\n"
+      "ASNR-register-goal b T\n"
+      "ASNR-register-skill s {{a T}} {{b T}}\n"
+      "ASNR-spread-for 9\n"
+      "ASNR-mark-skill-as-completed s\n";
+  // Selected again after its completion, and never completed again.
+  write_file(dir.file("open.tcl"), net + "ASNR-spread-for 9\n");
+  write_file(dir.file("done.tcl"), net);
+  REQUIRE(run("asnr", {"--script", dir.file("open.tcl"), "--log-dir", dir.path}).status == 0);
+  REQUIRE(run("asnr", {"--script", dir.file("done.tcl"), "--log-dir", dir.path}).status == 0);
+  const std::string trace = read_file(dir.file("open.jsonl"));
+  std::string at = trace.substr(0, trace.rfind("\"selected\":\"s\""));
+  REQUIRE(contains(at, "\"type\":\"completed\""));  // the last selection came after the completion
+  at = at.substr(at.rfind("\"step\":") + 7);
+  at = at.substr(0, at.find(','));
+  Outcome open = run("asn-log", {"summary", dir.file("open.jsonl")});
+  INFO(open.out);
+  REQUIRE(open.status == 0);
+  CHECK(contains(open.out, "\nstill executing where the trace ends: s (selected at step " + at + ")\n"));
+  Outcome done = run("asn-log", {"summary", dir.file("done.jsonl")});
+  INFO(done.out);
+  REQUIRE(done.status == 0);
+  CHECK(contains(done.out, "completed s"));
+  CHECK_FALSE(contains(done.out, "still executing"));
 }

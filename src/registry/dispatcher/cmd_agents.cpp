@@ -90,7 +90,15 @@ int DisableCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
     Tcl_WrongNumArgs(interp, 1, objv, "skill-name");
     return TCL_ERROR;
   }
-  auto st = reg.net().disable(Tcl_GetString(objv[1]));
+  const std::string name = Tcl_GetString(objv[1]);
+  // A skill whose agent missed checks is disabled for that already: this holds it disabled
+  // once the agent answers again (the answer used to enable it, as if it had not been asked).
+  if (Agent* a = reg.agent_named(Role::skill, name); a && a->disabled) {
+    if (!a->held_disabled) reg.note("skill <" + name + "> stays disabled when its agent answers again (ASNR-disable)");
+    a->held_disabled = true;
+    return cmd_result(interp, "ok");
+  }
+  auto st = reg.net().disable(name);
   if (!st.ok()) return cmd_error(interp, objv[0], st.error);
   return cmd_result(interp, "ok");
 }
@@ -101,7 +109,17 @@ int EnableCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]
     Tcl_WrongNumArgs(interp, 1, objv, "skill-name");
     return TCL_ERROR;
   }
-  auto st = reg.net().enable(Tcl_GetString(objv[1]));
+  const std::string name = Tcl_GetString(objv[1]);
+  // Only the agent's answer enables a skill whose agent missed checks: this lifts an
+  // ASNR-disable's hold (it used to enable the skill at once, and the dude selected a skill
+  // whose agent did not answer).
+  if (Agent* a = reg.agent_named(Role::skill, name); a && a->disabled) {
+    a->held_disabled = false;
+    reg.note("skill <" + name + "> stays disabled until its agent answers again: it missed " +
+             std::to_string(a->misses) + (a->misses == 1 ? " check" : " checks"));
+    return cmd_result(interp, "ok");
+  }
+  auto st = reg.net().enable(name);
   if (!st.ok()) return cmd_error(interp, objv[0], st.error);
   return cmd_result(interp, "ok");
 }

@@ -611,6 +611,75 @@ TEST_CASE("an ASNA-execute answered with an error, or not in time, ends that exe
   CHECK(c.request(1, "ASNR-show-agent s").text.find("disabled") != std::string::npos);
 }
 
+TEST_CASE("ASNR-disable and ASNR-enable of a skill whose agent missed checks: only its answer enables it, if no ASNR-disable holds it") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-set theta 1").ok);
+  REQUIRE(c.request(2, "ASNR-register-sensor a T").ok);
+  REQUIRE(c.request(3, "ASNR-register-skill s {{a T}} {{b T}}").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-interval 0.05").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-timeout 0.2").ok);
+  REQUIRE(c.request(1, "ASNR-set ping-misses 1000").ok);
+  auto executes = [&c] {
+    std::size_t n = 0;
+    for (const auto& m : c.received()) n += m.tag == 3 && m.payload.rfind("ASNA-execute", 0) == 0;
+    return n;
+  };
+  const auto lines_with = [&](const std::string& text, const std::string& also = "") {
+    std::istringstream in(reg.dir.slurp("logs/dude.log"));
+    std::size_t n = 0;
+    for (std::string l; std::getline(in, l);)
+      n += l.find(text) != std::string::npos && l.find(also) != std::string::npos;
+    return n;
+  };
+  // The client answers the registry's pings only while it reads.
+  const auto answering_until = [&](const std::string& text, std::size_t times) {
+    for (int i = 0; i < 1500; ++i) {
+      if (lines_with(text, "marking it") >= times) return true;
+      c.pump(std::chrono::milliseconds(20));
+    }
+    return false;
+  };
+  const auto disabled = [&c] { return c.request(1, "ASNR-show-agent s").text.find("disabled") != std::string::npos; };
+
+  // ASNR-enable while the agent does not answer: the skill stays disabled, and is not selected.
+  c.mute(3);
+  REQUIRE(answering_until("agent <s> has not responded to", 1));
+  REQUIRE(c.request(1, "ASNR-enable s").ok);
+  CHECK(disabled());
+  CHECK(lines_with("skill <s> stays disabled until its agent answers again: it missed") == 1);
+  REQUIRE(c.request(1, "ASNR-spread-for 3").ok);
+  CHECK(executes() == 0);
+
+  // ASNR-disable while the agent does not answer: it stays disabled once the agent answers.
+  REQUIRE(c.request(1, "ASNR-disable s").ok);
+  CHECK(lines_with("skill <s> stays disabled when its agent answers again (ASNR-disable)") == 1);
+  c.mute(3, false);
+  REQUIRE(answering_until("agent <s> has responded again - marking it enabled", 1));
+  CHECK(disabled());
+  CHECK(c.request(1, "ASNR-list-agents").text.find("{skill s 3 1}") != std::string::npos);
+  REQUIRE(c.request(1, "ASNR-spread-for 3").ok);
+  CHECK(executes() == 0);
+  REQUIRE(c.request(1, "ASNR-enable s").ok);
+  CHECK_FALSE(disabled());
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  CHECK(executes() == 1);
+
+  // Disabled before the agent stopped answering, enabled while it does not: its answer enables it.
+  REQUIRE(c.request(3, "ASNR-mark-skill-as-completed s").ok);
+  REQUIRE(c.request(1, "ASNR-disable s").ok);
+  c.mute(3);
+  REQUIRE(answering_until("agent <s> has not responded to", 2));
+  REQUIRE(c.request(1, "ASNR-enable s").ok);
+  CHECK(disabled());
+  c.mute(3, false);
+  REQUIRE(answering_until("agent <s> has responded again - marking it enabled", 2));
+  CHECK_FALSE(disabled());
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  CHECK(executes() == 2);
+}
+
 namespace {
 
 // The process log of a registry started where an earlier one left these logs.

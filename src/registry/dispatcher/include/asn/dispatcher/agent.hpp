@@ -34,7 +34,7 @@ struct Agent {
   std::uint64_t peer = 0;  // connection id; 0 = declared by a script, no channel
   std::uint32_t tag = 0;
   bool disabled = false;   // stopped answering (skills are also disabled in the network)
-  bool held_disabled = false;  // a skill ASNR-disable had disabled before it stopped answering
+  bool held_disabled = false;  // a skill ASNR-disable disabled, before or while it stopped answering
   bool ticks = false;      // subscribed to ASNA-tick
   int misses = 0;          // unanswered messages since it last answered
   // Every message sent to it that expects an answer, oldest first: rarely

@@ -448,10 +448,12 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
     // Tcl's own words ("missing close-brace") do not say it was the message as a whole.
     if (!Tcl_CommandComplete(text.c_str())) out.text += " (the message is not a complete Tcl command)";
     if (out.text.rfind("invalid command name", 0) == 0) {
+      const auto gone = caller.role == Role::newcomer ? gone_tags_.find({caller.peer, caller.tag}) : gone_tags_.end();
       out.text += caller.role == Role::newcomer
-                      ? " (the first message from a new agent must be ASNR-register-sensor, "
-                        "ASNR-register-goal, ASNR-register-skill or "
-                        "ASNR-register-unregistered-agent)"
+                      ? " (" + (gone != gone_tags_.end() ? "this tag's agent, " + gone->second.what + "; " : "") +
+                            "the first message from a new agent must be ASNR-register-sensor, "
+                            "ASNR-register-goal, ASNR-register-skill or "
+                            "ASNR-register-unregistered-agent)"
                   : caller.role == Role::script
                       ? " (not a registry-side command)"
                   : out.text.rfind("invalid command name \"ASNR-register-", 0) == 0
@@ -532,6 +534,7 @@ void Registry::add_agent(const Caller& caller, Role role, std::string name, std:
   a.peer = caller.peer;
   a.tag = caller.tag;
   by_tag_[{a.peer, a.tag}] = a.id;
+  gone_tags_.erase({a.peer, a.tag});
   ++agents_on_peer_[a.peer];
   if (role == Role::skill) skills_[a.name] = a.id;
   if (role == Role::sensor) sensors_[a.name] = a.id;

@@ -149,6 +149,19 @@ void Registry::peer_lost(std::uint64_t peer, const std::string& reason) {
     if (a.peer == peer) ids.push_back(id);
   }
   for (std::uint64_t id : ids) amputate_agent(id, reason);
+  // Nothing more comes from that connection.
+  std::erase_if(gone_tags_, [peer](const auto& kv) { return kv.first.first == peer; });
+}
+
+void Registry::remember_gone(const Agent& a, const std::string& reason) {
+  const std::pair<std::uint64_t, std::uint32_t> key{a.peer, a.tag};
+  gone_tags_[key] = GoneTag{++gone_serial_, a.label() + ", was amputated: " + reason};
+  gone_order_.push_back({key, gone_serial_});
+  while (gone_order_.size() > kGoneTags) {
+    const auto [old, serial] = gone_order_.front();
+    gone_order_.pop_front();
+    if (auto it = gone_tags_.find(old); it != gone_tags_.end() && it->second.serial == serial) gone_tags_.erase(it);
+  }
 }
 
 void Registry::amputate_agent(std::uint64_t id, const std::string& reason, bool tell) {
@@ -163,6 +176,7 @@ void Registry::amputate_agent(std::uint64_t id, const std::string& reason, bool 
   if (tell && outbox_ && a->peer != 0) {
     outbox_->send(*a, "ASNA-amputated {" + reason + "}", false);
   }
+  if (a->peer != 0) remember_gone(*a, reason);
   forget_agent(*a);
   if (agents_.empty() && !script_mode()) end_run();
 }

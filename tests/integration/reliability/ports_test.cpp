@@ -187,9 +187,27 @@ TEST_CASE("asnr: frames addressed to a tag other than 0, and tags reused after a
   Reply r = c.request(2, "ASNR-update-sensor-value {door T}");
   CHECK_FALSE(r.ok);
   CHECK(r.text.find("first message from a new agent") != std::string::npos);
+  // ... which says what became of its agent (a completion on its way when its skill was
+  // amputated used to be told only that a new agent must register first) ...
+  CHECK(r.text.find("(this tag's agent, sensor <door>, was amputated: amputated by request; the first message") !=
+        std::string::npos);
   // ... and the tag may register afresh, as anything.
   CHECK(c.request(2, "ASNR-register-skill open-door {{door F}} {{door T}}").ok);
   CHECK(c.request(1, "ASNR-list-agents").text.find("open-door") != std::string::npos);
+  REQUIRE(c.request(3, "ASNR-register-sensor door F").ok);
+  REQUIRE(c.request(1, "ASNR-amputate open-door").ok);
+  r = c.request(2, "ASNR-mark-skill-as-completed open-door");
+  CHECK_FALSE(r.ok);
+  CHECK(r.text.find("(this tag's agent, skill <open-door>, was amputated: amputated by request; the first") !=
+        std::string::npos);
+  // An agent that left by itself is named too; a tag that never had an agent is told the rule alone.
+  REQUIRE(c.request(3, "ASNR-unregister").ok);
+  r = c.request(3, "ASNR-update-sensor-value {door T}");
+  CHECK(r.text.find("(this tag's agent, sensor <door>, was amputated: unregistered by its agent; the first") !=
+        std::string::npos);
+  r = c.request(9, "ASNR-update-sensor-value {door T}");
+  CHECK(r.text.find("invalid command name \"ASNR-update-sensor-value\" (the first message from a new agent") !=
+        std::string::npos);
 }
 
 TEST_CASE("asnd: truncated frames, a slow-loris and idle connections past the limit") {

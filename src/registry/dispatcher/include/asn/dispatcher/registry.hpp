@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <memory>
 #include <set>
@@ -215,6 +216,18 @@ class Registry {
   std::unordered_map<std::string_view, std::uint64_t> skills_, sensors_;  // views of Agent::name
   std::uint64_t next_agent_ = 1;
   std::set<std::pair<std::uint64_t, std::uint32_t>> step_waiting_;  // lockstep: agent, seq
+  // The last kGoneTags tags whose agent was amputated, with who it was and why: a message its
+  // agent sent before it heard of that (a completion on its way) is told so, not only that a
+  // newcomer must register first. A tag that registers again, or its connection closing, drops it.
+  static constexpr std::size_t kGoneTags = 256;
+  struct GoneTag {
+    std::uint64_t serial = 0;
+    std::string what;  // "skill <s5>, was amputated: amputated by request"
+  };
+  std::unordered_map<std::pair<std::uint64_t, std::uint32_t>, GoneTag, TagHash> gone_tags_;
+  std::deque<std::pair<std::pair<std::uint64_t, std::uint32_t>, std::uint64_t>> gone_order_;
+  std::uint64_t gone_serial_ = 0;
+  void remember_gone(const Agent& a, const std::string& reason);
 
   bool spreading_ = false;
   std::uint64_t spread_until_ = 0;

@@ -123,8 +123,19 @@ int CompletedCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
                      "skill <" + (self ? self->name : std::string("?")) +
                          "> may only report its own completion, not <" + named(name) + ">");
   }
+  Agent* skill = reg.agent_named(Role::skill, name);
   auto r = reg.net().complete(name);
-  if (!r.ok()) return cmd_error(interp, objv[0], r.error);
+  if (!r.ok()) {
+    // A body slower than the ping-timeout, or one whose execution another agent completed,
+    // used to be told only that its skill is not executing.
+    const std::string why = skill && !skill->ended.empty() ? " (its last execution " + skill->ended + ")" : "";
+    return cmd_error(interp, objv[0], r.error + why);
+  }
+  if (skill) {
+    const Agent* by = reg.agent(reg.caller().agent);
+    skill->ended = "was completed at step " + std::to_string(reg.steps()) + " by " +
+                   (by == skill ? std::string("its agent") : by ? by->label() : std::string("the script"));
+  }
   return cmd_result(interp, asn::net::format_number(*r.value));
 }
 

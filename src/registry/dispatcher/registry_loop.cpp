@@ -141,6 +141,7 @@ void Registry::execution_failed(Agent& a, const std::string& why) {
   note("skill <" + a.name + "> did not execute: " + why + "; its execution ends as a completion would");
   record("execute-failed", json_field("skill", a.name) + json_field("reason", why));
   net_.complete(a.name);
+  a.ended = "ended at step " + std::to_string(net_.steps()) + ": " + why;
 }
 
 void Registry::peer_lost(std::uint64_t peer, const std::string& reason) {

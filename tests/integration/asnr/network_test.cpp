@@ -611,6 +611,38 @@ TEST_CASE("an ASNA-execute answered with an error, or not in time, ends that exe
   CHECK(c.request(1, "ASNR-show-agent s").text.find("disabled") != std::string::npos);
 }
 
+TEST_CASE("a completion that finds its skill not executing is told how the skill's last execution ended") {
+  Registry reg;
+  AgentClient c("127.0.0.1", reg.port);
+  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(1, "ASNR-set theta 1").ok);
+  REQUIRE(c.request(2, "ASNR-register-sensor a T").ok);
+  REQUIRE(c.request(3, "ASNR-register-skill s {{a T}} {{b T}}").ok);
+  // Never selected: nothing more to tell.
+  Reply r = c.request(3, "ASNR-mark-skill-as-completed s");
+  CHECK(r.text == "ASNR-mark-skill-as-completed: skill \"s\" is not executing");
+  // Completed by its agent, then again.
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  REQUIRE(c.request(3, "ASNR-mark-skill-as-completed s").ok);
+  r = c.request(3, "ASNR-mark-skill-as-completed s");
+  CHECK_FALSE(r.ok);
+  CHECK(r.text == "ASNR-mark-skill-as-completed: skill \"s\" is not executing (its last execution was completed at "
+                  "step 1 by its agent)");
+  // Completed by a control agent while its agent was still at work.
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  REQUIRE(c.request(1, "ASNR-mark-skill-as-completed s").ok);
+  r = c.request(3, "ASNR-mark-skill-as-completed s");
+  CHECK(r.text.find("is not executing (its last execution was completed at step 2 by control agent 1)") !=
+        std::string::npos);
+  // Ended because its ASNA-execute was answered with an error: the execute came before the
+  // answer to the spread-for, so its error answer is ahead of the completion on the connection.
+  c.fail(3);
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  c.fail(3, false);
+  CHECK(c.request(3, "ASNR-mark-skill-as-completed s").text == "ASNR-mark-skill-as-completed: skill \"s\" is not executing (its last execution ended at step 3: "
+                "its ASNA-execute was answered with an error)");
+}
+
 TEST_CASE("ASNR-disable and ASNR-enable of a skill whose agent missed checks: only its answer enables it, if no ASNR-disable holds it") {
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);

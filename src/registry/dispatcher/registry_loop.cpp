@@ -149,9 +149,11 @@ void Registry::peer_lost(std::uint64_t peer, const std::string& reason) {
   for (const auto& [id, a] : agents_) {
     if (a.peer == peer) ids.push_back(id);
   }
-  for (std::uint64_t id : ids) amputate_agent(id, reason);
-  // Nothing more comes from that connection.
+  // Nothing more comes from that connection: its tags are not remembered.
   std::erase_if(gone_tags_, [peer](const auto& kv) { return kv.first.first == peer; });
+  lost_peer_ = peer;
+  for (std::uint64_t id : ids) amputate_agent(id, reason);
+  lost_peer_ = 0;
 }
 
 void Registry::remember_gone(const Agent& a, const std::string& reason) {
@@ -177,7 +179,7 @@ void Registry::amputate_agent(std::uint64_t id, const std::string& reason, bool 
   if (tell && outbox_ && a->peer != 0) {
     outbox_->send(*a, "ASNA-amputated {" + reason + "}", false);
   }
-  if (a->peer != 0) remember_gone(*a, reason);
+  if (a->peer != 0 && a->peer != lost_peer_) remember_gone(*a, reason);
   forget_agent(*a);
   if (agents_.empty() && !script_mode()) end_run();
 }

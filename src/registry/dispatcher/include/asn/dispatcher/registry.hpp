@@ -227,6 +227,7 @@ class Registry {
   std::unordered_map<std::pair<std::uint64_t, std::uint32_t>, GoneTag, TagHash> gone_tags_;
   std::deque<std::pair<std::pair<std::uint64_t, std::uint32_t>, std::uint64_t>> gone_order_;
   std::uint64_t gone_serial_ = 0;
+  std::uint64_t lost_peer_ = 0;  // the connection whose agents peer_lost() is amputating
   void remember_gone(const Agent& a, const std::string& reason);
 
   bool spreading_ = false;

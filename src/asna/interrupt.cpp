@@ -63,11 +63,13 @@ void cancel(Tcl_Interp* interp) {
 // script or a skill's body started by a registry message, is cancelled too: it may be the
 // very loop that keeps the console from reading the next line. Only an interpreter that is
 // evaluating is cancelled: on an idle one (the main interpreter while an agent's body runs in
-// its own) the cancellation would stay, and end whatever that interpreter ran next.
+// its own) the cancellation would stay, and end whatever that interpreter ran next. A body
+// that runs inside a script of the main interpreter's (a timer's ASNA-send, whose answer was
+// read straight from the connection) belongs to that script, which is cancelled with it.
 int on_async(ClientData, Tcl_Interp* busy, int code) {
     ++g_count;
     if (g_running > 0 || busy != nullptr) {
-        if (g_running > 0 || busy == g_interp) cancel(g_interp);
+        if (g_running > 0 || busy == g_interp || Tcl_InterpActive(g_interp)) cancel(g_interp);
         if (busy != nullptr && busy != g_interp) cancel(busy);
     } else if (idle_action()) {
         idle_action()();

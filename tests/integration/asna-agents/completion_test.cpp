@@ -2,6 +2,7 @@
 // The pty driver is the console tests' own (tests/integration/asna-console), compiled in here.
 #include <catch2/catch.hpp>
 
+#include <cctype>
 #include <chrono>
 #include <map>
 #include <string>
@@ -182,4 +183,41 @@ TEST_CASE("asna's own notes, such as a failed body's, are printed above a half-t
     asna.expect("asna> ");
     asna.send("exit\r");
     CHECK(asna.wait_exit() == 0);
+}
+
+TEST_CASE("Ctrl-C of a body that a timer's ASNA-send runs ends that ASNA-send too, and the steps stop") {
+    // The skill is chosen at the first step, so its body runs while ASNA-send reads the answer
+    // straight from the connection. Only the body used to be interrupted: the timer's ASNA-send
+    // waited on, the steps went on, and the next body spun with the console stuck behind it.
+    Daemons d;
+    TempDir home;
+    PtySession asna = console(d, home);
+    asna.expect("asna> ");
+    asna.send("set u [ASNA-become-unregistered-agent $::asna::daemon_host $::asna::daemon_port frames]; "
+              "set g [ASNA-become-goal $::asna::daemon_host $::asna::daemon_port frames lamp-is-lit T]; "
+              "set s [ASNA-become-sensor $::asna::daemon_host $::asna::daemon_port frames power on]; "
+              "set k [ASNA-become-skill $::asna::daemon_host $::asna::daemon_port frames spin {{power on}} "
+              "{{lamp-is-lit T}} -body {puts SPINNING-$::step; while 1 {}}]\r");
+    asna.expect("asna> ");
+    asna.send("ASNA-send $u {ASNR-set theta 5}\r");
+    asna.expect("asna> ");
+    asna.send("after 100 {ASNA-send $u {ASNR-spread-for 100000}}\r");
+    asna.expect("asna> ");
+    asna.expect("SPINNING-1\r\n");
+    asna.send("\x03");
+    asna.expect("body failed at step 1: interrupted");
+    asna.expect("asna: interrupted: agent1 asked registry frames to stop spreading");
+    asna.expect("(\"after\" script)");
+    asna.send("expr {6*7}\r");
+    asna.expect("\r\n42\r\n");
+    asna.expect("asna> ");
+    asna.send("exit\r");
+    CHECK(asna.wait_exit() == 0);
+    const std::string& screen = asna.transcript();
+    INFO(PtySession::printable(screen));
+    // One body ran: the steps stopped with the interrupted ASNA-send.
+    std::size_t bodies = 0;
+    for (std::size_t at = screen.find("SPINNING-"); at != std::string::npos; at = screen.find("SPINNING-", at + 1))
+        bodies += std::isdigit(static_cast<unsigned char>(screen[at + 9])) ? 1 : 0;
+    CHECK(bodies == 1);
 }

@@ -61,7 +61,8 @@ Tcl_Interp* agent_interp(Agent& a, std::string& why) {
     return child;
 }
 
-int run_agent_script(Agent& a, const std::string& script, long step, std::string& error) {
+int run_agent_script(Agent& a, const char* what, const std::string& script, long step,
+                     std::string& error) {
     Tcl_Interp* interp = agent_interp(a, error);
     if (interp == nullptr) return TCL_ERROR;
     AgentPin pin(a);
@@ -72,6 +73,11 @@ int run_agent_script(Agent& a, const std::string& script, long step, std::string
     const int rc = Tcl_EvalObjEx(interp, code, TCL_EVAL_GLOBAL);
     Tcl_DecrRefCount(code);
     if (rc != TCL_OK && rc != TCL_RETURN) {
+        // Which line of the script, as Tcl says for a proc's body or a sourced file: the
+        // script was given as a word, so nothing else in the trace names the line.
+        const std::string where = "\n    (\"" + std::string(what) + "\" script of " + a.handle +
+                                  " line " + std::to_string(Tcl_GetErrorLine(interp)) + ")";
+        if (!Tcl_InterpDeleted(interp)) Tcl_AddErrorInfo(interp, where.c_str());
         const char* info = Tcl_GetVar(interp, "errorInfo", TCL_GLOBAL_ONLY);
         error = info != nullptr ? info : Tcl_GetStringResult(interp);
         Tcl_Release(interp);

@@ -12,9 +12,11 @@ namespace asna {
 // agent is gone or Tcl refuses.
 Tcl_Interp* agent_interp(Agent& a, std::string& why);
 
-// Evaluates script at the agent interpreter's global level with ::step set (when step >= 0),
-// creating the interpreter first if need be.
-// TCL_OK, or TCL_ERROR with the message (and errorInfo's first lines) in error.
-int run_agent_script(Agent& a, const std::string& script, long step, std::string& error);
+// Evaluates script, the agent's option `what` (-body, -on-tick, -init), at the agent
+// interpreter's global level with ::step set (when step >= 0), creating the interpreter first
+// if need be. TCL_OK, or TCL_ERROR with the errorInfo in error, ending with the line of the
+// script that failed: ("-body" script of agent4 line 3).
+int run_agent_script(Agent& a, const char* what, const std::string& script, long step,
+                     std::string& error);
 
 }  // namespace asna

@@ -32,7 +32,7 @@ void execute(Agent& a, Link& link, const appcom::Frame& f, long step) {
     std::string error;
     // Set first: the body may report completion before it returns.
     a.executing = true;
-    if (!a.body.empty() && run_agent_script(a, a.body, step, error) != TCL_OK) {
+    if (!a.body.empty() && run_agent_script(a, "-body", a.body, step, error) != TCL_OK) {
         a.executing = false;
         // ASNA-kill [self] in the body took its interpreter: the body ended there, as asked.
         if (!a.gone.empty()) return;
@@ -45,7 +45,7 @@ void execute(Agent& a, Link& link, const appcom::Frame& f, long step) {
 
 void tick(Agent& a, Link& link, const appcom::Frame& f, long step) {
     std::string error;
-    if (!a.on_tick.empty() && run_agent_script(a, a.on_tick, step, error) != TCL_OK) {
+    if (!a.on_tick.empty() && run_agent_script(a, "-on-tick", a.on_tick, step, error) != TCL_OK) {
         if (!a.gone.empty()) return;  // the script killed its agent
         note("asna: %s: tick script failed at step %ld: %s\n", a.describe().c_str(),
              step, error.c_str());

@@ -103,7 +103,7 @@ int finish(Tcl_Interp* interp, Manager& m, Agent& a, const Options& o) {
         a.ticks = true;
     }
     std::string error;
-    if (!o.init.empty() && run_agent_script(a, o.init, -1, error) != TCL_OK) {
+    if (!o.init.empty() && run_agent_script(a, "-init", o.init, -1, error) != TCL_OK) {
         // Nothing half-made stays behind: the same command, mended, can be run again.
         m.kill(a, "its -init script failed");
         return fail(interp, a.handle + "'s -init script failed, so it was unregistered: " + error, "INIT");

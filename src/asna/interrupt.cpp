@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fcntl.h>
 #include <thread>
+#include <vector>
 #include <unistd.h>
 
 // Tcl's own, exported for extensions (tclIntDecls.h): with force 0, the first clears the
@@ -24,6 +25,7 @@ Tcl_Interp* g_interp = nullptr;
 int g_running = 0;
 unsigned long g_count = 0;
 unsigned long g_count_at_start = 0;
+std::vector<Tcl_Interp*> g_scripts;  // RunningScript's, innermost last
 
 std::function<void()>& idle_action() {
     static std::function<void()> action;
@@ -66,14 +68,22 @@ void cancel(Tcl_Interp* interp) {
 // its own) the cancellation would stay, and end whatever that interpreter ran next. A body
 // that runs inside a script of the main interpreter's (a timer's ASNA-send, whose answer was
 // read straight from the connection) belongs to that script, which is cancelled with it.
+//
+// Served by an event loop (Tcl names no interpreter then), the Ctrl-C may have come at the
+// console's prompt, or while code that runs outside the console's commands waits in a loop of
+// its own: a timer's script or a body in vwait or update. That code is interrupted, as it would
+// be while it computes (its vwait used to wait on, Ctrl-C only discarding the typed line), and
+// the line is discarded as at the prompt.
 int on_async(ClientData, Tcl_Interp* busy, int code) {
     ++g_count;
     if (g_running > 0 || busy != nullptr) {
         if (g_running > 0 || busy == g_interp || Tcl_InterpActive(g_interp)) cancel(g_interp);
         if (busy != nullptr && busy != g_interp) cancel(busy);
-    } else if (idle_action()) {
-        idle_action()();
+        return code;
     }
+    if (Tcl_InterpActive(g_interp)) cancel(g_interp);
+    if (!g_scripts.empty() && !Tcl_InterpDeleted(g_scripts.back())) cancel(g_scripts.back());
+    if (idle_action()) idle_action()();
     return code;
 }
 
@@ -116,5 +126,9 @@ RunningCommand::RunningCommand() {
 }
 
 RunningCommand::~RunningCommand() { --g_running; }
+
+RunningScript::RunningScript(Tcl_Interp* interp) { g_scripts.push_back(interp); }
+
+RunningScript::~RunningScript() { g_scripts.pop_back(); }
 
 }  // namespace asna

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "asna/interrupt.hpp"
+
 namespace asna {
 namespace {
 
@@ -70,7 +72,11 @@ int run_agent_script(Agent& a, const char* what, const std::string& script, long
     if (step >= 0) Tcl_SetVar2Ex(interp, "step", nullptr, Tcl_NewLongObj(step), TCL_GLOBAL_ONLY);
     Tcl_Obj* code = Tcl_NewStringObj(script.c_str(), -1);
     Tcl_IncrRefCount(code);
-    const int rc = Tcl_EvalObjEx(interp, code, TCL_EVAL_GLOBAL);
+    int rc;
+    {
+        const RunningScript running(interp);  // Ctrl-C reaches it in a vwait too
+        rc = Tcl_EvalObjEx(interp, code, TCL_EVAL_GLOBAL);
+    }
     Tcl_DecrRefCount(code);
     if (rc != TCL_OK && rc != TCL_RETURN) {
         // Which line of the script, as Tcl says for a proc's body or a sourced file: the

@@ -221,3 +221,36 @@ TEST_CASE("Ctrl-C of a body that a timer's ASNA-send runs ends that ASNA-send to
         bodies += std::isdigit(static_cast<unsigned char>(screen[at + 9])) ? 1 : 0;
     CHECK(bodies == 1);
 }
+
+TEST_CASE("Ctrl-C stops a skill's body waiting in vwait while the console sits at its prompt") {
+    // Served by the body's vwait, the Ctrl-C names no interpreter: it used to discard the typed
+    // line only, and the body waited on, every agent of asna missing the registry's checks.
+    Daemons d;
+    TempDir home;
+    PtySession asna = console(d, home);
+    asna.expect("asna> ");
+    asna.send("set u [ASNA-become-unregistered-agent $::asna::daemon_host $::asna::daemon_port waits]; "
+              "set g [ASNA-become-goal $::asna::daemon_host $::asna::daemon_port waits lamp-is-lit T]; "
+              "set s [ASNA-become-sensor $::asna::daemon_host $::asna::daemon_port waits power off]\r");
+    asna.expect("asna> ");
+    // The first body waits for a variable nobody sets; the later ones report completion.
+    asna.send("set k [ASNA-become-skill $::asna::daemon_host $::asna::daemon_port waits light {{power on}} "
+              "{{lamp-is-lit T}} -body {if {![info exists ::waited]} {set ::waited 1; puts WAITING; vwait ::never}; "
+              "ASNA-skill-completed [self]}]\r");
+    asna.expect("asna> ");
+    asna.send("ASNA-send $u {ASNR-set theta 5; ASNR-set rate 2; ASNR-start-spreading}\r");
+    asna.expect("asna> ");
+    asna.send("ASNA-set-sensor $s on\r");
+    asna.expect("WAITING\r\n");
+    asna.send("\x03");
+    asna.expect("body failed at step");
+    asna.expect("interrupted\r\n    while executing\r\n\"vwait ::never\"");
+    for (int i = 0; i < 3000 && d.log("waits.jsonl").find("\"type\":\"completed\"") == std::string::npos; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    asna.send("ASNA-send $u ASNR-stop-spreading\r");
+    asna.expect("asna> ");
+    asna.send("exit\r");
+    CHECK(asna.wait_exit() == 0);
+    // The next body ran to its completion.
+    CHECK(d.log("waits.jsonl").find("\"type\":\"completed\"") != std::string::npos);
+}

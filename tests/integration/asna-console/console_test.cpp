@@ -316,6 +316,25 @@ TEST_CASE("Ctrl-C stops a timer's endless script while the console sits at its p
   quit(asna);
 }
 
+TEST_CASE("Ctrl-C stops a timer's script waiting in vwait while the console sits at its prompt") {
+  // Served by vwait's event loop, the Ctrl-C names no interpreter: it used to discard the
+  // typed line only, and the timer's script waited on.
+  Home home;
+  PtySession asna({}, home.env());
+  asna.expect(kPrompt);
+  asna.send("after 100 {puts waiting; vwait ::never; puts WOKE}\r");
+  asna.expect(kPrompt);
+  asna.expect("waiting\r\n");
+  asna.send(kCtrlC);
+  asna.expect("interrupted\r\n    while executing\r\n\"vwait ::never\"\r\n    (\"after\" script)");
+  asna.send("set ::never 1\r");
+  asna.expect("\r\n1\r\n");
+  asna.send("expr 1+1\r");
+  asna.expect("\r\n2\r\n");
+  quit(asna);
+  CHECK(asna.transcript().find("WOKE\r\n") == std::string::npos);
+}
+
 TEST_CASE("Ctrl-C stops an endless script in another interpreter, and the console's commands still run") {
   // As a skill's body runs in its agent's own interpreter while the console waits.
   Home home;

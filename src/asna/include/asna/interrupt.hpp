@@ -39,4 +39,16 @@ public:
     RunningCommand& operator=(const RunningCommand&) = delete;
 };
 
+// Marks a script that interp runs on its own, outside any command (an agent's -body run when
+// its registry says so), for as long as the object lives (scopes nest). A Ctrl-C served by an
+// event loop the script entered (vwait, update), where Tcl names no interpreter, interrupts
+// the innermost such script, as one served while it computes does.
+class RunningScript {
+public:
+    explicit RunningScript(Tcl_Interp* interp);
+    ~RunningScript();
+    RunningScript(const RunningScript&) = delete;
+    RunningScript& operator=(const RunningScript&) = delete;
+};
+
 }  // namespace asna

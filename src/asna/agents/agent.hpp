@@ -42,6 +42,7 @@ struct Agent {
     bool disabled = false;
     unsigned long ignored = 0;  // registry messages ignored while disabled
     std::string gone;  // why the agent no longer works (killed, amputated, connection lost)
+    bool gone_with_connection = false;  // retired because its registry's connection broke
     int pins = 0;      // code that holds the agent while Tcl runs (AgentPin): it is not freed
     // Its registry's connection broke and asna is reaching the registry again; commands on it
     // wait until then (at the latest until back_by).

@@ -70,7 +70,9 @@ int agent_request(Tcl_Interp* interp, Agent& a, Tcl_Obj* command,
         // An agent killed or amputated meanwhile gets no answer: its wait ends with it.
         const auto gone = [&a] { return !a.gone.empty(); };
         if (link->request(interp, f, reply, timeout, what, gone) == TCL_OK) break;
-        if (!link->closed() && gone()) return gone_error(interp, a);
+        // Killed, amputated or unregistered meanwhile, even as the last agent of its connection,
+        // which closed with it: said as using a gone agent is.
+        if (gone() && !a.gone_with_connection) return gone_error(interp, a);
         // The connection broke under the request, and asna is reaching the registry again.
         const bool lost = link->closed() && a.reconnecting && a.gone.empty();
         if (!lost) return TCL_ERROR;

@@ -55,7 +55,10 @@ void Manager::on_close(Link* link, const std::string& key, const std::string& wh
     r.lost = "connection to registry " + r.name + " lost: " + why;
     const double limit = reconnect_seconds();
     if (limit <= 0) {
-        for (Agent* a : lost) retire(*a, r.lost);
+        for (Agent* a : lost) {
+            retire(*a, r.lost);
+            a->gone_with_connection = true;
+        }
         note("asna: %s (%zu agents gone)\n", r.lost.c_str(), lost.size());
         return;
     }
@@ -174,7 +177,10 @@ void Manager::give_up(const std::string& key, const std::string& why) {
     const std::string gone = r.lost + "; no registry came back within " +
                              std::to_string(static_cast<int>(seconds_since(r.lost_at) + 0.5)) +
                              " s (last attempt: " + why + ")";
-    for (Agent* a : agents) retire(*a, gone);
+    for (Agent* a : agents) {
+        retire(*a, gone);
+        a->gone_with_connection = true;
+    }
     note("asna: %s (%zu agents gone)\n", gone.c_str(), agents.size());
 }
 

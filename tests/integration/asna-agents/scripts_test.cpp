@@ -57,3 +57,21 @@ ASNA-send $u {ASNR-spread-for 3}
     // The registry logs the answer with the same trace.
     CHECK_THAT(d.log("lines.log"), Catch::Contains("(\"-body\" script of agent4 line 4)"));
 }
+
+TEST_CASE("ASNA-kill of the last agent of a connection whose ASNA-send waits: the wait ends, the agent gone") {
+    // Its connection closes with it, and the wait used to end with the connection's message,
+    // "connection to ... lost while waiting ...: its last agent is gone", errorCode ASNA
+    // CONNECTION, as if the registry had gone.
+    Daemons d;
+    const Run r = run_script(d, "last.tcl", R"tcl(set at [list $::asna::daemon_host $::asna::daemon_port]
+set u [ASNA-become-unregistered-agent {*}$at last]
+ASNA-send $u {ASNR-set rate 2}
+after 60000 {puts "still waiting"; exit 3}
+after 0 {ASNA-kill $u}
+puts "[catch {ASNA-send $u {ASNR-spread-for 1000000}} e opts]: $e ([dict get $opts -errorcode])"
+puts "agents: [ASNA-agents]"
+)tcl");
+    INFO(r.out);
+    CHECK(r.status == 0);
+    CHECK(r.out == "1: agent agent1 is gone: killed by ASNA-kill (ASNA GONE agent1)\nagents: \n");
+}

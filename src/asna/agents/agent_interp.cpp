@@ -3,6 +3,7 @@
 #include <string>
 
 #include "asna/interrupt.hpp"
+#include "note.hpp"
 
 namespace asna {
 namespace {
@@ -24,6 +25,23 @@ int self_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
 }
 
 void drop_obj(ClientData data) { Tcl_DecrRefCount(static_cast<Tcl_Obj*>(data)); }
+
+// The interpreter's background error handler (interp bgerror): an error in a timer or a
+// fileevent script of the agent's is printed naming the agent, as a failed body is.
+int background_error_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+    if (objc != 3) {
+        Tcl_WrongNumArgs(interp, 1, objv, "message options");
+        return TCL_ERROR;
+    }
+    Tcl_Obj* key = Tcl_NewStringObj("-errorinfo", -1);
+    Tcl_IncrRefCount(key);
+    Tcl_Obj* info = nullptr;
+    if (Tcl_DictObjGet(nullptr, objv[2], key, &info) != TCL_OK) info = nullptr;
+    Tcl_DecrRefCount(key);
+    note("asna: %s: background error: %s\n", Tcl_GetString(static_cast<Tcl_Obj*>(data)),
+         Tcl_GetString(info != nullptr ? info : objv[1]));
+    return TCL_OK;
+}
 
 }  // namespace
 
@@ -60,6 +78,13 @@ Tcl_Interp* agent_interp(Agent& a, std::string& why) {
     Tcl_Obj* handle = Tcl_NewStringObj(a.handle.c_str(), -1);
     Tcl_IncrRefCount(handle);
     Tcl_CreateObjCommand(child, "self", self_cmd, handle, drop_obj);
+    Tcl_Obj* described = Tcl_NewStringObj(a.describe().c_str(), -1);
+    Tcl_IncrRefCount(described);
+    Tcl_CreateObjCommand(child, "::asna::background_error", background_error_cmd, described, drop_obj);
+    if (Tcl_Eval(child, "interp bgerror {} ::asna::background_error") != TCL_OK) {
+        why = std::string("cannot set up its interpreter: ") + Tcl_GetStringResult(child);
+        return nullptr;
+    }
     return child;
 }
 

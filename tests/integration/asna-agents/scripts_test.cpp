@@ -75,3 +75,22 @@ puts "agents: [ASNA-agents]"
     CHECK(r.status == 0);
     CHECK(r.out == "1: agent agent1 is gone: killed by ASNA-kill (ASNA GONE agent1)\nagents: \n");
 }
+
+TEST_CASE("An error in a timer an agent's script set names the agent") {
+    // Tcl's own handler printed the trace alone: with a poll timer in every sensor's -init,
+    // nothing said whose had failed.
+    Daemons d;
+    const Run r = run_script(d, "timer.tcl", R"tcl(set at [list $::asna::daemon_host $::asna::daemon_port]
+set s [ASNA-become-sensor {*}$at timers temperature low -init {
+    after 10 {error "no thermometer"}
+}]
+after 500 {set ::waited 1}
+vwait ::waited
+puts "sensor still: [ASNA-agents]"
+)tcl");
+    INFO(r.out);
+    CHECK(r.status == 0);
+    CHECK(r.out == "asna: agent1 (sensor temperature of registry timers): background error: no thermometer\n"
+                   "    while executing\n\"error \"no thermometer\"\"\n    (\"after\" script)\n"
+                   "sensor still: agent1\n");
+}

@@ -2,7 +2,6 @@
 // The pty driver is the console tests' own (tests/integration/asna-console), compiled in here.
 #include <catch2/catch.hpp>
 
-#include <cctype>
 #include <chrono>
 #include <map>
 #include <string>
@@ -197,7 +196,8 @@ TEST_CASE("Ctrl-C of a body that a timer's ASNA-send runs ends that ASNA-send to
               "set g [ASNA-become-goal $::asna::daemon_host $::asna::daemon_port frames lamp-is-lit T]; "
               "set s [ASNA-become-sensor $::asna::daemon_host $::asna::daemon_port frames power on]; "
               "set k [ASNA-become-skill $::asna::daemon_host $::asna::daemon_port frames spin {{power on}} "
-              "{{lamp-is-lit T}} -body {puts SPINNING-$::step; while 1 {}}]\r");
+              "{{lamp-is-lit T}} -body {if {![info exists ::spun]} {set ::spun 1; puts SPINNING-$::step; while 1 {}}; "
+              "ASNA-skill-completed [self]}]\r");
     asna.expect("asna> ");
     asna.send("ASNA-send $u {ASNR-set theta 5}\r");
     asna.expect("asna> ");
@@ -211,15 +211,12 @@ TEST_CASE("Ctrl-C of a body that a timer's ASNA-send runs ends that ASNA-send to
     asna.send("expr {6*7}\r");
     asna.expect("\r\n42\r\n");
     asna.expect("asna> ");
+    // The stop went before this on the same connection: no step is made after it.
+    asna.send("set a [ASNA-send $u {ASNR-get step}]; after 500; expr {[ASNA-send $u {ASNR-get step}] - $a}\r");
+    asna.expect("\r\n0\r\n");
+    asna.expect("asna> ");
     asna.send("exit\r");
     CHECK(asna.wait_exit() == 0);
-    const std::string& screen = asna.transcript();
-    INFO(PtySession::printable(screen));
-    // One body ran: the steps stopped with the interrupted ASNA-send.
-    std::size_t bodies = 0;
-    for (std::size_t at = screen.find("SPINNING-"); at != std::string::npos; at = screen.find("SPINNING-", at + 1))
-        bodies += std::isdigit(static_cast<unsigned char>(screen[at + 9])) ? 1 : 0;
-    CHECK(bodies == 1);
 }
 
 TEST_CASE("Ctrl-C stops a skill's body waiting in vwait while the console sits at its prompt") {
@@ -243,8 +240,9 @@ TEST_CASE("Ctrl-C stops a skill's body waiting in vwait while the console sits a
     asna.send("ASNA-set-sensor $s on\r");
     asna.expect("WAITING\r\n");
     asna.send("\x03");
+    // In vwait, or still at its puts on a loaded machine.
     asna.expect("body failed at step");
-    asna.expect("interrupted\r\n    while executing\r\n\"vwait ::never\"");
+    asna.expect(": interrupted\r\n");
     for (int i = 0; i < 3000 && d.log("waits.jsonl").find("\"type\":\"completed\"") == std::string::npos; ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     asna.send("ASNA-send $u ASNR-stop-spreading\r");

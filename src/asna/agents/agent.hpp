@@ -43,6 +43,11 @@ struct Agent {
     unsigned long ignored = 0;  // registry messages ignored while disabled
     std::string gone;  // why the agent no longer works (killed, amputated, connection lost)
     bool gone_with_connection = false;  // retired because its registry's connection broke
+    // The registry lets the agent go, or has let it go: an ASNR-unregister from it is on its way
+    // (ASNA-kill, or ASNA-send while leaving is set), or the registry amputated it. A message it
+    // sent the agent before it read the ASNR-unregister is not the agent's any more.
+    bool let_go = false;
+    bool leaving = false;  // an ASNR-unregister sent through ASNA-send waits for its answer
     int pins = 0;      // code that holds the agent while Tcl runs (AgentPin): it is not freed
     // Its registry's connection broke and asna is reaching the registry again; commands on it
     // wait until then (at the latest until back_by).

@@ -67,8 +67,11 @@ void send_unawaited(Link& link, std::uint32_t tag, const std::string& command) {
 void handle_agent_message(Manager& m, Agent* a, Link& link, const appcom::Frame& f) {
     if (a == nullptr) {
         // Killed here, or registered by a request asna gave up waiting for: the registry is
-        // told the agent is gone (its ASNA-amputated answer needs nothing more).
-        if (f.payload.rfind("ASNA-amputated", 0) == 0) return;
+        // told the agent is gone (its ASNA-amputated answer needs nothing more). A message it
+        // sent an agent before it read that agent's ASNR-unregister is dropped: the registry
+        // forgets what it waits for from the agent as it lets it go, and a second
+        // ASNR-unregister, from a tag it no longer knows, was refused and logged as an error.
+        if (f.payload.rfind("ASNA-amputated", 0) == 0 || m.let_go(&link, f.destination)) return;
         refuse(link, f, "no agent with tag " + std::to_string(f.destination) + " for \"" +
                             f.payload.substr(0, 80) + "\"");
         return send_unawaited(link, f.destination, "ASNR-unregister");
@@ -88,7 +91,11 @@ void handle_agent_message(Manager& m, Agent* a, Link& link, const appcom::Frame&
         // Not answered: the registry forgets the tag.
         const std::string reason = n > 1 ? Tcl_GetString(w[1]) : "no reason given";
         note("asna: %s amputated: %s\n", a->describe().c_str(), reason.c_str());
+        a->let_go = true;
         m.retire(*a, "amputated by registry " + a->registry + ": " + reason);
+    } else if (a->leaving) {
+        // Its ASNR-unregister is on its way (ASNA-send): a body run now would report to a
+        // registry that has let the skill go.
     } else if (a->disabled) {
         // A disabled agent ignores the registry, as a broken one would.
         ++a->ignored;

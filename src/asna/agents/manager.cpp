@@ -196,6 +196,7 @@ void Manager::forget_gone() {
 
 void Manager::kill(Agent& a, const std::string& why, bool unregister) {
     if (!a.gone.empty()) return;
+    a.let_go = true;
     auto link = a.link;
     bool shared = false;
     for (const Agent* other : live()) shared = shared || (other != &a && other->link == link);
@@ -270,6 +271,14 @@ std::vector<Agent*> Manager::on_link(const Link* link) {
         if (a->gone.empty() && a->link.get() == link) out.push_back(a.get());
     }
     return out;
+}
+
+bool Manager::let_go(const Link* link, std::uint32_t tag) const {
+    for (auto g = gone_.rbegin(); g != gone_.rend(); ++g) {
+        auto it = agents_.find(*g);
+        if (it != agents_.end() && it->second->link.get() == link && it->second->tag == tag) return it->second->let_go;
+    }
+    return false;
 }
 
 Agent* Manager::by_tag(Link* link, std::uint32_t tag) {

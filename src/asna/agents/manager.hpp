@@ -71,6 +71,9 @@ public:
     std::vector<const Agent*> live() const;
     // The live agents on link, oldest first.
     std::vector<Agent*> on_link(const Link* link);
+    // Whether tag on link was an agent the registry lets go (Agent::let_go), among the gone
+    // agents kept.
+    bool let_go(const Link* link, std::uint32_t tag) const;
 
     // Marks an agent as unusable, deleting its interpreter.
     void retire(Agent& a, const std::string& why);

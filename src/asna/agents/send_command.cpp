@@ -39,7 +39,11 @@ int send_cmd(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
     // Not repeated when the connection breaks under it: it may have taken effect already.
     Tcl_Obj* command = objv[2];
     Tcl_IncrRefCount(command);
+    // Messages that come while the registry answers its ASNR-unregister are no longer the
+    // agent's: a skill's body run then reported its completion from a tag the registry had let go.
+    a->leaving = unregisters(command);
     const int code = agent_request(interp, *a, command);
+    a->leaving = false;
     // An agent that unregistered is gone, as after ASNA-kill: asna used to keep it, listed in
     // ASNA-agents and registered again after a registry restart, while its commands were
     // refused as a newcomer's.

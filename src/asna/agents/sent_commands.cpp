@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace asna {
@@ -83,18 +84,18 @@ bool note_command(Manager& m, Agent& from, Tcl_Obj* const w[], int n, const std:
     return false;
 }
 
-}  // namespace
-
-// The script is split into commands as Tcl would; a command whose words are all literal is
-// noted, one with a substitution is not (what it did was the registry's evaluation).
-bool note_sent(Manager& m, Agent& from, Tcl_Obj* script) {
-    bool unregistered = false;
+// Calls fn(words, n, text) for each command of the script, split as Tcl would, whose words are
+// all literal (one with a substitution is the registry's evaluation, which asna cannot know);
+// true when one of the calls returned true.
+template <typename Fn>
+bool each_literal_command(Tcl_Obj* script, Fn fn) {
+    bool any = false;
     int size = 0;
     const char* p = Tcl_GetStringFromObj(script, &size);
     const char* end = p + size;
     while (p < end) {
         Tcl_Parse parse;
-        if (Tcl_ParseCommand(nullptr, p, static_cast<int>(end - p), 0, &parse) != TCL_OK) return unregistered;
+        if (Tcl_ParseCommand(nullptr, p, static_cast<int>(end - p), 0, &parse) != TCL_OK) return any;
         std::vector<Tcl_Obj*> words;
         bool literal = true;
         const Tcl_Token* t = parse.tokenPtr;
@@ -107,13 +108,27 @@ bool note_sent(Manager& m, Agent& from, Tcl_Obj* script) {
         if (literal && !words.empty()) {
             std::string text(parse.commandStart, static_cast<std::size_t>(parse.commandSize));
             while (!text.empty() && std::strchr(" \t\r\n;", text.back()) != nullptr) text.pop_back();
-            unregistered = note_command(m, from, words.data(), static_cast<int>(words.size()), text) || unregistered;
+            any = fn(words.data(), static_cast<int>(words.size()), text) || any;
         }
         for (Tcl_Obj* o : words) Tcl_DecrRefCount(o);
         p = parse.commandStart + parse.commandSize;
         Tcl_FreeParse(&parse);
     }
-    return unregistered;
+    return any;
+}
+
+}  // namespace
+
+bool note_sent(Manager& m, Agent& from, Tcl_Obj* script) {
+    return each_literal_command(script, [&](Tcl_Obj* const w[], int n, const std::string& text) {
+        return note_command(m, from, w, n, text);
+    });
+}
+
+bool unregisters(Tcl_Obj* script) {
+    return each_literal_command(script, [](Tcl_Obj* const w[], int n, const std::string&) {
+        return n == 1 && std::string_view(Tcl_GetString(w[0])) == "ASNR-unregister";
+    });
 }
 
 }  // namespace asna

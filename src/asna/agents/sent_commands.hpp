@@ -13,5 +13,8 @@ namespace asna {
 // Called once the registry has accepted command from agent from. True when command held a
 // literal ASNR-unregister: the registry no longer holds that agent.
 bool note_sent(Manager& m, Agent& from, Tcl_Obj* command);
+// Whether command holds a literal ASNR-unregister (said before it is sent: the commands are
+// split as note_sent splits them).
+bool unregisters(Tcl_Obj* command);
 
 }  // namespace asna

@@ -309,6 +309,47 @@ TEST_CASE("An agent that sends ASNR-unregister through ASNA-send is gone, as aft
   CHECK(s.eval("llength [ASNA-send $w ASNR-list-agents]") == "1");
 }
 
+TEST_CASE("A message the registry sent an agent before it read the agent's ASNR-unregister runs nothing and is not refused") {
+  Daemons d;
+  EnvVar daemon("ASN_DAEMON", d.address().c_str());
+  TclSession s;
+  s.eval(std::string("set u [ASNA-become-unregistered-agent ") + kAt + " leave]");
+  s.eval(std::string("set v [ASNA-become-sensor ") + kAt + " leave door-is-open F]");
+  s.eval(std::string("set g [ASNA-become-goal ") + kAt + " leave door-is-open T]");
+  const std::string skill = std::string("ASNA-become-skill ") + kAt +
+                            " leave open-door {{door-is-open F}} {{door-is-open T}}"
+                            " -body {main {incr ::ran}; ASNA-skill-completed [self]}";
+  s.eval("set k [" + skill + "]");
+  s.eval("set ::ran 0; ASNA-send $u {ASNR-set theta 1}");
+  // Steps come from another client, so asna reads nothing meanwhile: the registry's
+  // ASNA-execute for open-door waits in asna's socket until the next command waits.
+  std::istringstream where(s.eval("ASNA-send $u ASNR-info"));
+  std::string host;
+  int port = 0;
+  where >> host >> port;
+  asn::test::AgentClient c(host, static_cast<std::uint16_t>(port));
+  REQUIRE(c.request(9, "ASNR-register-unregistered-agent").ok);
+  REQUIRE(c.request(9, "ASNR-spread-for 1").text == "1");
+  // The skill leaves through ASNA-send, whose wait reads the ASNA-execute: its body used to run
+  // then, and report a completion from a tag the registry had let go ("body failed").
+  CHECK(s.eval("ASNA-send $k ASNR-unregister") == "ok");
+  CHECK(s.eval("set ::ran") == "0");
+  // Killed with ASNA-kill (which unregisters it, as the connection has other agents), a skill's
+  // execute is read by the next command's wait: asna used to refuse it and unregister the tag a
+  // second time, which the registry refused, as from a newcomer, and logged as an error.
+  s.eval("set k [" + skill + "]");
+  REQUIRE(c.request(9, "ASNR-spread-for 1").text == "2");
+  s.eval("ASNA-kill $k");
+  s.eval("ASNA-set-sensor $v F");
+  CHECK(s.eval("ASNA-send $u ASNR-list-agents") == "{control {} 1 0} {sensor door-is-open 2 0} {goal door-is-open 3 0} {control {} 9 0}");
+  CHECK(s.eval("set ::ran") == "0");
+  CHECK_THAT(s.eval("ASNA-history"), !Catch::Contains(" sent tag") && !Catch::Contains("ASNR-mark-skill-as-completed"));
+  const std::string log = d.log("leave.log");
+  CHECK_THAT(log, Catch::Contains("amputating agent <open-door>: unregistered by its agent"));
+  CHECK_THAT(log, !Catch::Contains("error:"));
+  CHECK_THAT(d.log("leave.jsonl"), !Catch::Contains("\"type\":\"error\""));
+}
+
 TEST_CASE("A failing -init unregisters its agent, so the mended command can be run again") {
   Daemons d;
   EnvVar daemon("ASN_DAEMON", d.address().c_str());

@@ -60,12 +60,17 @@ std::vector<LogWatch::Finding> LogWatch::check(std::uint64_t step) {
     // directory between runs wants the next run's log, so open it again.
     std::string why;
     if (w.reopen && w.reg->reopen_log(w.jsonl, why)) {
+      // A log that could not be written kept nothing after its last whole step (it is cut there).
+      const std::string old = w.write_failed
+                                  ? "the old file holds the run until step " + std::to_string(fault.whole) +
+                                        ": it could not be written after that"
+                                  : "what was logged after step " + std::to_string(w.seen) +
+                                        " went to the old file, and is lost if that was removed";
       w.write_failed = false;
       w.removed = false;
       identify(w);
       out.push_back({false, "the log " + w.path + " was removed or renamed (or its directory was); it is open again, from step " +
-                    std::to_string(step) + ", beginning with the network as it is now (what was logged after step " +
-                    std::to_string(w.seen) + " went to the old file, and is lost if that was removed)"});
+                    std::to_string(step) + ", beginning with the network as it is now (" + old + ")"});
       w.seen = step;
     } else if (!w.removed) {
       w.removed = true;

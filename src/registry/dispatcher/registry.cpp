@@ -227,6 +227,8 @@ std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
     why = ec ? ec.message() : std::strerror(errno);
     return nullptr;
   }
+  // A log that failed ends with its last whole line, renamed (rotated) too.
+  if ((jsonl ? jsonl_fault_ : text_fault_).failed) cut_failed_log(jsonl);
   // Swap the writer while it is detached from the network.
   const Logging was = attached_;
   set_logging(Logging::off);
@@ -250,7 +252,9 @@ std::FILE* Registry::reopen_log(bool jsonl, std::string& why) {
     text_ = std::make_unique<asn::logs::TextLog>(text_file_);
     text_->flush_each_line(false);
   }
+  // The new file holds the run from this step: a write that fails at once loses what follows it.
   (jsonl ? jsonl_fault_ : text_fault_) = WriteFault{};
+  (jsonl ? jsonl_fault_ : text_fault_).whole = net_.steps();
   begin_anew(jsonl, header);
   set_flow_limit(tunables_.log_flow_limit);
   set_logging(was);
@@ -291,10 +295,12 @@ void Registry::watch_writes() {
 
 namespace {
 
-// Where the last whole line of the file at path ends, at or before `size`
-// (0 if it holds none); -1 if it cannot be read.
-off_t last_line_end(const std::string& path, off_t size) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+// Where the last whole line of the file f has open ends, at or before `size`
+// (0 if it holds none); -1 if it cannot be read. Read through the descriptor,
+// not the log's path: the file may have been renamed (rotated) meanwhile.
+off_t last_line_end(std::FILE* f, off_t size) {
+  const std::string self = "/proc/self/fd/" + std::to_string(fileno(f));
+  const int fd = ::open(self.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return -1;
   char buf[4096];
   off_t end = size, found = 0;
@@ -316,7 +322,7 @@ off_t last_line_end(const std::string& path, off_t size) {
 bool Registry::cut_failed_log(bool jsonl) {
   std::FILE* f = jsonl ? jsonl_file_ : text_file_;
   WriteFault& w = jsonl ? jsonl_fault_ : text_fault_;
-  const off_t keep = last_line_end(log_base_ + (jsonl ? ".jsonl" : ".log"), w.size);
+  const off_t keep = last_line_end(f, w.size);
   __fpurge(f);
   if (keep < 0 || ::ftruncate(fileno(f), keep) != 0 || fseeko(f, keep, SEEK_SET) != 0) return false;
   w.size = keep;

@@ -469,6 +469,72 @@ TEST_CASE("a disk that fills under the logs: told once, every line stays whole, 
   CHECK(tlog.back() == '\n');
 }
 
+TEST_CASE("logs rotated while their disk is full: the old files end with a whole line, the process log says what they hold") {
+  rel::TempDir dir;
+  ChildProcess proc({rel::bin("asnr"), "--name", "dude", "--listen", "127.0.0.1:0", "--log-dir", dir.path,
+                     "--log", dir / "asnr.log"});
+  const std::uint16_t port = proc.wait_for_port();
+  AgentClient c("127.0.0.1", port);
+  build(c);
+  // No check until a new connection comes: on a full disk a check finds no room, and leaves the
+  // failed write's half line where it is.
+  REQUIRE(c.request(1, "ASNR-set ping-interval 86400").ok);
+  REQUIRE(c.request(1, "ASNR-spread-for 5").ok);
+  const auto size = [&](const std::string& f) { return std::filesystem::file_size(dir / f); };
+  const std::uint64_t limit = std::max(size("dude.log"), size("dude.jsonl")) + 32 * 1024;
+  asn::test::limit_file_size(proc.pid(), limit);
+  // Both logs fill to the byte, the last write cut in the middle of a line.
+  REQUIRE(rel::eventually([&] {
+    REQUIRE(c.request(1, "ASNR-spread-for 5").ok);
+    return size("dude.log") == limit && size("dude.jsonl") == limit;
+  }));
+  // Rotated (a user moving the logs away, or logrotate), onto a disk that is still full.
+  for (const std::string f : {"dude.log", "dude.jsonl"}) {
+    std::filesystem::rename(dir.path / f, dir.path / (f + ".1"));
+    std::filesystem::create_symlink("/dev/full", dir.path / f);
+  }
+  // Two new connections, two checks: the first finds the logs failed and gone, and opens new
+  // ones; the second finds those failing too.
+  AgentClient(std::string("127.0.0.1"), port).request(7, "ASNR-register-unregistered-agent");
+  REQUIRE(c.request(1, "ASNR-spread-for 2").ok);
+  AgentClient(std::string("127.0.0.1"), port).request(8, "ASNR-register-unregistered-agent");
+  REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
+  const std::string plog = dir.slurp("asnr.log");
+  const auto step_after = [&](const std::string& what) -> std::uint64_t {
+    const std::size_t at = plog.find(what);
+    return at == std::string::npos ? 0 : std::stoull(plog.substr(at + what.size()));
+  };
+  const std::string big = std::strerror(EFBIG), full = std::strerror(ENOSPC);
+  const std::string lost = "; what it should hold is lost from the end of step ";
+  const std::uint64_t text_whole = step_after("dude.log: " + big + lost);
+  const std::uint64_t trace_whole = step_after("dude.jsonl: " + big + lost);
+  REQUIRE(trace_whole > 0);
+  // Each old file ends with its last whole line (they used to end in the middle of the line
+  // the failed write cut), and holds every step it was said to.
+  const std::string old_trace = dir.slurp("dude.jsonl.1"), old_text = dir.slurp("dude.log.1");
+  REQUIRE_FALSE(old_trace.empty());
+  CHECK(old_trace.back() == '\n');
+  REQUIRE_FALSE(old_text.empty());
+  CHECK(old_text.back() == '\n');
+  std::uint64_t last = 0;
+  if (old_trace.back() == '\n') {
+    for (const auto& r : records(old_trace)) last = r["type"] == "step" ? r["step"].get<std::uint64_t>() : last;
+  }
+  CHECK(last == trace_whole);
+  CHECK(old_text.find("**** Time Step [" + std::to_string(text_whole) + "]:") != std::string::npos);
+  // The process log says what the old file holds: it used to say the steps logged after the
+  // last check had gone there.
+  const std::string again = "dude.jsonl was removed or renamed (or its directory was); it is open again, from step ";
+  const std::uint64_t reopened = step_after(again);
+  REQUIRE(reopened > trace_whole);
+  CHECK_THAT(plog, Catch::Contains(again + std::to_string(reopened) +
+                                   ", beginning with the network as it is now (the old file holds the run until step " +
+                                   std::to_string(trace_whole) + ": it could not be written after that)"));
+  // The new file could not take even its beginning: lost from the step it began at (it used to
+  // say from the end of step 0).
+  CHECK(step_after("dude.jsonl: " + full + lost) == reopened);
+}
+
 TEST_CASE("a registry started by hand under a name asnd already knows stops with the reason, exit status 1") {
   rel::Asnd d;
   const std::string at = "127.0.0.1:" + std::to_string(d.port);

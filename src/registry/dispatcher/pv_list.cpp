@@ -37,22 +37,49 @@ bool is_word_pair(Tcl_Obj* obj) {
   return Tcl_ListObjGetElements(nullptr, obj, &n, &v) == TCL_OK && n == 2 && is_word(v[0]) && is_word(v[1]);
 }
 
+// The code point of the UTF-8 character at w[i] (which must be valid UTF-8
+// text) and its length in bytes.
+unsigned code_point(std::string_view w, std::size_t i, std::size_t& len) {
+  const auto c = static_cast<unsigned char>(w[i]);
+  len = c < 0x80 ? 1 : c < 0xe0 ? 2 : c < 0xf0 ? 3 : 4;
+  unsigned cp = len == 1 ? c : c & (0x7fu >> len);
+  for (std::size_t k = 1; k < len; ++k) cp = (cp << 6) | (static_cast<unsigned char>(w[i + k]) & 0x3fu);
+  return cp;
+}
+
+// Past ASCII, the characters a name may not hold either: the C1 controls
+// (U+0085 is a line break to some readers) and Unicode's other spaces
+// (U+00A0, the line and paragraph separators, ...), which look like a
+// blank in every log and cannot be told from one another.
+bool space_or_control(unsigned cp) {
+  return (cp >= 0x80 && cp <= 0x9f) || cp == 0xa0 || cp == 0x1680 || (cp >= 0x2000 && cp <= 0x200a) ||
+         cp == 0x2028 || cp == 0x2029 || cp == 0x202f || cp == 0x205f || cp == 0x3000;
+}
+
 // The word as it can be shown in an error: control bytes escaped (and every
-// byte past ASCII, if it is not UTF-8), cut short at a character's start.
+// byte past ASCII, if it is not UTF-8; the characters space_or_control()
+// names as \u00a0 and the like, if it is), cut short at a character's start.
 std::string shown(std::string_view w) {
   std::string ignored;
   const bool utf8 = check_text(w, ignored);
   std::size_t cut = std::min<std::size_t>(w.size(), 40);
   while (utf8 && cut < w.size() && (static_cast<unsigned char>(w[cut]) & 0xc0) == 0x80) --cut;
   std::string out;
-  for (unsigned char c : w.substr(0, cut)) {
+  for (std::size_t i = 0; i < cut;) {
+    const auto c = static_cast<unsigned char>(w[i]);
+    std::size_t len = 1;
+    const unsigned cp = utf8 ? code_point(w, i, len) : c;
+    char b[16];
     if (c < 0x20 || c == 0x7f || (!utf8 && c >= 0x80)) {
-      char b[8];
       std::snprintf(b, sizeof b, "\\x%02x", c);
       out += b;
+    } else if (utf8 && space_or_control(cp)) {
+      std::snprintf(b, sizeof b, "\\u%04x", cp);
+      out += b;
     } else {
-      out += static_cast<char>(c);
+      out.append(w.substr(i, len));
     }
+    i += len;
   }
   if (w.size() > 40) out += "... (" + std::to_string(w.size()) + " bytes)";
   return out;
@@ -104,9 +131,10 @@ bool check_name(std::string_view word, std::string_view what, std::string& err) 
   if (word.empty()) why = "is empty";
   else if (!check_text(word, bad)) why = "is not UTF-8 text";
   else if (word.size() > kMaxNameLength) why = "is longer than 256 bytes";
-  for (unsigned char c : word) {
-    if (why) break;
-    if (c <= 0x20 || c == 0x7f) why = "contains a space or a control character";
+  for (std::size_t i = 0, len = 1; !why && i < word.size(); i += len) {
+    const auto c = static_cast<unsigned char>(word[i]);
+    const unsigned cp = code_point(word, i, len);
+    if (c <= 0x20 || c == 0x7f || space_or_control(cp)) why = "contains a space or a control character";
     else if (std::strchr("{}[]\"\\", c)) why = "contains a brace, bracket, quote or backslash";
   }
   if (!why) return true;

@@ -54,3 +54,26 @@ TEST_CASE("malformed lists are refused naming the element") {
   parse("{a T", &err);
   CHECK(err.find("malformed condition list") != std::string::npos);
 }
+
+TEST_CASE("a name holds no space or control character past ASCII either") {
+  std::string err;
+  // The C1 controls and Unicode's other spaces look like a blank, or break a line, in every log.
+  for (const char* bad : {"a\xc2\x85z", "a\xc2\x80z", "a\xc2\x9fz", "a\xc2\xa0z", "a\xe1\x9a\x80z", "a\xe2\x80\x80z",
+                          "a\xe2\x80\x8az", "a\xe2\x80\xa8z", "a\xe2\x80\xa9z", "a\xe2\x80\xafz", "a\xe2\x81\x9fz",
+                          "a\xe3\x80\x80z"}) {
+    INFO(bad);
+    CHECK_FALSE(asn::reg::check_name(bad, "proposition", err));
+    CHECK(err.find("contains a space or a control character") != std::string::npos);
+  }
+  // The error shows such a character escaped, as it shows a control byte.
+  asn::reg::check_name("a\xc2\xa0z", "proposition", err);
+  CHECK(err.rfind("proposition \"a\\u00a0z\" contains a space", 0) == 0);
+  asn::reg::check_name("a\xe2\x80\xa8z\tq", "value", err);
+  CHECK(err.rfind("value \"a\\u2028z\\x09q\" contains", 0) == 0);
+  // Every other character is a name's, UTF-8 beyond the BMP too.
+  for (const char* good : {"\xc3\xbcn\xc3\xaf-\xe6\x8a\x80\xe8\x83\xbd", "\xf0\x9f\x98\x80", "a\xc2\xa1z", "-body", "--",
+                           "1e3", "a=b", "a$b", "a'b`c"}) {
+    INFO(good);
+    CHECK(asn::reg::check_name(good, "proposition", err));
+  }
+}

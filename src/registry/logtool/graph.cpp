@@ -58,7 +58,9 @@ std::string q(const std::string& escaped) { return "\"" + escaped + "\""; }
 
 std::string skill_id(const std::string& n) { return q("skill:" + esc(n)); }
 std::string sensor_id(const std::string& p) { return q("sensor:" + esc(p)); }
-std::string goal_id(const std::string& p, const std::string& v) { return q("goal:" + esc(p) + "=" + esc(v)); }
+// A goal as "p = v": names hold no space, so no two goals share an id ("a=b" = "c" and "a" = "b=c"
+// both made goal:a=b=c, and were drawn as one node).
+std::string goal_id(const std::string& p, const std::string& v) { return q("goal:" + esc(p) + " = " + esc(v)); }
 
 // One drawn link between two skills, with every proposition it goes through.
 struct Link {

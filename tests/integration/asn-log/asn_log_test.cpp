@@ -372,7 +372,7 @@ TEST_CASE("graph writes DOT with every node, and valid PNG and SVG") {
   for (const auto& s : ex["skills"]) CHECK(contains(text, "\"skill:" + s["name"].get<std::string>() + "\" ["));
   for (const auto& s : ex["sensors"]) CHECK(contains(text, "\"sensor:" + s[0].get<std::string>() + "\" ["));
   for (const auto& g : ex["goals"])
-    CHECK(contains(text, "\"goal:" + g[0].get<std::string>() + "=" + g[1].get<std::string>() + "\" ["));
+    CHECK(contains(text, "\"goal:" + g[0].get<std::string>() + " = " + g[1].get<std::string>() + "\" ["));
   // Excitatory links solid, inhibitory dashed.
   CHECK(contains(text, R"("skill:walk-to-door" -> "skill:open-door" [label="dude-is-at-door", color)"));
   CHECK(contains(text, R"("skill:stand-up" -> "skill:pick-up-glass" [label="a-hand-is-free", style=dashed, arrowhead=tee)"));
@@ -696,6 +696,28 @@ TEST_CASE("graph draws exactly the links each semantics makes") {
   CHECK(skill_links(read_file(dir.file("e.dot"))) ==
         std::vector<std::string>{R"("skill:a" -> "skill:b" [label="p\nr")", R"("skill:c" -> "skill:a" [label="q")",
                                  R"("skill:c" -> "skill:a" [label="p" inhibits)"});
+}
+
+TEST_CASE("graph draws two goals whose names hold '=' as two nodes") {
+  Scratch dir;
+  // Goal a=b = c is achieved, goal a = b=c is not; s needs the first and achieves the second.
+  write_file(dir.file("eq.tcl"),
+             "ASNR-register-sensor a=b c\n"
+             "ASNR-register-goal a=b c\n"
+             "ASNR-register-goal a b=c\n"
+             "ASNR-register-skill s {{a=b c}} {{a b=c}}\n"
+             "ASNR-spread-for 1\n");
+  REQUIRE(run("asnr", {"--script", dir.file("eq.tcl"), "--log-dir", dir.path}).status == 0);
+  REQUIRE(run("asn-log", {"graph", dir.file("eq.jsonl"), "-o", dir.file("eq.dot")}).status == 0);
+  const std::string dot = read_file(dir.file("eq.dot"));
+  const std::string first = node_line(dot, R"("goal:a=b = c")"), second = node_line(dot, R"("goal:a = b=c")");
+  INFO(dot);
+  CHECK(contains(first, R"x(label="goal\na=b = c\n(achieved)")x"));
+  CHECK(contains(second, R"(label="goal\na = b=c")"));
+  CHECK(!contains(second, "(achieved)"));
+  // s achieves the second only.
+  CHECK(contains(dot, R"("skill:s" -> "goal:a = b=c" [dir=back)"));
+  CHECK(!contains(dot, R"("skill:s" -> "goal:a=b = c")"));
 }
 
 TEST_CASE("a step record listing a skill twice is refused, the rest still read") {

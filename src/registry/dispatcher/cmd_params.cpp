@@ -124,7 +124,7 @@ int SetWeightCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
     if (!parse_pv_pair(interp, objv[2], pv, err)) return cmd_error(interp, objv[0], err);
     st = reg.net().set_goal_weight(pv.proposition, pv.value, w);
   } else {
-    return cmd_error(interp, objv[0], "unknown kind \"" + kind + "\": should be sensor, goal or skill");
+    return cmd_error(interp, objv[0], "unknown kind \"" + named(kind) + "\": should be sensor, goal or skill");
   }
   if (!st.ok()) return cmd_error(interp, objv[0], st.error);
   return cmd_result(interp, "ok");

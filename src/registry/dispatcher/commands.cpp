@@ -3,6 +3,8 @@
 #include <charconv>
 #include <string_view>
 
+#include "asn/dispatcher/pv_list.hpp"
+
 namespace asn::reg {
 
 namespace {
@@ -74,7 +76,8 @@ void DeleteScriptCmd(ClientData cd) { delete static_cast<ScriptCommand*>(cd); }
 // it fails as Tcl's own lookup would, named by its own line too (a misspelt
 // ASNR- command in a loop's body, say).
 int UnknownCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
-  Tcl_SetObjResult(interp, Tcl_ObjPrintf("invalid command name \"%s\"", objc > 1 ? Tcl_GetString(objv[1]) : ""));
+  const std::string msg = "invalid command name \"" + named(objc > 1 ? Tcl_GetString(objv[1]) : "") + "\"";
+  Tcl_SetObjResult(interp, Tcl_NewStringObj(msg.c_str(), static_cast<int>(msg.size())));
   static_cast<Registry*>(cd)->command_failed(interp);
   return TCL_ERROR;
 }

@@ -451,6 +451,14 @@ Outcome Registry::evaluate(const Caller& caller, std::string_view script) {
   evaluating_ = {};
   if (!out.ok) {
     out.line = failed_line_;
+    // Tcl's own words name a command it does not have whole: one of a megabyte
+    // made an answer larger than a frame.
+    static constexpr std::string_view kInvalid = "invalid command name \"";
+    if (out.text.size() > kInvalid.size() + kMaxNameLength + 1 && out.text.rfind(kInvalid, 0) == 0 &&
+        out.text.back() == '"') {
+      const std::string_view word(out.text.data() + kInvalid.size(), out.text.size() - kInvalid.size() - 1);
+      out.text = std::string(kInvalid) + named(word) + "\"";
+    }
     // Tcl's own words ("missing close-brace") do not say it was the message as a whole.
     if (!Tcl_CommandComplete(text.c_str())) out.text += " (the message is not a complete Tcl command)";
     if (out.text.rfind("invalid command name", 0) == 0) {

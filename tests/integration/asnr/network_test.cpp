@@ -485,7 +485,8 @@ TEST_CASE("a refused word of a megabyte is shown by its start and its size, not 
   const std::string cut = std::string(40, 'x') + "... (" + std::to_string(big.size()) + " bytes)";
   for (const std::string& cmd : {"ASNR-amputate " + big, "ASNR-show-agent " + big, "ASNR-spread-for " + big,
                                  "ASNR-set gamma " + big, "ASNR-set " + big + " 1", "ASNR-set rate " + big,
-                                 "ASNR-set-weight skill " + big + " 1", "ASNR-disable " + big}) {
+                                 "ASNR-set-weight skill " + big + " 1", "ASNR-disable " + big,
+                                 "ASNR-set-weight " + big + " x 1", big, big + " 1"}) {
     const Reply r = c.request(1, cmd);
     INFO(cmd.substr(0, 30));
     CHECK_FALSE(r.ok);

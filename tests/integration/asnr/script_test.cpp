@@ -770,6 +770,19 @@ TEST_CASE("a misspelt command inside a loop's body is named by its own line") {
                    ":12: invalid command name \"ASNR-regster-skill\" (not a registry-side command)\n");
 }
 
+TEST_CASE("a script's command name or weight kind of 100 KB is shown by its start and its size") {
+  TempDir dir;
+  const std::string big(102400, 'k');
+  std::string script = dir.file("long.tcl", big + " 1\nASNR-set-weight " + big + " x 1\n");
+  std::string err;
+  CHECK(asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs", "--keep-going"},
+                                     &err) == 1);
+  const std::string cut = std::string(40, 'k') + "... (102400 bytes)";
+  // Both used to be echoed whole, on stderr and in each log's error line.
+  CHECK(err == script + ":1: invalid command name \"" + cut + "\" (not a registry-side command)\n" + script +
+                   ":2: ASNR-set-weight: unknown kind \"" + cut + "\": should be sensor, goal or skill\n");
+}
+
 TEST_CASE("a script's step counts and -max-invocations are decimal, as ASNR-set's numbers are") {
   TempDir dir;
   std::string script = dir.file("decimal.tcl",

@@ -29,7 +29,9 @@ function(asn_add_test name)
     target_compile_options(${name} PRIVATE -O1 -g1)
   endif()
   target_link_libraries(${name} PRIVATE asn_catch_main ${T_LIBS})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300)
+  # A case ctest cannot name (a ';' splits its name in two) matches nothing: --warn NoTests
+  # makes that a failure, not a pass. (A name beginning with "--" is taken for an option: none does.)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300)
 endfunction()
 
 add_subdirectory(support)

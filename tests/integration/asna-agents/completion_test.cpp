@@ -115,7 +115,7 @@ TEST_CASE("Ctrl-C stops a skill's endless body while the console waits, and the 
     CHECK(trace.find("\"type\":\"execute-failed\"") == trace.rfind("\"type\":\"execute-failed\""));
 }
 
-TEST_CASE("Ctrl-C of a long ASNA-send interrupts only the body running then; the skill's later bodies run") {
+TEST_CASE("Ctrl-C of a long ASNA-send interrupts only the body running then, the skill's later bodies run") {
     // Cancelling the console's command cancelled every agent's interpreter with it, and an
     // idle one kept the cancellation: the skill's every later body failed with "eval unwound".
     // And a Ctrl-C served by a body that ran while ASNA-send read the registry's answers

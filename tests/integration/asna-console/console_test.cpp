@@ -53,7 +53,7 @@ TEST_CASE("the console evaluates a command and prints its result") {
     quit(asna);
 }
 
-TEST_CASE("Ctrl-D on an empty line exits 0; exit N exits N") {
+TEST_CASE("Ctrl-D on an empty line exits 0, exit N exits N") {
     Home home;
     {
         PtySession asna({}, home.env());

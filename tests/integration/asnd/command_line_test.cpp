@@ -26,7 +26,7 @@ void stop(pid_t pid) {
 
 }  // namespace
 
-TEST_CASE("--help and --version") {
+TEST_CASE("asnd --help and --version") {
   Outcome help = run({bin("asnd"), "--help"});
   CHECK(help.status == 0);
   CHECK(help.out.find("Usage: asnd") == 0);

@@ -502,7 +502,7 @@ TEST_CASE("a refused word of a megabyte is shown by its start and its size, not 
     if (line.rfind("{\"type\":\"error\"", 0) == 0) CHECK(line.size() < big.size() + 600);
 }
 
-TEST_CASE("a goal held by two agents stays until the last one leaves; ASNR-amputate {p v} amputates its agents") {
+TEST_CASE("a goal held by two agents stays until the last one leaves, ASNR-amputate {p v} amputates its agents") {
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);
   REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);

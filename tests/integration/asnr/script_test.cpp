@@ -54,7 +54,7 @@ TEST_CASE("a failing line stops the script with file:line and exit status 1") {
   CHECK(step_records(dir / "logs/y.jsonl").size() == 3);
 }
 
-TEST_CASE("what a script's commands answer is printed on stdout, in order; acknowledgements are not") {
+TEST_CASE("what a script's commands answer is printed on stdout, in order, acknowledgements are not") {
   TempDir dir;
   std::string script = dir.file("ask.tcl",
                                 "ASNR-register-sensor a T\n"
@@ -67,7 +67,8 @@ TEST_CASE("what a script's commands answer is printed on stdout, in order; ackno
   int rc = asn::test::run_to_completion({asnr_bin(), "--script", script, "--log-dir", dir / "logs"}, &err, &out);
   INFO(err);
   CHECK(rc == 0);
-  CHECK(out.rfind("30\n2\nskill <s> activation = ", 0) == 0);
+  // ASNR-set answers the value it took, as ASNR-get reads it.
+  CHECK(out.rfind("30\n30\n2\nskill <s> activation = ", 0) == 0);
   CHECK(out.find("max-invocations = 4") != std::string::npos);
   CHECK(out.find("condition list: {a T}") != std::string::npos);
   CHECK(out.find("ok") == std::string::npos);
@@ -100,7 +101,7 @@ TEST_CASE("a script takes skill lists in every form asna takes") {
   CHECK(lists_of("deep") == "  condition list: {a T}\n  add list: {c T}\n  delete list: (none)\n\n");
 }
 
-TEST_CASE("ASNR-get log-files names the logs where the registry writes them, absolute; it cannot be set") {
+TEST_CASE("ASNR-get log-files names the logs where the registry writes them, absolute, it cannot be set") {
   TempDir dir;
   std::filesystem::create_directory(dir.path / "run");
   std::string script = dir.file("where.tcl", "ASNR-get log-files\nASNR-set log-files elsewhere\n");
@@ -557,7 +558,7 @@ TEST_CASE("a script whose answers cannot be written says so once and exits 1, it
   CHECK(step_records(dir / "logs/answers.jsonl").size() == 2);
 }
 
-TEST_CASE("a script declares a sensor once; a second declaration is refused with the update to use") {
+TEST_CASE("a script declares a sensor once, a second declaration is refused with the update to use") {
   TempDir dir;
   std::string script = dir.file("twice.tcl",
                                 "ASNR-register-sensor a T\n"

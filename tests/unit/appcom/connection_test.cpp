@@ -233,7 +233,7 @@ TEST_CASE("connection: replies correlate when answered out of order") {
   REQUIRE(c.pending().empty());
 }
 
-TEST_CASE("connection: request waits for its reply; silence is a reply timeout") {
+TEST_CASE("connection: request waits for its reply, silence is a reply timeout") {
   auto lb = make_loopback();
   Frame q = text("ping");
   Frame reply;
@@ -299,7 +299,7 @@ TEST_CASE("connection: an unknown host is unknown_host") {
   REQUIRE(why.rfind("appcom: unknown host no-such-host.invalid:9500: ", 0) == 0);
 }
 
-TEST_CASE("listener: a busy port is bind_failed; nothing pending is no error") {
+TEST_CASE("listener: a busy port is bind_failed, nothing pending is no error") {
   std::error_code ec;
   auto l = Listener::listen("127.0.0.1", 0, ec);
   REQUIRE(l);

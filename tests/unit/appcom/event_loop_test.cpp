@@ -63,7 +63,7 @@ TEST_CASE("event loop: a repeating timer repeats until it cancels itself") {
   REQUIRE(n == 5);
 }
 
-TEST_CASE("event loop: readable handlers run; unwatch from inside a callback is safe") {
+TEST_CASE("event loop: readable handlers run, unwatch from inside a callback is safe") {
   EventLoop loop;
   Pipe a, b;
   a.poke();

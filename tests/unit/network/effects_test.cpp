@@ -91,7 +91,7 @@ void build_robot(Network& net) {
 
 }  // namespace
 
-TEST_CASE("effects: Take 2's window goal feeds close-window; under thesis it does not") {
+TEST_CASE("effects: Take 2's window goal feeds close-window, under thesis it does not") {
   const auto& ex = thesis::logs().at("examples").at("dude-take2");
   for (Semantics s : {Semantics::thesis, Semantics::effects}) {
     Network net;

@@ -95,7 +95,7 @@ TEST_CASE("parameters: set and get by name, with validation") {
   CHECK_FALSE(net.set_params(p).ok());
 }
 
-TEST_CASE("a gamma small enough to overflow phi/gamma is refused; the smallest taken stays finite") {
+TEST_CASE("a gamma small enough to overflow phi/gamma is refused, the smallest taken stays finite") {
   // gamma divides phi and delta (forward and conflicter flows). With phi 1e15 and gamma 1e-300
   // a skill's forward flow was 1e15 * 1e15 / 1e-300: infinite, and the decay after it NaN.
   Network net;

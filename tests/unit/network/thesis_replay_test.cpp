@@ -98,7 +98,7 @@ TEST_CASE("thesis replay: dude take 1") { replay("dude-take1"); }
 TEST_CASE("thesis replay: dude take 2") { replay("dude-take2"); }
 TEST_CASE("thesis replay: dude take 3") { replay("dude-take3"); }
 
-TEST_CASE("thesis: locate-door feeds its whole activation back to itself; close-door at 5") {
+TEST_CASE("thesis: locate-door feeds its whole activation back to itself, close-door at 5") {
   const auto& ex = thesis::logs().at("examples").at("dude-take1");
   asn::net::Network net;
   thesis::build(net, ex);

@@ -192,6 +192,12 @@ void Story::record(const Record& rec) {
     pending_params_ += name + " " + (v == j.end() ? "?" : v->is_string() ? v->get<std::string>() : v->dump());
     return;
   }
+  // Records the story does not tell (an error, a tunable, an execute) do not cut the
+  // registrations before the first step in two: a refused registration between two
+  // taken ones used to split "registered ..." into a line for each side.
+  static const std::set<std::string> kTold = {"sensor", "completed", "disabled", "enabled", "amputated",
+                                              "goal",   "param",     "run-ended", "follower", "weight"};
+  if (!kTold.count(t)) return;
   if (!started_) flush_registrations();
   if (t == "sensor") {
     sensors_[text_of(j, "proposition")] = text_of(j, "value");

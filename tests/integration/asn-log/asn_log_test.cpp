@@ -755,6 +755,26 @@ TEST_CASE("plot refuses a PNG too tall for its legend and says how to draw one")
   CHECK(png_of(read_file(dir.file("w.png"))).signature);
 }
 
+TEST_CASE("summary counts the registrations before the first step on one line, refused ones between them or not") {
+  Scratch dir;
+  write_file(dir.file("refused.tcl"),
+             "ASNR-register-sensor p T\n"
+             "ASNR-register-sensor {a b} T\n"
+             "ASNR-register-goal q T\n"
+             "ASNR-register-skill s {{p T}} {{q T}}\n"
+             "ASNR-register-skill s {{p T}} {{q T}}\n"
+             "ASNR-set rate 5\n"
+             "ASNR-register-skill t {{p T}} {{q T}}\n"
+             "ASNR-spread-for 1\n");
+  REQUIRE(run("asnr", {"--script", dir.file("refused.tcl"), "--log-dir", dir.path, "--keep-going"}).status == 1);
+  Outcome r = run("asn-log", {"summary", dir.file("refused.jsonl")});
+  INFO(r.out << r.err);
+  CHECK(r.status == 0);
+  // The two refusals and the tunable used to cut it into three lines.
+  CHECK(contains(r.out, "  start      registered 1 sensor, 1 goal, 2 skills\n"));
+  CHECK(r.out.find("registered") == r.out.rfind("registered"));
+}
+
 TEST_CASE("summary tells a goal two agents registered once: it is one goal") {
   Scratch dir;
   std::string trace = dir.file("shared.jsonl");

@@ -31,7 +31,8 @@ const char* const* param_names() {
 Status check_param(std::string_view name, double v) {
   std::string n(name);
   if (!std::isfinite(v)) return Status::fail(n + " must be a finite number");
-  if (name != "max-invocations" && v > kMaxMagnitude)
+  // theta-decay and max-invocations have ranges of their own, which their errors give whole.
+  if (name != "max-invocations" && name != "theta-decay" && v > kMaxMagnitude)
     return Status::fail(n + " must be at most 1e15, not " + format_number(v));
   if (name == "gamma" || name == "pi" || name == "theta") {
     if (!(v > 0)) return Status::fail(n + " must be > 0, not " + format_number(v));
@@ -69,7 +70,7 @@ Result<double> parse_number(std::string_view text) {
   // Out of range is an overflow (not finite, below) or an underflow: say which.
   if (r.ec == std::errc::result_out_of_range && r.ptr == e &&
       !(b != text.data() && *b == '-') && std::fabs(std::strtod(std::string(text).c_str(), nullptr)) < 1)
-    return Result<double>::fail(quoted(text) + " is too close to 0 to be a number (the smallest above 0 is about 5e-324)");
+    return Result<double>::fail(quoted(text) + " is too small to hold: the least number above 0 is 5e-324 (write 0 for 0)");
   if (text.empty() || (b != text.data() && b != e && *b == '-') || r.ec != std::errc() || r.ptr != e ||
       !std::isfinite(v))
     return Result<double>::fail(quoted(text) + " is not a finite number");

@@ -61,8 +61,8 @@ TEST_CASE("bad names, numbers, lists and Tcl get error replies and hurt no other
       {1, "ASNR-set delta -inf", "delta: \"-inf\" is not a finite number"},
       {1, "ASNR-set gamma 1e400", "gamma: \"1e400\" is not a finite number"},
       // an underflow is not an infinity: say it is too small
-      {1, "ASNR-set gamma 1e-400", "gamma: \"1e-400\" is too close to 0 to be a number"},
-      {1, "ASNR-set phi -1e-400", "phi: \"-1e-400\" is too close to 0 to be a number"},
+      {1, "ASNR-set gamma 1e-400", "gamma: \"1e-400\" is too small to hold"},
+      {1, "ASNR-set phi -1e-400", "phi: \"-1e-400\" is too small to hold"},
       {1, "ASNR-set phi +-1e-400", "phi: \"+-1e-400\" is not a finite number"},
       {1, "ASNR-set rate nan", "rate must be a number >= 0, not \"nan\""},
       {1, "ASNR-set rate 1e-300", "rate must be 0 or at least one step a day"},

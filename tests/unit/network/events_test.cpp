@@ -125,6 +125,26 @@ TEST_CASE("a gamma small enough to overflow phi/gamma is refused, the smallest t
   CHECK(net.skill("a")->executing);  // a was selected, so its follower link carried flow
 }
 
+TEST_CASE("a refused parameter is told the range it missed, and a number too small to hold is not called infinite") {
+  Network net;
+  // theta-decay past 1e15 was told "must be at most 1e15", which 1e15 itself is not in (0, 1].
+  CHECK(net.set("theta-decay", "1e16").error == "theta-decay must be in (0, 1], not 1e+16");
+  CHECK(net.set("theta-decay", "1e15").error == "theta-decay must be in (0, 1], not 1e+15");
+  CHECK(net.set("gamma", "1e16").error == "gamma must be at most 1e15, not 1e+16");
+  // 1e-400 is not 0, nor is it infinite, as 1e400 is.
+  for (const char* tiny : {"1e-400", "-1e-400", "+0.0000001e-320", "100e-402"}) {
+    INFO(tiny);
+    CHECK(net.set("phi", tiny).error == "phi: \"" + std::string(tiny) +
+                                            "\" is too small to hold: the least number above 0 is 5e-324 (write 0 for 0)");
+  }
+  CHECK(net.set("phi", "1e400").error == "phi: \"1e400\" is not a finite number");
+  CHECK(net.set("phi", "-1e400").error == "phi: \"-1e400\" is not a finite number");
+  CHECK(net.set("phi", "+-1e-400").error == "phi: \"+-1e-400\" is not a finite number");
+  CHECK(net.set("phi", "5e-324").ok());
+  CHECK(net.get("phi").value == "5e-324");
+  CHECK(net.get("theta-decay").value == "0.9");
+}
+
 TEST_CASE("refused events change nothing and say why") {
   Network net;
   REQUIRE(net.register_sensor("p", "T").ok());

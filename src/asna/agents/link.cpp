@@ -12,6 +12,37 @@
 
 namespace asna {
 
+namespace {
+
+// Tcl 8.6 holds a character past U+FFFF as two surrogates, three bytes each, and a NUL as
+// C0 80: the registry takes neither as UTF-8 text, and refused a name such as U+1F600 that a
+// script file gives it as UTF-8. Frames carry UTF-8; Tcl's own form stays inside asna.
+Tcl_Encoding utf8() {
+    static const Tcl_Encoding e = Tcl_GetEncoding(nullptr, "utf-8");
+    return e;
+}
+
+std::string converted(const std::string& text, bool to_wire) {
+    Tcl_DString d;
+    if (to_wire)
+        Tcl_UtfToExternalDString(utf8(), text.data(), static_cast<int>(text.size()), &d);
+    else
+        Tcl_ExternalToUtfDString(utf8(), text.data(), static_cast<int>(text.size()), &d);
+    std::string out(Tcl_DStringValue(&d), static_cast<std::size_t>(Tcl_DStringLength(&d)));
+    Tcl_DStringFree(&d);
+    return out;
+}
+
+// Only text with those forms (surrogates begin with ED, C0 80 is a NUL) needs converting to
+// the wire; only text with a 4-byte character, or a NUL, from it.
+bool differs_on_wire(const std::string& text, bool to_wire) {
+    for (unsigned char c : text)
+        if (to_wire ? (c == 0xed || c == 0xc0) : (c >= 0xf0 || c == 0)) return true;
+    return false;
+}
+
+}  // namespace
+
 std::shared_ptr<Link> Link::open(const std::string& host, std::uint16_t port,
                                  const std::string& secret, std::chrono::milliseconds timeout,
                                  std::string& why, bool* refused) {
@@ -104,7 +135,14 @@ bool Link::post(appcom::Frame f, std::string& why) {
         return false;
     }
     f.flags |= appcom::kString;
-    const std::error_code ec = conn_->send(f);
+    std::error_code ec;
+    if (differs_on_wire(f.payload, true)) {
+        appcom::Frame wire = f;
+        wire.payload = converted(f.payload, true);
+        ec = conn_->send(wire);
+    } else {
+        ec = conn_->send(f);
+    }
     if (ec) {
         why = conn_->describe(ec);
         if (conn_->closed()) close(why);
@@ -197,6 +235,7 @@ void Link::serve(int mask) {
                               "or start asna with --secret-file FILE");
                 return;
             }
+            if (differs_on_wire(f.payload, false)) f.payload = converted(f.payload, false);
             if (observer_) observer_(f, false);
             if (f.has(appcom::kReply)) {
                 auto it = waiting_.find(f.seq);

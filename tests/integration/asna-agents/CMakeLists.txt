@@ -5,6 +5,7 @@ asn_add_test(asna-agents
   registry_failures_test.cpp
   churn_test.cpp
   busy_registry_test.cpp
+  names_test.cpp
   scripts_test.cpp
   ../scenarios/daemons.cpp
   LIBS asna_agents asn_test_support)

@@ -205,8 +205,11 @@ bool Registry::open_logs(const std::string& dir, std::string& err) {
 
 std::vector<std::string> Registry::log_paths() const {
   if (log_base_.empty()) return {};
+  // The folder made normal, not the name: a script's NAME . or .. is the start of its logs'
+  // names (..log, ...jsonl), not a step up.
   std::error_code ec;
-  std::string base = std::filesystem::absolute(log_base_, ec).lexically_normal().string();
+  const std::filesystem::path whole = std::filesystem::absolute(log_base_, ec);
+  std::string base = (whole.parent_path().lexically_normal() / whole.filename()).string();
   if (ec) base = log_base_;
   return {base + ".log", base + ".jsonl"};
 }

@@ -118,6 +118,26 @@ TEST_CASE("ASNR-get log-files names the logs where the registry writes them, abs
   CHECK(std::filesystem::exists(base + ".jsonl"));
 }
 
+TEST_CASE("a script named . or .. writes ..log or ...log, and keeps watching those, not the folder's") {
+  for (const std::string name : {".", ".."}) {
+    TempDir dir;
+    std::string script = dir.file("dots.tcl", "ASNR-get log-files\nASNR-register-sensor a T\nASNR-spread-for 3\n");
+    std::string err, out;
+    // The logs' paths were made normal whole: DIR/. became DIR/, and DIR/.. DIR's parent, so
+    // the registry looked for DIR/.log, or a .log beside DIR, found none, and said its logs
+    // were removed, exit status 1.
+    int rc = asn::test::run_to_completion({asnr_bin(), "--script", script, "--name", name, "--log-dir", dir / "logs"},
+                                          &err, &out);
+    INFO(name << ": " << err);
+    CHECK(rc == 0);
+    CHECK(err.empty());
+    const std::string base = std::filesystem::canonical(dir.path / "logs").string() + "/" + name;
+    CHECK(out == base + ".log " + base + ".jsonl\n3\n");
+    CHECK(step_records(base + ".jsonl").size() == 3);
+    CHECK_FALSE(std::filesystem::exists(dir.path / "logs" / ".log"));
+  }
+}
+
 TEST_CASE("each failure names the line its command starts on") {
   TempDir dir;
   std::string script = dir.file("lines.tcl",

@@ -56,6 +56,8 @@ class StepPrinter {
       text_.command(text_of(j, "command"));
     } else if (rec.type == "error") {
       text_.note("error: " + text_of(j, "error"));  // as the registry wrote it
+    } else if (rec.type == "amputated-agent") {
+      text_.note("amputating agent <" + log_name(text_of(j, "agent")) + ">: " + text_of(j, "reason"));
     } else if (rec.type == "reopened") {
       auto th = j.find("threshold");
       text_.reopened(text_of(j, "note"), th != j.end() && th->is_number() ? th->get<double>() : 0.0);
@@ -129,7 +131,20 @@ class StepPrinter {
     if (rec.type == "completed" || rec.type == "disabled" || rec.type == "enabled")
       return wanted(text_of(j, "skill"));
     if (rec.type == "follower") return wanted(text_of(j, "from")) || wanted(text_of(j, "to"));
+    if (rec.type == "amputated-agent") {
+      const std::string agent = text_of(j, "agent");
+      return agent.rfind("skill <", 0) != 0 || wanted(log_name(agent));
+    }
     return true;
+  }
+
+  // The text log's name for an agent from the trace's label: "skill <s>" is s, "goal <p v>"
+  // is "p v", "control agent 3" is control-3.
+  static std::string log_name(const std::string& label) {
+    if (label.rfind("control agent ", 0) == 0) return "control-" + label.substr(14);
+    const auto open = label.find(" <");
+    if (open == std::string::npos || label.back() != '>') return label;
+    return label.substr(open + 2, label.size() - open - 3);
   }
 
   std::vector<SkillLevel> levels(const std::vector<Level>& ls) const {

@@ -1053,3 +1053,36 @@ TEST_CASE("summary names the skills still executing where a trace ends, with the
   CHECK(contains(done.out, "completed s"));
   CHECK_FALSE(contains(done.out, "still executing"));
 }
+
+TEST_CASE("steps tells the agents a served registry amputated, as its text log does") {
+  Scratch dir;
+  // As a served registry writes them: a skill that unregistered, then the agents of a
+  // connection that broke, each amputated-agent record before the network's amputation.
+  write_file(dir.file("served.jsonl"),
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"sensor\",\"proposition\":\"a\",\"value\":\"T\"}\n"
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"goal\",\"proposition\":\"b\",\"value\":\"T\"}\n"
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"skill\",\"name\":\"s\",\"condition\":[[\"a\",\"T\"]],"
+             "\"add\":[[\"b\",\"T\"]],\"delete\":[],\"max_invocations\":3}\n"
+             "{\"type\":\"register\",\"step\":0,\"agent\":\"skill\",\"name\":\"t\",\"condition\":[[\"a\",\"T\"]],"
+             "\"add\":[[\"b\",\"T\"]],\"delete\":[],\"max_invocations\":3}\n"
+             "{\"type\":\"step\",\"step\":1,\"before\":{\"s\":90,\"t\":90},\"after\":{\"s\":20,\"t\":20},"
+             "\"selected\":null,\"threshold\":40.5}\n"
+             "{\"type\":\"amputated-agent\",\"step\":1,\"agent\":\"skill <s>\",\"reason\":\"unregistered by its agent\"}\n"
+             "{\"type\":\"amputated\",\"step\":1,\"agent\":\"skill\",\"name\":\"s\"}\n"
+             "{\"type\":\"step\",\"step\":2,\"before\":{\"t\":90},\"after\":{\"t\":20},\"selected\":null,"
+             "\"threshold\":36.45}\n"
+             "{\"type\":\"amputated-agent\",\"step\":2,\"agent\":\"control agent 1\",\"reason\":\"connection broke\"}\n"
+             "{\"type\":\"amputated-agent\",\"step\":2,\"agent\":\"goal <b T>\",\"reason\":\"connection broke\"}\n"
+             "{\"type\":\"goal\",\"step\":2,\"change\":\"removed\",\"proposition\":\"b\",\"value\":\"T\"}\n");
+  Outcome all = run("asn-log", {"steps", dir.file("served.jsonl")});
+  INFO(all.out << all.err);
+  REQUIRE(all.status == 0);
+  CHECK(contains(all.out, "amputating agent <s>: unregistered by its agent\namputated skill <s> from the skill network.\n"));
+  CHECK(contains(all.out, "amputating agent <control-1>: connection broke\n"));
+  CHECK(contains(all.out, "amputating agent <b T>: connection broke\n"));
+  // --skill t leaves out the other skill's amputation, not the other agents'.
+  Outcome only_t = run("asn-log", {"steps", dir.file("served.jsonl"), "--skill", "t"});
+  REQUIRE(only_t.status == 0);
+  CHECK_FALSE(contains(only_t.out, "amputating agent <s>"));
+  CHECK(contains(only_t.out, "amputating agent <b T>: connection broke\n"));
+}

@@ -195,8 +195,9 @@ void Story::record(const Record& rec) {
   // Records the story does not tell (an error, a tunable, an execute) do not cut the
   // registrations before the first step in two: a refused registration between two
   // taken ones used to split "registered ..." into a line for each side.
-  static const std::set<std::string> kTold = {"sensor", "completed", "disabled", "enabled", "amputated",
-                                              "goal",   "param",     "run-ended", "follower", "weight"};
+  static const std::set<std::string> kTold = {"sensor",    "completed", "disabled", "enabled",
+                                              "amputated", "goal",      "param",    "run-ended",
+                                              "follower",  "weight",    "execute-failed"};
   if (!kTold.count(t)) return;
   if (!started_) flush_registrations();
   if (t == "sensor") {
@@ -212,6 +213,9 @@ void Story::record(const Record& rec) {
       what += ": activation " + short_number(b->get<double>()) + " -> " +
               short_number(a->get<double>());
     line(when, what);
+  } else if (t == "execute-failed") {
+    // The completion that follows is the registry's, not the skill's: say why first.
+    line(when, "did not execute " + text_of(j, "skill") + ": " + text_of(j, "reason"));
   } else if (t == "disabled" || t == "enabled") {
     line(when, t + " " + text_of(j, "skill"));
   } else if (t == "amputated") {

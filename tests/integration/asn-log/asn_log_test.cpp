@@ -1086,3 +1086,31 @@ TEST_CASE("steps tells the agents a served registry amputated, as its text log d
   CHECK_FALSE(contains(only_t.out, "amputating agent <s>"));
   CHECK(contains(only_t.out, "amputating agent <b T>: connection broke\n"));
 }
+
+TEST_CASE("summary tells a skill whose execution failed before the completion that ends it") {
+  Scratch dir;
+  write_file(dir.file("fail.tcl"),
+             "ASNR-register-sensor a T\n"
+             "ASNR-register-goal b T\n"
+             "ASNR-register-skill s {{a T}} {{b T}}\n"
+             "ASNR-spread-for 9\n");
+  REQUIRE(run("asnr", {"--script", dir.file("fail.tcl"), "--log-dir", dir.path}).status == 0);
+  std::string trace = read_file(dir.file("fail.jsonl"));
+  REQUIRE(contains(trace, "\"selected\":\"s\""));
+  // What a served registry writes when the body's ASNA-execute is answered with an error.
+  trace += "{\"type\":\"execute-failed\",\"step\":9,\"skill\":\"s\",\"reason\":\"its ASNA-execute was "
+           "answered with an error\"}\n";
+  trace += "{\"type\":\"completed\",\"step\":9,\"skill\":\"s\",\"before\":20,\"activation\":20,\"cur\":0,"
+           "\"max\":3,\"true\":0,\"made\":1}\n";
+  write_file(dir.file("failed.jsonl"), trace);
+  Outcome r = run("asn-log", {"summary", dir.file("failed.jsonl")});
+  INFO(r.out);
+  REQUIRE(r.status == 0);
+  const std::string failed = line_starting(r.out, "after");
+  CHECK(words(failed) == std::vector<std::string>{"after", "9", "did", "not", "execute", "s:", "its",
+                                                  "ASNA-execute", "was", "answered", "with", "an",
+                                                  "error"});
+  const auto at = r.out.find("did not execute s");
+  REQUIRE(at != std::string::npos);
+  CHECK(r.out.find("completed s: activation 20 -> 20") > at);
+}

@@ -58,6 +58,9 @@ class StepPrinter {
       text_.note("error: " + text_of(j, "error"));  // as the registry wrote it
     } else if (rec.type == "amputated-agent") {
       text_.note("amputating agent <" + log_name(text_of(j, "agent")) + ">: " + text_of(j, "reason"));
+    } else if (rec.type == "execute-failed") {  // as the registry wrote it
+      text_.note("skill <" + text_of(j, "skill") + "> did not execute: " + text_of(j, "reason") +
+                 "; its execution ends as a completion would");
     } else if (rec.type == "reopened") {
       auto th = j.find("threshold");
       text_.reopened(text_of(j, "note"), th != j.end() && th->is_number() ? th->get<double>() : 0.0);
@@ -128,7 +131,8 @@ class StepPrinter {
     const Json& j = rec.json;
     if (rec.type == "register" || rec.type == "amputated")
       return text_of(j, "agent") != "skill" || wanted(text_of(j, "name"));
-    if (rec.type == "completed" || rec.type == "disabled" || rec.type == "enabled")
+    if (rec.type == "completed" || rec.type == "disabled" || rec.type == "enabled" ||
+        rec.type == "execute-failed")
       return wanted(text_of(j, "skill"));
     if (rec.type == "follower") return wanted(text_of(j, "from")) || wanted(text_of(j, "to"));
     if (rec.type == "amputated-agent") {

@@ -1114,3 +1114,31 @@ TEST_CASE("summary tells a skill whose execution failed before the completion th
   REQUIRE(at != std::string::npos);
   CHECK(r.out.find("completed s: activation 20 -> 20") > at);
 }
+
+TEST_CASE("steps writes a failed execution's line as the registry's text log does") {
+  Scratch dir;
+  write_file(dir.file("fail.tcl"),
+             "ASNR-register-sensor a T\n"
+             "ASNR-register-goal b T\n"
+             "ASNR-register-skill s {{a T}} {{b T}}\n"
+             "ASNR-spread-for 9\n");
+  REQUIRE(run("asnr", {"--script", dir.file("fail.tcl"), "--log-dir", dir.path}).status == 0);
+  std::string trace = read_file(dir.file("fail.jsonl"));
+  trace += "{\"type\":\"execute-failed\",\"step\":9,\"skill\":\"s\",\"reason\":\"its ASNA-execute was "
+           "answered with an error\"}\n";
+  trace += "{\"type\":\"completed\",\"step\":9,\"skill\":\"s\",\"before\":20,\"activation\":20,\"cur\":0,"
+           "\"max\":3,\"true\":0,\"made\":1}\n";
+  write_file(dir.file("failed.jsonl"), trace);
+  const std::string said =
+      "\nskill <s> did not execute: its ASNA-execute was answered with an error; its execution ends "
+      "as a completion would\n";
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, std::vector<std::string>{"--skill", "s"}}) {
+    std::vector<std::string> words{"steps", dir.file("failed.jsonl"), "--from", "9"};
+    words.insert(words.end(), extra.begin(), extra.end());
+    Outcome r = run("asn-log", words);
+    INFO(r.out);
+    CHECK(r.status == 0);
+    CHECK(contains(r.out, said));
+  }
+}

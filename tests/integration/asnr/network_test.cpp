@@ -546,18 +546,29 @@ TEST_CASE("a sensor update takes only the values a registration takes") {
   CHECK(c.request(1, "ASNR-show-agent door").text.find("value = F") != std::string::npos);
 }
 
-TEST_CASE("an ASNA-execute answered with an error, or not in time, ends that execution") {
+// A registry whose skill s (tag 3) is selected at its first step: a control agent (tag 1),
+// sensor a (tag 2), theta 1. executes() counts the ASNA-execute messages s was sent.
+struct OneSkill {
   Registry reg;
-  AgentClient c("127.0.0.1", reg.port);
-  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
-  REQUIRE(c.request(1, "ASNR-set theta 1").ok);
-  REQUIRE(c.request(2, "ASNR-register-sensor a T").ok);
-  REQUIRE(c.request(3, "ASNR-register-skill s {{a T}} {{b T}}").ok);
-  auto executes = [&c] {
+  AgentClient c{"127.0.0.1", reg.port};
+  OneSkill() {
+    REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+    REQUIRE(c.request(1, "ASNR-set theta 1").ok);
+    REQUIRE(c.request(2, "ASNR-register-sensor a T").ok);
+    REQUIRE(c.request(3, "ASNR-register-skill s {{a T}} {{b T}}").ok);
+  }
+  std::size_t executes() {
     std::size_t n = 0;
     for (const auto& m : c.received()) n += m.tag == 3 && m.payload.rfind("ASNA-execute", 0) == 0;
     return n;
-  };
+  }
+};
+
+TEST_CASE("an ASNA-execute answered with an error, or not in time, ends that execution") {
+  OneSkill one;
+  Registry& reg = one.reg;
+  AgentClient& c = one.c;
+  auto executes = [&one] { return one.executes(); };
   c.fail(3);
   REQUIRE(c.request(1, "ASNR-spread-for 1").ok);
   REQUIRE(executes() == 1);
@@ -645,20 +656,13 @@ TEST_CASE("a completion that finds its skill not executing is told how the skill
 }
 
 TEST_CASE("ASNR-disable and ASNR-enable of a skill whose agent missed checks: only its answer enables it, if no ASNR-disable holds it") {
-  Registry reg;
-  AgentClient c("127.0.0.1", reg.port);
-  REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
-  REQUIRE(c.request(1, "ASNR-set theta 1").ok);
-  REQUIRE(c.request(2, "ASNR-register-sensor a T").ok);
-  REQUIRE(c.request(3, "ASNR-register-skill s {{a T}} {{b T}}").ok);
+  OneSkill one;
+  Registry& reg = one.reg;
+  AgentClient& c = one.c;
+  auto executes = [&one] { return one.executes(); };
   REQUIRE(c.request(1, "ASNR-set ping-interval 0.05").ok);
   REQUIRE(c.request(1, "ASNR-set ping-timeout 0.2").ok);
   REQUIRE(c.request(1, "ASNR-set ping-misses 1000").ok);
-  auto executes = [&c] {
-    std::size_t n = 0;
-    for (const auto& m : c.received()) n += m.tag == 3 && m.payload.rfind("ASNA-execute", 0) == 0;
-    return n;
-  };
   const auto lines_with = [&](const std::string& text, const std::string& also = "") {
     std::istringstream in(reg.dir.slurp("logs/dude.log"));
     std::size_t n = 0;

@@ -1,5 +1,6 @@
 #include "json_builder.hpp"
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -62,6 +63,13 @@ class Builder final : public nlohmann::json_sax<Json> {
   // Containers stay where put() left them: a parent grows only after its
   // open child is closed.
   bool open(Json v) {
+    // Printing, comparing and freeing a value recurse once per level: a line of a
+    // million '[' (a corrupt or hostile file) would overflow the stack.
+    if (open_.size() + skipping_ >= kMaxJsonDepth) {
+      error = "arrays and objects nested more than " + std::to_string(kMaxJsonDepth) +
+              " deep: no registry writes such a record";
+      return false;
+    }
     if (skip_next_ || skipping_ > 0) {
       skip_next_ = false;
       ++skipping_;

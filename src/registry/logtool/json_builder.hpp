@@ -7,13 +7,19 @@
 // top-level "flows" is dropped unbuilt.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "run_reader.hpp"
 
 namespace asn::logtool {
 
-// False on malformed JSON, with nlohmann's message in `error`.
+// A registry's records nest three deep (a register record's condition list
+// of pairs); a line nested deeper than this is refused unbuilt.
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
+// False on malformed JSON, with nlohmann's message in `error`, or on a line
+// nested deeper than kMaxJsonDepth, with a sentence of its own.
 bool build_json(const std::string& line, bool skip_flows, Json& out, std::string& error);
 
 }  // namespace asn::logtool

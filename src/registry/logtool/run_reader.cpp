@@ -46,9 +46,11 @@ void RunReader::complain(std::uint64_t line, std::string_view why) {
 }
 
 // nlohmann's messages start with "[json.exception.parse_error.101] parse
-// error at line 1, column 7: "; keep only the column and the reason.
+// error at line 1, column 7: "; keep only the column and the reason. The
+// builder's own refusal (a line nested too deep) is said as it is.
 static std::string parse_message(const char* what) {
   std::string m = what;
+  if (m.rfind("[json.exception.", 0) != 0) return m;
   if (auto col = m.find("column "); col != std::string::npos) m = m.substr(col);
   return "malformed JSON at " + m;
 }

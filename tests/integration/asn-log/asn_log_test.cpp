@@ -563,6 +563,40 @@ TEST_CASE("a malformed or truncated line is reported with its line number, and t
   CHECK(run("asn-log", {"diff", good, cut}).status == 2);
 }
 
+TEST_CASE("a line nested thousands deep is a bad line, not a crash, in every command that reads it") {
+  Scratch dir;
+  std::string good = make_trace("dude-take2", dir);
+  auto all = lines(read_file(good));
+  REQUIRE(all.size() > 40);
+  // Printing, comparing or freeing such a value recursed once per level and overflowed the stack.
+  std::string deep = std::string(300000, '[') + std::string(300000, ']');
+  std::string bad = dir.file("deep.jsonl");
+  std::string text;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (i == 29) text += "{\"type\":\"param\",\"step\":0,\"name\":\"gamma\",\"value\":" + deep + "}\n";
+    text += all[i] + "\n";
+  }
+  write_file(bad, text);
+  const std::string why = bad + ":30: arrays and objects nested more than 64 deep: no registry writes such a record";
+  Outcome r = run("asn-log", {"summary", bad});
+  CHECK(r.status == 1);
+  CHECK(lines(r.err) == std::vector<std::string>{"asn-log: " + why});
+  CHECK(contains(r.out, "selected open-door"));  // after the bad line
+  for (std::vector<std::string> args : {std::vector<std::string>{"steps", bad}, {"flows", bad, "--step", "1"},
+                                        {"graph", bad, "-o", dir.file("net.dot")}}) {
+    Outcome c = run("asn-log", args);
+    CHECK(c.status == 1);
+    CHECK(contains(c.err, why));
+  }
+  Outcome d = run("asn-log", {"diff", bad, bad});
+  CHECK(d.status == 2);
+  CHECK(contains(d.err, why));
+  // 64 levels are read: the limit is far above the three a registry's records nest.
+  write_file(bad, all[0] + "\n{\"type\":\"note\",\"step\":0,\"x\":" + std::string(63, '[') + std::string(63, ']') +
+                      "}\n");
+  CHECK(run("asn-log", {"summary", bad}).status == 0);
+}
+
 TEST_CASE("a file that is no trace (the text log, say) lists its first 100 bad lines, then one line for the rest") {
   Scratch dir;
   std::string text_log = dir.file("dude.log");

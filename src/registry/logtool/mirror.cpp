@@ -2,6 +2,8 @@
 #include "mirror.hpp"
 
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 
 namespace asn::logtool {
 
@@ -64,8 +66,12 @@ std::string Mirror::apply(const Record& rec) {
       for (auto [key, list] : {std::pair{"condition", &spec.condition}, {"add", &spec.add},
                                {"delete", &spec.del}})
         if (!(why = pv_list(j, key, *list)).empty()) return why;
-      if (auto m = j.find("max_invocations"); m != j.end() && m->is_number_integer())
+      if (auto m = j.find("max_invocations"); m != j.end() && m->is_number_integer()) {
+        // get<int> of 4294967297 is 1: a count past an int's range is refused, not wrapped.
+        if (m->is_number_unsigned() ? m->get<std::uint64_t>() > INT_MAX : m->get<std::int64_t>() < 1)
+          return "\"max_invocations\" is not a whole number from 1 to " + std::to_string(INT_MAX);
         spec.max_invocations = m->get<int>();
+      }
       st = net_.register_skill(spec);
       if (st.ok() && !ever_registered(spec.name)) all_skills_.push_back(spec.name);
     } else if (agent == "sensor" || agent == "goal") {

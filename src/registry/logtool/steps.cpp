@@ -1,6 +1,7 @@
 // asn-log steps RUN [--from N] [--to M] [--skill S ...]: the thesis-style
 // text of a range of steps, written by the logs library's own TextLog from
 // the trace's records, so the wording is the text log's.
+#include <climits>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -69,9 +70,18 @@ class StepPrinter {
         auto it = j.find(k);
         return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
       };
-      text_.on_completed(net, text_of(j, "skill"), num("before"), num("activation"),
-                         static_cast<int>(num("cur")), static_cast<int>(num("max")),
-                         static_cast<int>(num("true")), static_cast<int>(num("made")));
+      // The reset formula's counts are ints in the registry; a number past an int's
+      // range (1e300) made the conversion undefined.
+      auto count = [&](const char* k) {
+        auto it = j.find(k);
+        if (it == j.end()) return 0;
+        if (it->is_number_unsigned() && it->get<std::uint64_t>() <= INT_MAX) return it->get<int>();
+        reader_.complain(rec.line, std::string("completed record: \"") + k +
+                                       "\" is not a whole number from 0 to " + std::to_string(INT_MAX));
+        return 0;
+      };
+      text_.on_completed(net, text_of(j, "skill"), num("before"), num("activation"), count("cur"),
+                         count("max"), count("true"), count("made"));
     } else if (rec.type == "param" && !why.empty()) {
       auto v = j.find("value");
       text_.on_param(net, text_of(j, "name"),

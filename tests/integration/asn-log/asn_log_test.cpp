@@ -597,6 +597,34 @@ TEST_CASE("a line nested thousands deep is a bad line, not a crash, in every com
   CHECK(run("asn-log", {"summary", bad}).status == 0);
 }
 
+TEST_CASE("counts past an int's range in register and completed records are bad records, not wrapped") {
+  Scratch dir;
+  std::string trace = dir.file("counts.jsonl");
+  const std::string sensor = "{\"type\":\"register\",\"step\":0,\"agent\":\"sensor\",\"proposition\":\"a\",\"value\":\"T\"}\n";
+  auto skill = [](const std::string& name, const std::string& max) {
+    return "{\"type\":\"register\",\"step\":0,\"agent\":\"skill\",\"name\":\"" + name +
+           "\",\"condition\":[[\"a\",\"T\"]],\"add\":[[\"b\",\"T\"]],\"delete\":[],\"max_invocations\":" + max + "}\n";
+  };
+  // 4294967297 read as an int is 1: the skill was drawn with one invocation, without a word.
+  write_file(trace, sensor + skill("s", "4294967297") + skill("t", "-4294967295") + skill("u", "2"));
+  Outcome g = run("asn-log", {"graph", trace, "-o", dir.file("net.dot")});
+  CHECK(g.status == 1);
+  CHECK(contains(g.err, trace + ":2: register record: \"max_invocations\" is not a whole number from 1 to 2147483647"));
+  CHECK(contains(g.err, trace + ":3: register record: \"max_invocations\" is not a whole number from 1 to 2147483647"));
+  CHECK(lines(g.err).size() == 2);
+  CHECK(!node_line(read_file(dir.file("net.dot")), "\"skill:u\"").empty());
+  CHECK(node_line(read_file(dir.file("net.dot")), "\"skill:s\"").empty());
+  // The reset formula's counts: 1e300 as an int is undefined behaviour.
+  write_file(trace, sensor + skill("s", "3") +
+                      "{\"type\":\"completed\",\"step\":0,\"skill\":\"s\",\"before\":1,\"activation\":0,"
+                      "\"cur\":1e300,\"max\":3,\"true\":-1,\"made\":1}\n");
+  Outcome s = run("asn-log", {"steps", trace});
+  CHECK(s.status == 1);
+  CHECK(contains(s.err, trace + ":3: completed record: \"cur\" is not a whole number from 0 to 2147483647"));
+  CHECK(contains(s.err, trace + ":3: completed record: \"true\" is not a whole number from 0 to 2147483647"));
+  CHECK(contains(s.out, "just reset skill <s>'s activation level to 0.0"));
+}
+
 TEST_CASE("a file that is no trace (the text log, say) lists its first 100 bad lines, then one line for the rest") {
   Scratch dir;
   std::string text_log = dir.file("dude.log");

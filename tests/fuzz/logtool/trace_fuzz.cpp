@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <new>
@@ -59,6 +60,10 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   name.push_back('\0');
   check(mkdtemp(name.data()) != nullptr);
   dir = name.data();
+  std::atexit([] {  // libFuzzer ends with exit()
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  });
   // What the commands print is not looked at; libFuzzer and the sanitizers write to fd 2.
   check(std::freopen("/dev/null", "w", stdout) != nullptr);
   static std::ofstream null("/dev/null");

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -42,6 +43,10 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   name.push_back('\0');
   check(mkdtemp(name.data()) != nullptr);
   dir = name.data();
+  std::atexit([] {  // libFuzzer ends with exit()
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  });
   // The script's answers are not looked at; libFuzzer and the sanitizers write to fd 2.
   check(std::freopen("/dev/null", "w", stdout) != nullptr);
   null_err = std::fopen("/dev/null", "w");

@@ -426,6 +426,9 @@ TEST_CASE("an answer too large for one frame is refused with its size, and the r
   Registry reg;
   AgentClient c("127.0.0.1", reg.port);
   REQUIRE(c.request(1, "ASNR-register-unregistered-agent").ok);
+  // The listing's size is the point, not its time: a slow machine (a sanitizer build) may take
+  // longer than the default limit to write it.
+  REQUIRE(c.request(1, "ASNR-set eval-time-limit 60").ok);
   // Some 200 bytes of listing per skill: 6,000 skills are more than 1 MiB.
   for (std::uint32_t k = 0; k < 6000; ++k)
     REQUIRE(c.request(10 + k, "ASNR-register-skill skill-with-a-long-name-" + std::to_string(k) +

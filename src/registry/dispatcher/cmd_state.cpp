@@ -128,13 +128,14 @@ int CompletedCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
   if (!r.ok()) {
     // A body slower than the ping-timeout, or one whose execution another agent completed,
     // used to be told only that its skill is not executing.
-    const std::string why = skill && !skill->ended.empty() ? " (its last execution " + skill->ended + ")" : "";
+    const std::string how = skill ? reg.how_ended(*skill) : "";
+    const std::string why = how.empty() ? "" : " (its last execution " + how + ")";
     return cmd_error(interp, objv[0], r.error + why);
   }
   if (skill) {
     const Agent* by = reg.agent(reg.caller().agent);
-    skill->ended = "was completed at step " + std::to_string(reg.steps()) + " by " +
-                   (by == skill ? std::string("its agent") : by ? by->label() : std::string("the script"));
+    reg.execution_ended(*skill, "was completed at step " + std::to_string(reg.steps()) + " by " +
+                                    (by == skill ? std::string("its agent") : by ? by->label() : std::string("the script")));
   }
   return cmd_result(interp, asn::net::format_number(*r.value));
 }

@@ -141,7 +141,12 @@ void Registry::execution_failed(Agent& a, const std::string& why) {
   note("skill <" + a.name + "> did not execute: " + why + "; its execution ends as a completion would");
   record("execute-failed", json_field("skill", a.name) + json_field("reason", why));
   net_.complete(a.name);
-  a.ended = "ended at step " + std::to_string(net_.steps()) + ": " + why;
+  execution_ended(a, "ended at step " + std::to_string(net_.steps()) + ": " + why);
+}
+
+std::string Registry::how_ended(const Agent& a) const {
+  auto it = ended_.find(a.id);
+  return it == ended_.end() ? std::string() : it->second;
 }
 
 void Registry::peer_lost(std::uint64_t peer, const std::string& reason) {
@@ -191,6 +196,7 @@ void Registry::forget_agent(Agent& a) {
     agents_on_peer_.erase(n);
   if (a.role == Role::skill) skills_.erase(a.name);
   if (a.role == Role::sensor) sensors_.erase(a.name);
+  ended_.erase(a.id);
   Agent copy = std::move(a);
   agents_.erase(copy.id);
   if (outbox_ && copy.peer != 0) outbox_->forget(copy);

@@ -37,9 +37,6 @@ struct Agent {
   bool held_disabled = false;  // a skill ASNR-disable disabled, before or while it stopped answering
   bool ticks = false;      // subscribed to ASNA-tick
   int misses = 0;          // unanswered messages since it last answered
-  // A skill's last execution, once over: "was completed at step 12 by control agent 1", "ended at
-  // step 40: its ASNA-execute was ...", told to a completion that finds it not executing.
-  std::string ended;
   // Every message sent to it that expects an answer, oldest first: rarely
   // more than one, so a vector (no allocation while empty, none per entry).
   struct Waiting {

@@ -136,6 +136,11 @@ class Registry {
   Agent* agent_named(Role role, std::string_view name);
   // The agents holding the goal p = v, oldest first.
   std::vector<Agent*> goal_agents(std::string_view p, std::string_view v);
+  // How a skill agent's last execution ended ("was completed at step 12 by control agent 1",
+  // "ended at step 40: its ASNA-execute was ..."), told to a completion that finds the skill not
+  // executing; "" before its first. Kept beside the agents: most skills never execute.
+  void execution_ended(const Agent& a, std::string how) { ended_[a.id] = std::move(how); }
+  std::string how_ended(const Agent& a) const;
   std::size_t agent_count() const { return agents_.size(); }
   std::vector<const Agent*> agents_in_order() const;
   bool has_agents_on(std::uint64_t peer) const;
@@ -215,6 +220,7 @@ class Registry {
   std::unordered_map<std::uint64_t, std::size_t> agents_on_peer_;  // peer -> how many agents
   std::unordered_map<std::string_view, std::uint64_t> skills_, sensors_;  // views of Agent::name
   std::uint64_t next_agent_ = 1;
+  std::unordered_map<std::uint64_t, std::string> ended_;  // execution_ended(), by agent id
   std::set<std::pair<std::uint64_t, std::uint32_t>> step_waiting_;  // lockstep: agent, seq
   // The last kGoneTags tags whose agent was amputated, with who it was and why: a message its
   // agent sent before it heard of that (a completion on its way) is told so, not only that a

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch_dir.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
 
@@ -54,16 +55,8 @@ void run(int (*cmd)(const Words&), const Words& words) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  const char* tmp = std::getenv("TMPDIR");
-  std::string t = std::string(tmp && *tmp ? tmp : "/tmp") + "/fuzz-asn-log-XXXXXX";
-  std::vector<char> name(t.begin(), t.end());
-  name.push_back('\0');
-  check(mkdtemp(name.data()) != nullptr);
-  dir = name.data();
-  std::atexit([] {  // libFuzzer ends with exit()
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
-  });
+  dir = asn::fuzz::scratch_dir("fuzz-asn-log");
+  check(!dir.empty());
   // What the commands print is not looked at; libFuzzer and the sanitizers write to fd 2.
   check(std::freopen("/dev/null", "w", stdout) != nullptr);
   static std::ofstream null("/dev/null");

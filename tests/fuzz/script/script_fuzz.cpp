@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch_dir.hpp"
 #include "appcom/log.hpp"
 #include "asn/dispatcher/script.hpp"
 
@@ -37,16 +38,8 @@ void on_alarm(int) { stop = true; }
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  const char* tmp = std::getenv("TMPDIR");
-  std::string t = std::string(tmp && *tmp ? tmp : "/tmp") + "/fuzz-asnr-script-XXXXXX";
-  std::vector<char> name(t.begin(), t.end());
-  name.push_back('\0');
-  check(mkdtemp(name.data()) != nullptr);
-  dir = name.data();
-  std::atexit([] {  // libFuzzer ends with exit()
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
-  });
+  dir = asn::fuzz::scratch_dir("fuzz-asnr-script");
+  check(!dir.empty());
   // The script's answers are not looked at; libFuzzer and the sanitizers write to fd 2.
   check(std::freopen("/dev/null", "w", stdout) != nullptr);
   null_err = std::fopen("/dev/null", "w");
